@@ -1,0 +1,2 @@
+# No external disturbance.
+_target_: plants.disturbances.no_disturbance

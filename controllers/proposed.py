@@ -1,0 +1,97 @@
+"""The planned-acceleration pitch controller of Qu et al. (2025), Eqs. 11-13."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from bench.plugin import Controller, Observation, check_positive
+from bench.registry import CONTROLLERS
+
+
+@CONTROLLERS.register("proposed")
+class ProposedController(Controller):
+    """Elevator law realising a cubic-planned pitch-error acceleration.
+
+    .. math::
+
+        \\delta_s = M_\\theta \\ddot\\theta_d + \\hat D, \\quad
+        \\dot{\\hat D} = \\sigma M_\\theta \\ddot\\theta_d, \\quad
+        \\ddot\\theta_d = -\\frac{6 \\theta_e}{t_c^2} - \\frac{4 \\dot\\theta_e}{t_c},
+        \\quad M_\\theta = \\frac{I_{yy} - M_{\\dot q}}{M_{uu\\delta_s} u^2}
+
+    ``M_theta`` is computed in :meth:`reset` from the plant.  ``D_hat`` is
+    integrated by forward Euler at the control period.  The command is clipped
+    to the elevator limit; with ``anti_windup`` the ``D_hat`` update is skipped
+    while the command is saturated and the update would push further into
+    saturation (conditional integration, an addition to the paper's law).
+
+    Parameters
+    ----------
+    tc : float, default 9.0
+        Planning window (s); the paper's value.
+    sigma : float or None, default None
+        Adaptation gain (1/s).  Not given in the paper; ``None`` uses the
+        documented choice ``sigma = 1 / tc`` (adaptation on the planning scale).
+    anti_windup : bool, default True
+        Conditional integration of ``D_hat`` under saturation.
+    d0 : {"trim"} or float, default "trim"
+        Initial ``D_hat`` (rad): the trim elevator (bumpless start from the
+        trimmed state, the rule shared by every integrating controller here).
+
+    References
+    ----------
+    Qu, Y. et al. (2025) Cascaded guidance, state estimation, and control for
+    depth tracking of underactuated autonomous underwater vehicles.
+    Communications Engineering. Eqs. 11-13, closed loop Eq. 21.
+    """
+
+    internal_names = ("D_hat", "theta_dd_des")
+
+    def __init__(
+        self,
+        tc: float = 9.0,
+        sigma: float | None = None,
+        anti_windup: bool = True,
+        d0: str | float = "trim",
+    ) -> None:
+        self.tc = tc
+        self.sigma = sigma
+        self.anti_windup = anti_windup
+        self.d0 = d0
+
+    def reset(self, plant, h: float, batch: int) -> None:
+        check_positive("proposed controller", tc=self.tc, h=h)
+        self.sigma_ = 1.0 / self.tc if self.sigma is None else float(self.sigma)
+        check_positive("proposed controller", sigma=self.sigma_)
+        p = plant.params
+        self.m_theta_ = (p.Iyy - p.Mqd) / (p.Muuds * p.u**2)
+        self.delta_max_ = plant.delta_max
+        self.h_ = float(h)
+        d0 = initial_elevator(plant, self.d0)
+        self.d_hat_ = np.full(batch, d0)
+        self.acc_ = np.zeros(batch)
+
+    def step(self, t: float, obs: Observation) -> np.ndarray:
+        tc = self.tc
+        acc = -6.0 * obs.theta_e / tc**2 - 4.0 * obs.theta_e_dot / tc
+        raw = self.m_theta_ * acc + self.d_hat_
+        cmd = np.clip(raw, -self.delta_max_, self.delta_max_)
+        inc = self.h_ * self.sigma_ * self.m_theta_ * acc
+        if self.anti_windup:
+            inc = np.where((raw != cmd) & (np.sign(inc) == np.sign(raw)), 0.0, inc)
+        self.d_hat_ = self.d_hat_ + inc
+        self.acc_ = acc
+        return cmd
+
+    def internals(self) -> dict[str, np.ndarray]:
+        return {"D_hat": self.d_hat_, "theta_dd_des": self.acc_}
+
+
+def initial_elevator(plant, d0: str | float) -> float:
+    """Resolve an initial integrator value: ``"trim"`` or a number (rad)."""
+    if d0 == "trim":
+        return plant.trim()[1]
+    try:
+        return float(d0)
+    except (TypeError, ValueError):
+        raise ValueError(f"initial elevator must be 'trim' or a number in rad, got {d0!r}") from None

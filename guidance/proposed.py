@@ -1,0 +1,87 @@
+"""The depth-tracking-acceleration guidance of Qu et al. (2025), Eqs. 7 and 10."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from bench.plugin import Guidance, Observation, check_positive
+from bench.registry import GUIDANCE
+
+
+@GUIDANCE.register("proposed")
+class ProposedGuidance(Guidance):
+    """LOS guidance with an attack-angle estimate driven by a planned acceleration.
+
+    .. math::
+
+        \\theta_G = \\arctan(z_e / L) + \\hat\\alpha, \\qquad
+        \\dot{\\hat\\alpha} = M_z \\left(-\\frac{6 z_e}{t_f^2} - \\frac{4 \\dot z_e}{t_f}\\right),
+        \\qquad M_z = -\\frac{\\sqrt{z_e^2 + L^2}}{U L}
+
+    ``alpha_hat`` is integrated by forward Euler at the control period; the
+    step returns ``theta_G`` with the current estimate and then updates it.
+    ``U`` is the plant's surge speed (cruise speed; ``w`` is small).
+
+    Parameters
+    ----------
+    tf : float, default 10.0
+        Planning window (s); the paper's value (Fig. 3 also uses 6 and 13).
+    lookahead : float, default 3.0
+        Look-ahead distance ``L`` (m).  Not given in the paper; the shared
+        rule for every LOS-type law here is the look-ahead of the public
+        REMUS ALOS depth example (3 m).
+    alpha_max_deg : float or None, default None
+        Optional bound on ``|alpha_hat|`` (deg), by clipping after each update.
+    theta_max_deg : float or None, default None
+        Optional limit on the pitch reference (deg).
+
+    References
+    ----------
+    Qu, Y. et al. (2025) Cascaded guidance, state estimation, and control for
+    depth tracking of underactuated autonomous underwater vehicles.
+    Communications Engineering. Eqs. 7-10.
+    """
+
+    internal_names = ("alpha_hat",)
+
+    def __init__(
+        self,
+        tf: float = 10.0,
+        lookahead: float = 3.0,
+        alpha_max_deg: float | None = None,
+        theta_max_deg: float | None = None,
+    ) -> None:
+        self.tf = tf
+        self.lookahead = lookahead
+        self.alpha_max_deg = alpha_max_deg
+        self.theta_max_deg = theta_max_deg
+
+    def reset(self, plant, h: float, batch: int) -> None:
+        check_positive("proposed guidance", tf=self.tf, lookahead=self.lookahead, h=h)
+        if self.alpha_max_deg is not None:
+            check_positive("proposed guidance", alpha_max_deg=self.alpha_max_deg)
+        if self.theta_max_deg is not None:
+            check_positive("proposed guidance", theta_max_deg=self.theta_max_deg)
+        self.h_ = float(h)
+        self.speed_ = float(plant.u)
+        self.alpha_max_ = math.radians(self.alpha_max_deg) if self.alpha_max_deg else math.inf
+        self.theta_max_ = math.radians(self.theta_max_deg) if self.theta_max_deg else math.inf
+        self.alpha_hat_ = np.zeros(batch)
+
+    def step(self, t: float, obs: Observation) -> np.ndarray:
+        ze, ze_dot = obs.z_e, obs.z_e_dot
+        L, tf = self.lookahead, self.tf
+        theta_g = np.arctan(ze / L) + self.alpha_hat_
+        if self.theta_max_ < math.inf:
+            theta_g = np.clip(theta_g, -self.theta_max_, self.theta_max_)
+        m_z = -np.sqrt(ze * ze + L * L) / (self.speed_ * L)
+        alpha = self.alpha_hat_ + self.h_ * m_z * (-6.0 * ze / tf**2 - 4.0 * ze_dot / tf)
+        if self.alpha_max_ < math.inf:
+            alpha = np.clip(alpha, -self.alpha_max_, self.alpha_max_)
+        self.alpha_hat_ = alpha
+        return theta_g
+
+    def internals(self) -> dict[str, np.ndarray]:
+        return {"alpha_hat": self.alpha_hat_}
