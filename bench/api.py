@@ -1,0 +1,100 @@
+"""Python entry points: compose a configuration, build its parts, run and score it.
+
+The command line and the notebook API share this path, so a name means the
+same configuration (with the same documented default gains) in both.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import Any
+
+from hydra import compose, initialize_config_module
+from hydra.core.global_hydra import GlobalHydra
+from hydra.utils import instantiate
+from omegaconf import DictConfig, OmegaConf
+
+from bench.metrics import compute_metrics
+from bench.registry import CONTROLLERS, ESTIMATORS, GUIDANCE
+from bench.simulate import simulate
+from bench.trajectory import Trajectory
+
+GROUPS = ("plant", "guidance", "controller", "estimator", "scenario", "disturbance", "sensors")
+_REGISTRIES = {"guidance": GUIDANCE, "controller": CONTROLLERS, "estimator": ESTIMATORS}
+
+
+def compose_config(overrides: Sequence[str] = ()) -> DictConfig:
+    """Compose ``conf/config.yaml`` with Hydra overrides, outside a Hydra app."""
+    gh = GlobalHydra.instance()
+    if gh.is_initialized():
+        return compose(config_name="config", overrides=list(overrides))
+    with initialize_config_module(config_module="conf", version_base="1.3"):
+        return compose(config_name="config", overrides=list(overrides))
+
+
+def build(cfg: DictConfig) -> dict[str, Any]:
+    """Instantiate every group of a composed configuration."""
+    parts = {g: instantiate(cfg[g]) for g in GROUPS}
+    parts["envelope"] = instantiate(cfg.envelope)
+    return parts
+
+
+def execute(parts: dict[str, Any], seeds, h: float = 0.05, log_every: int = 1):
+    """Simulate built parts and score them: returns ``(trajectory, metrics table)``."""
+    traj = simulate(
+        parts["plant"], parts["guidance"], parts["controller"], parts["estimator"],
+        parts["scenario"], sensors=parts["sensors"], disturbance=parts["disturbance"],
+        seeds=seeds, h=h, log_every=log_every, envelope=parts["envelope"],
+    )
+    dist = parts["disturbance"].pack(parts["plant"].params)
+    traj.meta["disturbance_vector"] = dist.tolist()
+    traj.meta["disturbance_onset"] = float(dist[0]) if dist[2] > 0 else None
+    return traj, compute_metrics(traj)
+
+
+def run(
+    plant: str = "remus100",
+    guidance: Any = "proposed",
+    controller: Any = "proposed",
+    estimator: Any = "proposed",
+    scenario: str = "qu2025_step",
+    disturbance: str = "ballast",
+    sensors: str = "noisy",
+    seeds: int | Sequence[int] = 10,
+    overrides: Sequence[str] = (),
+    h: float | None = None,
+) -> tuple[Trajectory, Any]:
+    """Run one configuration from Python and return ``(trajectory, metrics table)``.
+
+    Each of ``guidance``, ``controller`` and ``estimator`` may be a registered
+    name (its config file's defaults are used), a plug-in class (built with
+    its constructor defaults) or an instance.  ``overrides`` are Hydra
+    override strings such as ``"guidance.tf=6"``.
+
+    Examples
+    --------
+    >>> traj, table = run(guidance="proposed", controller="proposed", seeds=2)  # doctest: +SKIP
+    """
+    names: list[str] = []
+    objects: dict[str, Any] = {}
+    for group, value in (("plant", plant), ("guidance", guidance), ("controller", controller),
+                         ("estimator", estimator), ("scenario", scenario),
+                         ("disturbance", disturbance), ("sensors", sensors)):
+        if isinstance(value, str):
+            if group in _REGISTRIES:
+                _REGISTRIES[group].get(value)  # clear error listing valid names
+            names.append(f"{group}={value}")
+        elif isinstance(value, type):
+            objects[group] = value()
+        else:
+            objects[group] = value
+    cfg = compose_config([*names, *overrides])
+    parts = build(cfg)
+    parts.update(objects)
+    return execute(parts, seeds=seeds if not isinstance(seeds, int) else range(seeds),
+                   h=cfg.h if h is None else h, log_every=cfg.log_every)
+
+
+def resolved_yaml(cfg: DictConfig) -> str:
+    """The fully resolved configuration as YAML text."""
+    return OmegaConf.to_yaml(cfg, resolve=True)

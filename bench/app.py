@@ -1,0 +1,138 @@
+"""The Hydra application behind the ``depthbench`` command (also ``python -m bench``).
+
+compose -> instantiate -> simulate -> score -> write.  A job that fails
+records a status row instead of taking a sweep down.
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import traceback
+from pathlib import Path
+
+import hydra
+import numpy as np
+import pandas as pd
+from hydra.core.hydra_config import HydraConfig
+from hydra.types import RunMode
+from omegaconf import DictConfig, OmegaConf
+
+from bench.api import build, execute, resolved_yaml
+from bench.metrics import headline_table, summarise, verdicts
+from bench.results import write_table, write_text, write_versions
+
+log = logging.getLogger("depthbench")
+
+PREVIEW_SIGNALS = ("z", "z_ref", "theta", "theta_ref", "delta_s", "alpha",
+                   "guidance.alpha_hat", "controller.D_hat")
+
+
+def job_label(hc) -> str:
+    """The job's override string (``default`` for a plain run)."""
+    return hc.job.override_dirname or "default"
+
+
+def run_job(cfg: DictConfig, out: Path, label: str) -> pd.DataFrame:
+    """Run one configured job, write its files under ``out`` and return its metrics table."""
+    write_text(out / "config_resolved.yaml", resolved_yaml(cfg))
+    write_versions(out / "versions.json")
+    parts = build(cfg)
+    traj, table = execute(parts, seeds=range(int(cfg.seeds)), h=float(cfg.h),
+                          log_every=int(cfg.log_every))
+    verdict = verdicts(table, traj)
+    table["verdict"] = verdict[table["run"].to_numpy()]
+    table["job"] = label
+    write_table(table, out / "metrics")
+    write_table(summarise(table, by=["job"]), out / "summary")
+    meta = {k: v for k, v in traj.meta.items()}
+    write_text(out / "meta.json", json.dumps(meta, indent=2, default=float) + "\n")
+    preview = traj.run(0)
+    preview.signals = {k: v for k, v in preview.signals.items() if k in PREVIEW_SIGNALS}
+    write_table(preview.to_frame(), out / "preview")
+    if cfg.save_trajectory:
+        write_table(traj.to_frame(), out / "trajectory")
+    if cfg.plot:
+        from bench.plotting import plot_runs
+
+        title = (f"{meta['plant']}: guidance {meta['guidance']}, controller {meta['controller']}, "
+                 f"estimator {meta['estimator']} ({traj.batch} seeds; shaded: scoring window)")
+        plot_runs([traj], [label], out / "figure.png", title=title)
+    if cfg.controller._target_ == "controllers.replay.Replay":
+        report_replay(cfg, traj, parts["plant"], out)
+    return table
+
+
+def report_replay(cfg: DictConfig, traj, plant, out: Path) -> None:
+    """For replay runs: compare with the independent integration and print the sub-step study."""
+    from bench.api import build as build_parts
+    from bench.validate import replay_check, substep_convergence
+
+    err = replay_check(traj, plant)
+    print(f"\nreplay check: max |z_engine - z_independent| = {err:.3e} m over "
+          f"{traj.t[-1] + cfg.h:.1f} s at dt = {plant.dt} s (DOP853, rtol = atol = 1e-12)")
+
+    def at(dt: float):
+        c = cfg.copy()
+        c.plant.dt = dt
+        parts = build_parts(c)
+        tr, _ = execute(parts, seeds=[0], h=float(cfg.h), log_every=1)
+        return tr, parts["plant"]
+
+    h = float(cfg.h)
+    table = substep_convergence(at, [h, h / 2, h / 5, h / 10])
+    write_table(table, out / "replay_convergence")
+    print("sub-step convergence (error should fall ~16x per halving, order ~4):")
+    print(table.to_string(index=False, float_format=lambda v: f"{v:.3e}"))
+
+
+def print_summary(table: pd.DataFrame, label: str) -> None:
+    """Print the per-index summary of one job."""
+    s = summarise(table)
+    s = s[s["signal"].isin(["depth", "pitch", "elevator", "convergence"])]
+    runs = table.drop_duplicates("run")
+    first = runs.iloc[0]
+    print(f"\n{first['plant']} | guidance {first['guidance']} | controller {first['controller']} | "
+          f"estimator {first['estimator']} | scenario {first['scenario']} | job {label}")
+    print(f"runs ok: {int((runs['status'] == 'ok').sum())}/{len(runs)}; verdicts: "
+          + ", ".join(f"{k} {v}" for k, v in runs["verdict"].value_counts().items()))
+    for msg in runs.loc[runs["status"] != "ok", "message"].unique():
+        print(f"  diverged: {msg}")
+    print(s.to_string(index=False, float_format=lambda v: f"{v:.4g}"))
+
+
+def error_row(cfg: DictConfig, label: str, exc: BaseException) -> pd.DataFrame:
+    """A one-row table recording a failed job (the sweep goes on)."""
+    return pd.DataFrame([{
+        "run": 0, "seed": -1, "status": "error", "message": f"{type(exc).__name__}: {exc}",
+        "t_fail": np.nan, "signal": "job", "metric": "error", "unit": "", "value": np.nan,
+        "plant": "", "guidance": "", "controller": "", "estimator": "", "scenario": "",
+        "verdict": "error", "job": label,
+    }])
+
+
+@hydra.main(version_base="1.3", config_path="pkg://conf", config_name="config")
+def app(cfg: DictConfig) -> None:
+    """Run the configured job (see ``conf/config.yaml``)."""
+    hc = HydraConfig.get()
+    out = Path(hc.runtime.output_dir)
+    label = job_label(hc)
+    try:
+        table = run_job(cfg, out, label)
+    except Exception as exc:
+        if hc.mode != RunMode.MULTIRUN:
+            raise
+        log.error("job %s failed: %s", label, exc)
+        write_text(out / "error.txt", traceback.format_exc())
+        write_table(error_row(cfg, label, exc), out / "metrics")
+        return
+    print_summary(table, label)
+    print(f"\nresults written to {out}")
+
+
+def main() -> None:
+    """Console-script entry point."""
+    app()
+
+
+__all__ = ["app", "main", "OmegaConf"]

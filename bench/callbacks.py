@@ -1,0 +1,70 @@
+"""Hydra callbacks: combine a sweep's job results into one table and figure."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pandas as pd
+from hydra.experimental.callback import Callback
+from omegaconf import DictConfig
+
+from bench.metrics import headline_table, summarise
+from bench.results import write_table, write_text
+from bench.trajectory import Trajectory
+
+
+def collect(sweep_dir: Path) -> pd.DataFrame:
+    """Concatenate every job's ``metrics.parquet`` below ``sweep_dir``."""
+    files = sorted(sweep_dir.glob("*/metrics.parquet"), key=lambda p: p.parent.name)
+    if not files:
+        return pd.DataFrame()
+    return pd.concat([pd.read_parquet(f) for f in files], ignore_index=True)
+
+
+def load_preview(job_dir: Path) -> Trajectory | None:
+    """Rebuild the seed-0 trajectory a job saved for figures."""
+    f, m = job_dir / "preview.parquet", job_dir / "meta.json"
+    if not (f.exists() and m.exists()):
+        return None
+    frame = pd.read_parquet(f)
+    signals = {c: frame[c].to_numpy()[None, :] for c in frame.columns if c not in ("run", "seed", "t")}
+    return Trajectory(frame["t"].to_numpy(), signals, np.array([0]), np.array(["ok"]), [""],
+                      np.array([np.nan]), json.loads(m.read_text()))
+
+
+class AggregateSweep(Callback):
+    """At the end of a multirun, write ``sweep_metrics``, ``sweep_summary`` and ``sweep_figure.png``."""
+
+    def on_multirun_end(self, config: DictConfig, **kwargs: Any) -> None:
+        sweep_dir = Path(config.hydra.sweep.dir)
+        table = collect(sweep_dir)
+        if table.empty:
+            print(f"no job results found under {sweep_dir}")
+            return
+        write_table(table, sweep_dir / "sweep_metrics")
+        write_table(summarise(table, by=["job"]), sweep_dir / "sweep_summary")
+        wide = headline_table(table, by=["job"])
+        write_table(wide, sweep_dir / "sweep_table")
+        text = wide.to_string(index=False)
+        write_text(sweep_dir / "sweep_table.txt", text + "\n")
+        print("\ncombined sweep table (mean ± std over seeds, final window):")
+        print(text)
+        jobs = sorted((p for p in sweep_dir.iterdir() if p.is_dir() and (p / "meta.json").exists()),
+                      key=lambda p: int(p.name) if p.name.isdigit() else p.name)
+        previews = [(load_preview(j), j) for j in jobs]
+        previews = [(t, j) for t, j in previews if t is not None]
+        if previews and config.get("plot", True):
+            from bench.plotting import plot_runs
+
+            labels = [_job_of(j) for _, j in previews]
+            plot_runs([t for t, _ in previews], labels, sweep_dir / "sweep_figure.png",
+                      title=f"sweep {sweep_dir.name}: seed 0 of each job")
+        print(f"\nsweep results written to {sweep_dir}")
+
+
+def _job_of(job_dir: Path) -> str:
+    frame = pd.read_parquet(job_dir / "metrics.parquet", columns=["job"])
+    return str(frame["job"].iloc[0])

@@ -1,0 +1,246 @@
+"""Performance indices computed from a :class:`~bench.trajectory.Trajectory`.
+
+All functions are pure: a new metric needs no re-run.  Indices of Qu et al.
+(2025, Table 2) over the scenario's final window ``[T - W, T)``, evaluated on
+the logged control instants ``t_k`` (the elevator is held over each period, so
+sums times the logging interval are exact integrals of the applied input):
+
+``AAE``  average absolute error          ``mean_k |e_k|``
+``SDE``  standard deviation of the error ``sqrt(mean_k (e_k - mean e)^2)`` (population, ddof = 0)
+``MAE``  maximum absolute error          ``max_k |e_k|``
+``IACI`` integral of |control input|     ``sum_k |u_k| dt_log``
+``SDCI`` standard deviation of the input ``sqrt(mean_k (u_k - mean u)^2)``
+
+for the depth error ``z - z_ref`` (cm), the pitch error ``theta - theta_ref``
+(deg) and the applied elevator (deg, IACI in deg s).  Transient indices:
+overshoot, settling time, and the convergence time of each layer, judged
+before the disturbance onset, so that the ordering ``estimator < controller
+< guidance`` of the paper can be checked.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pandas as pd
+
+from bench.trajectory import Trajectory
+
+DEPTH_BAND = 0.05
+"""Settling band for depth, as a fraction of the scenario's step size (5 %)."""
+PITCH_BAND_DEG = 2.0
+"""Pitch-tracking band (deg); the paper's "within 2 degrees" criterion."""
+EST_TOL_DEPTH = 0.01
+"""Estimator convergence tolerance on the depth error (m), five times the gauge noise."""
+EST_TOL_PITCH_DEG = 1.0
+"""Estimator convergence tolerance on the pitch error (deg), twice the IMU noise."""
+
+ERROR_INDICES = ("AAE", "SDE", "MAE")
+INPUT_INDICES = ("IACI", "SDCI")
+
+
+def error_indices(e: np.ndarray) -> dict[str, np.ndarray]:
+    """AAE, SDE and MAE of errors ``e`` of shape ``(B, n)`` along the last axis."""
+    a = np.abs(e)
+    return {"AAE": a.mean(axis=-1), "SDE": e.std(axis=-1), "MAE": a.max(axis=-1)}
+
+
+def input_indices(u: np.ndarray, dt: float) -> dict[str, np.ndarray]:
+    """IACI (sum of ``|u| dt``) and SDCI (population std) of inputs ``u`` of shape ``(B, n)``."""
+    return {"IACI": np.abs(u).sum(axis=-1) * dt, "SDCI": u.std(axis=-1)}
+
+
+HOLD = 5.0
+"""A band must hold for at least this long (s) before the end of the horizon to count."""
+
+
+def time_to_stay_within(t: np.ndarray, err: np.ndarray, tol: float, hold: float = HOLD) -> np.ndarray:
+    """First time after which ``|err|`` stays within ``tol`` up to the end of ``t``.
+
+    Returns ``t[0]`` if it never leaves the band, and ``NaN`` (never converged)
+    when it enters the band for the last time less than ``hold`` seconds before
+    the end of ``t``, or stays out (NaN values count as outside).  Per row of
+    ``err`` (shape ``(B, n)``).
+    """
+    out_band = ~(np.abs(err) <= tol)
+    out = np.full(err.shape[0], np.nan)
+    if len(t) == 0:
+        return out
+    for b in range(err.shape[0]):
+        idx = np.flatnonzero(out_band[b])
+        if idx.size == 0:
+            out[b] = t[0]
+        elif idx[-1] < len(t) - 1 and t[-1] - t[idx[-1] + 1] >= hold:
+            out[b] = t[idx[-1] + 1]
+    return out
+
+
+def final_window(traj: Trajectory) -> np.ndarray:
+    """Boolean mask of the logged instants inside the final scoring window."""
+    start = traj.meta["duration"] - traj.meta["final_window"]
+    return traj.t >= start - 1e-9
+
+
+def transient_horizon(traj: Trajectory) -> np.ndarray:
+    """Mask of instants before the disturbance onset (the whole run without one)."""
+    onset = traj.meta.get("disturbance_onset")
+    if onset is None or not math.isfinite(onset):
+        return np.ones_like(traj.t, dtype=bool)
+    return traj.t < onset
+
+
+def compute_metrics(traj: Trajectory) -> pd.DataFrame:
+    """The tidy long table of indices: one row per run, signal and metric.
+
+    Columns: ``run, seed, status, message, t_fail, signal, metric, unit, value``
+    plus the labels in ``traj.meta`` (plant, guidance, controller, estimator,
+    scenario).  Diverged runs keep their rows with ``NaN`` values.
+    """
+    win = final_window(traj)
+    dt_log = traj.meta["h"] * traj.meta["log_every"]
+    z_err = traj["z"] - traj["z_ref"]
+    th_err = traj["theta"] - traj["theta_ref"]
+    delta = traj["delta_s"]
+    rows: dict[tuple[str, str, str], np.ndarray] = {}
+    for metric, v in error_indices(z_err[:, win] * 100.0).items():
+        rows[("depth", metric, "cm")] = v
+    for metric, v in error_indices(np.degrees(th_err[:, win])).items():
+        rows[("pitch", metric, "deg")] = v
+    for metric, v in input_indices(np.degrees(delta[:, win]), dt_log).items():
+        rows[("elevator", metric, "deg s" if metric == "IACI" else "deg")] = v
+    rows.update(transient_metrics(traj))
+
+    b = traj.batch
+    frames = []
+    for (signal, metric, unit), value in rows.items():
+        frames.append(pd.DataFrame({
+            "run": np.arange(b), "seed": traj.seeds, "status": traj.status,
+            "message": traj.message, "t_fail": traj.t_fail,
+            "signal": signal, "metric": metric, "unit": unit, "value": np.asarray(value, float),
+        }))
+    table = pd.concat(frames, ignore_index=True)
+    for key in ("plant", "guidance", "controller", "estimator", "scenario"):
+        table[key] = traj.meta.get(key, "")
+    table.loc[table["status"] != "ok", "value"] = np.nan
+    return table
+
+
+def transient_metrics(traj: Trajectory) -> dict[tuple[str, str, str], np.ndarray]:
+    """Overshoot, settling time and per-layer convergence times (before the disturbance).
+
+    - depth ``overshoot`` (cm and % of the step): the largest excursion past
+      the final reference in the direction of the last reference change;
+    - depth ``settling_time`` (s): time after which ``|z - z_ref|`` stays within
+      :data:`DEPTH_BAND` of the step size; this is also the guidance layer's
+      convergence time;
+    - ``convergence`` of ``estimator`` (both channels within
+      :data:`EST_TOL_DEPTH` / :data:`EST_TOL_PITCH_DEG` of the truth),
+      ``controller`` (``|theta - theta_ref|`` within :data:`PITCH_BAND_DEG`) and
+      ``guidance``; ``ordered`` is 1 when estimator < controller < guidance.
+    """
+    pre = transient_horizon(traj)
+    t = traj.t[pre]
+    z_err = (traj["z"] - traj["z_ref"])[:, pre]
+    step = traj.meta.get("step_size", 0.0)
+    z_ref = traj["z_ref"][:, pre]
+    direction = np.sign(z_ref[:, -1] - z_ref[:, 0]) if z_ref.shape[1] else np.zeros(traj.batch)
+    direction = np.where(direction == 0, 1.0, direction)
+    over = np.clip(np.max(direction[:, None] * z_err, axis=1), 0.0, None)
+    band = DEPTH_BAND * step if step > 0 else EST_TOL_DEPTH
+    t_guid = time_to_stay_within(t, z_err, band)
+    th_err = (traj["theta"] - traj["theta_ref"])[:, pre]
+    t_ctrl = time_to_stay_within(t, th_err, math.radians(PITCH_BAND_DEG))
+    est_z = (traj["z_e_hat"] - (traj["z"] - traj["z_ref"]))[:, pre]
+    est_th = (traj["theta_e_hat"] - traj["theta"] + traj["theta_ref"])[:, pre]
+    t_est = np.maximum(  # NaN (never converged) in either channel propagates
+        time_to_stay_within(t, est_z, EST_TOL_DEPTH),
+        time_to_stay_within(t, est_th, math.radians(EST_TOL_PITCH_DEG)),
+    )
+    ordered = np.where(np.isnan(t_est) | np.isnan(t_ctrl) | np.isnan(t_guid), np.nan,
+                       ((t_est < t_ctrl) & (t_ctrl < t_guid)).astype(float))
+    return {
+        ("depth", "overshoot", "cm"): over * 100.0,
+        ("depth", "overshoot_pct", "%"): over / step * 100.0 if step > 0 else np.full(traj.batch, np.nan),
+        ("depth", "settling_time", "s"): t_guid,
+        ("convergence", "estimator", "s"): t_est,
+        ("convergence", "controller", "s"): t_ctrl,
+        ("convergence", "guidance", "s"): t_guid,
+        ("convergence", "ordered", "1"): ordered,
+    }
+
+
+def summarise(table: pd.DataFrame, by: list[str] | None = None) -> pd.DataFrame:
+    """Mean, standard deviation and count of ok runs per group, signal and metric.
+
+    Rows keep the order of the long table; ``by`` adds grouping columns
+    (e.g. the sweep's override string or the method labels).
+    """
+    keys = list(by or []) + ["signal", "metric", "unit"]
+    ok = table.assign(ok=table["status"] == "ok")
+    grouped = ok.groupby(keys, sort=False)
+    out = grouped["value"].agg(mean="mean", std="std", min="min", max="max")
+    out["ok_runs"] = grouped["ok"].sum().astype(int)
+    out["runs"] = grouped["ok"].size()
+    return out.reset_index()
+
+
+CONVERGED_FRACTION = 0.10
+"""A run converges when its final-window depth MAE is within this fraction of the step."""
+
+
+def verdicts(table: pd.DataFrame, traj: Trajectory) -> np.ndarray:
+    """Per-run verdict: ``converges``, ``oscillates``, ``offset`` or ``diverged``.
+
+    ``converges``: final-window depth MAE within :data:`CONVERGED_FRACTION` of
+    the step size.  Otherwise ``oscillates`` when the final-window depth error
+    crosses its mean more than four times with a standard deviation above
+    2 cm, else ``offset`` (bounded, slowly varying error).
+    """
+    step = traj.meta.get("step_size", 0.0) or 1.0
+    win = final_window(traj)
+    e = (traj["z"] - traj["z_ref"])[:, win]
+    centred = e - np.nanmean(e, axis=1, keepdims=True)
+    crossings = np.sum(np.diff(np.sign(centred), axis=1) != 0, axis=1)
+    out = np.empty(traj.batch, dtype=object)
+    for b in range(traj.batch):
+        if traj.status[b] != "ok":
+            out[b] = "diverged"
+        elif np.nanmax(np.abs(e[b])) <= CONVERGED_FRACTION * step:
+            out[b] = "converges"
+        elif crossings[b] > 4 and np.nanstd(e[b]) > 0.02:
+            out[b] = "oscillates"
+        else:
+            out[b] = "offset"
+    return out.astype(str)
+
+
+HEADLINE = (
+    ("depth", "AAE"), ("depth", "SDE"), ("depth", "MAE"),
+    ("pitch", "AAE"), ("pitch", "SDE"), ("pitch", "MAE"),
+    ("elevator", "IACI"), ("elevator", "SDCI"),
+)
+"""The Table 2 indices in display order."""
+
+
+def headline_table(table: pd.DataFrame, by: list[str]) -> pd.DataFrame:
+    """Wide table: one row per group, ``mean ± std`` of each Table 2 index, runs ok, verdicts."""
+    rows = []
+    for key, group in table.groupby(by, sort=False):
+        key = key if isinstance(key, tuple) else (key,)
+        row = dict(zip(by, key))
+        for signal, metric in HEADLINE:
+            sel = group[(group["signal"] == signal) & (group["metric"] == metric)]
+            unit = sel["unit"].iloc[0] if len(sel) else ""
+            v = sel["value"].to_numpy(float)
+            v = v[np.isfinite(v)]
+            row[f"{signal} {metric} [{unit}]"] = (
+                f"{v.mean():.3g} ± {v.std(ddof=1) if v.size > 1 else 0.0:.2g}" if v.size else "n/a"
+            )
+        runs = group.drop_duplicates("run")
+        row["ok"] = f"{int((runs['status'] == 'ok').sum())}/{len(runs)}"
+        if "verdict" in runs:
+            counts = runs["verdict"].value_counts()
+            row["verdict"] = ", ".join(f"{k} {v}" for k, v in counts.items())
+        rows.append(row)
+    return pd.DataFrame(rows)

@@ -1,0 +1,34 @@
+# depthbench: the default job runs the paper's cascade (Qu et al. 2025) on the published
+# REMUS 100 model, 2 m depth step with ballast-water disturbance and sensor noise, 10 seeds.
+defaults:
+  - plant: remus100
+  - guidance: proposed
+  - controller: proposed
+  - estimator: proposed
+  - scenario: qu2025_step
+  - disturbance: ballast
+  - sensors: noisy
+  - _self_
+
+seeds: 10               # number of seed indices 0..seeds-1 (common random numbers)
+h: 0.05                 # control period (s); plant.dt is the RK4 sub-step
+log_every: 1            # log every n-th control instant
+save_trajectory: false  # also write trajectory.parquet (SI units, radians)
+plot: true              # write figure.png (Fig. 3 style)
+results_dir: results    # where runs and sweeps are written (relative to the working directory)
+envelope:
+  _target_: bench.simulate.Envelope
+  max_pitch_deg: 80.0
+  max_depth_error: 50.0
+
+hydra:
+  run:
+    dir: ${results_dir}/runs/${now:%Y-%m-%d_%H-%M-%S}
+  sweep:
+    dir: ${results_dir}/multirun/${now:%Y-%m-%d_%H-%M-%S}
+    subdir: ${hydra.job.num}
+  job:
+    chdir: false
+  callbacks:
+    aggregate_sweep:
+      _target_: bench.callbacks.AggregateSweep
