@@ -19,7 +19,7 @@ from hydra.types import RunMode
 from omegaconf import DictConfig, OmegaConf
 
 from bench.api import build, execute, resolved_yaml
-from bench.metrics import headline_table, summarise, verdicts
+from bench.metrics import summarise
 from bench.results import write_table, write_text, write_versions
 
 log = logging.getLogger("depthbench")
@@ -40,8 +40,6 @@ def run_job(cfg: DictConfig, out: Path, label: str) -> pd.DataFrame:
     parts = build(cfg)
     traj, table = execute(parts, seeds=range(int(cfg.seeds)), h=float(cfg.h),
                           log_every=int(cfg.log_every))
-    verdict = verdicts(table, traj)
-    table["verdict"] = verdict[table["run"].to_numpy()]
     table["job"] = label
     write_table(table, out / "metrics")
     write_table(summarise(table, by=["job"]), out / "summary")
@@ -68,6 +66,9 @@ def report_replay(cfg: DictConfig, traj, plant, out: Path) -> None:
     from bench.api import build as build_parts
     from bench.validate import replay_check, substep_convergence
 
+    if traj.status[0] != "ok":
+        print(f"\nreplay check skipped: the open-loop run {traj.message[0]}")
+        return
     err = replay_check(traj, plant)
     print(f"\nreplay check: max |z_engine - z_independent| = {err:.3e} m over "
           f"{traj.t[-1] + cfg.h:.1f} s at dt = {plant.dt} s (DOP853, rtol = atol = 1e-12)")
@@ -82,8 +83,11 @@ def report_replay(cfg: DictConfig, traj, plant, out: Path) -> None:
     h = float(cfg.h)
     table = substep_convergence(at, [h, h / 2, h / 5, h / 10])
     write_table(table, out / "replay_convergence")
-    print("sub-step convergence (error should fall ~16x per halving, order ~4):")
+    print("sub-step convergence against the same independent solution:")
     print(table.to_string(index=False, float_format=lambda v: f"{v:.3e}"))
+    print("note: RK4 is fourth order for smooth right-hand sides; the cross-flow terms w|w| and q|q|\n"
+          "have a discontinuous second derivative at zero, so the observed order is irregular when\n"
+          "w or q change sign inside a sub-step (see README, 'Numerics').")
 
 
 def print_summary(table: pd.DataFrame, label: str) -> None:

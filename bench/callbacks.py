@@ -46,7 +46,7 @@ class AggregateSweep(Callback):
             return
         write_table(table, sweep_dir / "sweep_metrics")
         write_table(summarise(table, by=["job"]), sweep_dir / "sweep_summary")
-        wide = headline_table(table, by=["job"])
+        wide = headline_table(table, by=["job", "plant", "guidance", "controller", "estimator"])
         write_table(wide, sweep_dir / "sweep_table")
         text = wide.to_string(index=False)
         write_text(sweep_dir / "sweep_table.txt", text + "\n")

@@ -123,6 +123,7 @@ def compute_metrics(traj: Trajectory) -> pd.DataFrame:
     for key in ("plant", "guidance", "controller", "estimator", "scenario"):
         table[key] = traj.meta.get(key, "")
     table.loc[table["status"] != "ok", "value"] = np.nan
+    table["verdict"] = verdicts(traj)[table["run"].to_numpy()]
     return table
 
 
@@ -189,7 +190,7 @@ CONVERGED_FRACTION = 0.10
 """A run converges when its final-window depth MAE is within this fraction of the step."""
 
 
-def verdicts(table: pd.DataFrame, traj: Trajectory) -> np.ndarray:
+def verdicts(traj: Trajectory) -> np.ndarray:
     """Per-run verdict: ``converges``, ``oscillates``, ``offset`` or ``diverged``.
 
     ``converges``: final-window depth MAE within :data:`CONVERGED_FRACTION` of
@@ -200,15 +201,16 @@ def verdicts(table: pd.DataFrame, traj: Trajectory) -> np.ndarray:
     step = traj.meta.get("step_size", 0.0) or 1.0
     win = final_window(traj)
     e = (traj["z"] - traj["z_ref"])[:, win]
-    centred = e - np.nanmean(e, axis=1, keepdims=True)
-    crossings = np.sum(np.diff(np.sign(centred), axis=1) != 0, axis=1)
     out = np.empty(traj.batch, dtype=object)
     for b in range(traj.batch):
-        if traj.status[b] != "ok":
+        if traj.status[b] != "ok" or not np.all(np.isfinite(e[b])):
             out[b] = "diverged"
-        elif np.nanmax(np.abs(e[b])) <= CONVERGED_FRACTION * step:
+            continue
+        centred = e[b] - e[b].mean()
+        crossings = np.sum(np.diff(np.sign(centred)) != 0)
+        if np.max(np.abs(e[b])) <= CONVERGED_FRACTION * step:
             out[b] = "converges"
-        elif crossings[b] > 4 and np.nanstd(e[b]) > 0.02:
+        elif crossings > 4 and e[b].std() > 0.02:
             out[b] = "oscillates"
         else:
             out[b] = "offset"
@@ -242,5 +244,9 @@ def headline_table(table: pd.DataFrame, by: list[str]) -> pd.DataFrame:
         if "verdict" in runs:
             counts = runs["verdict"].value_counts()
             row["verdict"] = ", ".join(f"{k} {v}" for k, v in counts.items())
+        fails = runs["t_fail"].to_numpy(float)
+        fails = fails[np.isfinite(fails)]
+        row["diverged at [s]"] = (f"{fails.min():.1f}-{fails.max():.1f}" if fails.size > 1
+                                  else f"{fails[0]:.1f}" if fails.size else "")
         rows.append(row)
     return pd.DataFrame(rows)

@@ -79,12 +79,14 @@ def replay_check(traj, plant) -> float:
 def substep_convergence(simulate_with_dt, dts: list[float]) -> pd.DataFrame:
     """Depth error against the independent solution for several sub-steps, with the observed order.
 
-    ``simulate_with_dt(dt)`` must return ``(trajectory, plant)`` for a replay run.
+    ``simulate_with_dt(dt)`` must return ``(trajectory, plant)`` for a replay run;
+    a run that diverged gets ``NaN``.
     """
     rows = []
     for dt in dts:
         traj, plant = simulate_with_dt(dt)
-        rows.append({"dt": dt, "max_depth_error_m": replay_check(traj, plant)})
+        err = replay_check(traj, plant) if traj.status[0] == "ok" else np.nan
+        rows.append({"dt": dt, "max_depth_error_m": err})
     table = pd.DataFrame(rows)
     err = table["max_depth_error_m"].to_numpy()
     order = np.full(len(dts), np.nan)

@@ -29,6 +29,9 @@ hydra:
     subdir: ${hydra.job.num}
   job:
     chdir: false
+    config:
+      override_dirname:
+        exclude_keys: [experiment, seeds, plot, save_trajectory, results_dir]
   callbacks:
     aggregate_sweep:
       _target_: bench.callbacks.AggregateSweep

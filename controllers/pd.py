@@ -1,0 +1,89 @@
+"""Proportional-derivative pitch controller (baseline)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from bench.plugin import Controller, Observation, check_positive
+from bench.registry import CONTROLLERS
+from controllers.proposed import initial_elevator
+from controllers.tuning import rule_frequency
+
+
+@CONTROLLERS.register("pd")
+class PD(Controller):
+    """PD elevator law on the estimated pitch error and its rate.
+
+    .. math::
+
+        \\delta_s = \\delta_0 + K_p \\theta_e + K_d \\dot\\theta_e,
+        \\qquad \\theta_e = \\theta - \\theta_G
+
+    clipped to ``+-plant.delta_max``.  With ``Muuds < 0`` both gains are
+    positive: a nose-up error (``theta_e > 0``) commands ``delta_s > 0``, a
+    nose-down moment.  The law has no state, so it cannot wind up.
+
+    Default gains (``kp = kd = None``) follow the shared bandwidth rule of
+    :mod:`controllers.tuning`: on ``theta_ddot = b delta_s`` the closed loop is
+    ``(s + omega)^2`` (Gao 2003 pole placement), ``K_p = -omega^2 / b``,
+    ``K_d = -2 omega / b``, with ``b = plant.params.pitch_input_gain()`` and
+    ``omega`` giving the same -3 dB bandwidth as the proposed controller at
+    ``(bandwidth_tc, bandwidth_sigma)``.
+
+    Parameters
+    ----------
+    kp : float or None, default None
+        Proportional gain (rad/rad); ``None`` uses the bandwidth rule.
+        Prestero (2001) gives ``kp = 10.3`` for REMUS.
+    kd : float or None, default None
+        Derivative gain (rad s/rad); ``None`` uses the bandwidth rule.
+        Prestero (2001): ``kd / kp = 0.21 s``.
+    bias : {"trim"} or float, default "trim"
+        Constant elevator offset ``delta_0`` (rad).  ``"trim"`` applies the
+        shared "start at trim" rule of the integrating controllers as a
+        feed-forward (the only form a stateless law can take); ``0.0`` gives
+        the textbook law.
+    bandwidth_tc, bandwidth_sigma : float, float or None
+        Window (s) and adaptation gain (1/s) of the proposed controller whose
+        bandwidth the rule matches (its defaults: 9 s and ``1 / tc``).
+
+    References
+    ----------
+    Prestero, T. (2001) Verification of a six-degree of freedom simulation
+    model for the REMUS autonomous underwater vehicle. MS thesis, MIT/WHOI
+    (REMUS depth-plane PD, ``Kp = 10.3``, ``Kd / Kp = 0.21 s``).
+    Gao, Z. (2003) Scaling and bandwidth-parameterization based controller
+    tuning. Proc. American Control Conference (pole placement at ``-omega``).
+    """
+
+    def __init__(
+        self,
+        kp: float | None = None,
+        kd: float | None = None,
+        bias: str | float = "trim",
+        bandwidth_tc: float = 9.0,
+        bandwidth_sigma: float | None = None,
+    ) -> None:
+        self.kp = kp
+        self.kd = kd
+        self.bias = bias
+        self.bandwidth_tc = bandwidth_tc
+        self.bandwidth_sigma = bandwidth_sigma
+
+    def reset(self, plant, h: float, batch: int) -> None:
+        check_positive("pd controller", h=h)
+        b = plant.params.pitch_input_gain()
+        omega = rule_frequency("pd", self.bandwidth_tc, self.bandwidth_sigma)
+        self.omega_ = omega
+        self.kp_ = -omega**2 / b if self.kp is None else float(self.kp)
+        self.kd_ = -2.0 * omega / b if self.kd is None else float(self.kd)
+        check_positive("pd controller", kp=self.kp_)
+        if not (np.isfinite(self.kd_) and self.kd_ >= 0):
+            raise ValueError(f"pd controller: kd must be a finite number >= 0, got {self.kd!r}")
+        self.bias_ = initial_elevator(plant, self.bias)
+        self.delta_max_ = plant.delta_max
+        self.batch_ = batch
+
+    def step(self, t: float, obs: Observation) -> np.ndarray:
+        raw = self.bias_ + self.kp_ * obs.theta_e + self.kd_ * obs.theta_e_dot
+        return np.clip(raw, -self.delta_max_, self.delta_max_)

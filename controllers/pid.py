@@ -1,0 +1,116 @@
+"""PID pitch controller with back-calculation anti-windup (baseline)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from bench.plugin import Controller, Observation, check_positive
+from bench.registry import CONTROLLERS
+from controllers.proposed import initial_elevator
+from controllers.tuning import rule_frequency
+
+
+@CONTROLLERS.register("pid")
+class PID(Controller):
+    """PID elevator law with back-calculation anti-windup.
+
+    .. math::
+
+        v_k = K_p \\theta_{e,k} + I_k + K_d \\dot\\theta_{e,k}, \\qquad
+        \\delta_k = \\mathrm{sat}(v_k),
+
+        I_{k+1} = I_k + h K_i \\theta_{e,k} + (1 - e^{-h/T_t}) (\\delta_k - v_k)
+
+    The integral ``I`` (rad of elevator) is integrated by forward Euler; the
+    back-calculation term pulls it back at the tracking time constant ``T_t``
+    whenever the command saturates (Astrom & Hagglund 2006, Sec. 6.5), written
+    in its exact discrete form ``1 - exp(-h / T_t)`` so that it is stable for
+    any ``h``.  ``I`` is also clamped to ``+-delta_max`` (an integral beyond
+    the elevator range can never be applied).  ``I`` starts at the trim elevator (bumpless start, the shared
+    ``d0: trim`` rule).  Signs as for :class:`controllers.pd.PD`: all gains
+    are positive and ``theta_e > 0`` commands ``delta_s > 0`` (nose down).
+
+    Default gains (``None``) follow the shared bandwidth rule of
+    :mod:`controllers.tuning`: on ``theta_ddot = b delta_s`` the closed loop is
+    ``(s + omega)^3`` (Gao 2003), i.e. ``K_p = -3 omega^2 / b``,
+    ``K_i = -omega^3 / b``, ``K_d = -3 omega / b`` with
+    ``b = plant.params.pitch_input_gain()`` and ``omega`` matching the proposed
+    controller's -3 dB bandwidth.  Default ``T_t = sqrt(T_i T_d)`` with
+    ``T_i = K_p / K_i`` and ``T_d = K_d / K_p`` (Astrom & Hagglund's rule;
+    ``T_t = T_i`` without derivative action).
+
+    Parameters
+    ----------
+    kp, ki, kd : float or None, default None
+        Gains (rad/rad, rad/(rad s), rad s/rad); ``None`` uses the rule.
+    tt : float or None, default None
+        Tracking time constant (s); ``None`` uses ``sqrt(T_i T_d)``.
+    d0 : {"trim"} or float, default "trim"
+        Initial integral (rad).
+    bandwidth_tc, bandwidth_sigma : float, float or None
+        Window (s) and adaptation gain (1/s) of the proposed controller whose
+        bandwidth the rule matches.
+
+    References
+    ----------
+    Astrom, K. J. and Hagglund, T. (2006) Advanced PID Control. ISA
+    (back-calculation anti-windup, tracking time constant ``sqrt(Ti Td)``).
+    Gao, Z. (2003) Scaling and bandwidth-parameterization based controller
+    tuning. Proc. American Control Conference.
+    """
+
+    internal_names = ("integral",)
+
+    def __init__(
+        self,
+        kp: float | None = None,
+        ki: float | None = None,
+        kd: float | None = None,
+        tt: float | None = None,
+        d0: str | float = "trim",
+        bandwidth_tc: float = 9.0,
+        bandwidth_sigma: float | None = None,
+    ) -> None:
+        self.kp = kp
+        self.ki = ki
+        self.kd = kd
+        self.tt = tt
+        self.d0 = d0
+        self.bandwidth_tc = bandwidth_tc
+        self.bandwidth_sigma = bandwidth_sigma
+
+    def reset(self, plant, h: float, batch: int) -> None:
+        check_positive("pid controller", h=h)
+        b = plant.params.pitch_input_gain()
+        omega = rule_frequency("pid", self.bandwidth_tc, self.bandwidth_sigma)
+        self.omega_ = omega
+        self.kp_ = -3.0 * omega**2 / b if self.kp is None else float(self.kp)
+        self.ki_ = -(omega**3) / b if self.ki is None else float(self.ki)
+        self.kd_ = -3.0 * omega / b if self.kd is None else float(self.kd)
+        check_positive("pid controller", kp=self.kp_, ki=self.ki_)
+        if not (math.isfinite(self.kd_) and self.kd_ >= 0):
+            raise ValueError(f"pid controller: kd must be a finite number >= 0, got {self.kd!r}")
+        if self.tt is None:
+            ti = self.kp_ / self.ki_
+            td = self.kd_ / self.kp_
+            self.tt_ = math.sqrt(ti * td) if td > 0 else ti
+        else:
+            self.tt_ = float(self.tt)
+        check_positive("pid controller", tt=self.tt_)
+        self.track_ = -math.expm1(-h / self.tt_)
+        self.h_ = float(h)
+        self.delta_max_ = plant.delta_max
+        self.integral_ = np.full(batch, initial_elevator(plant, self.d0))
+
+    def step(self, t: float, obs: Observation) -> np.ndarray:
+        e = obs.theta_e
+        raw = self.kp_ * e + self.integral_ + self.kd_ * obs.theta_e_dot
+        cmd = np.clip(raw, -self.delta_max_, self.delta_max_)
+        integral = self.integral_ + self.h_ * self.ki_ * e + self.track_ * (cmd - raw)
+        self.integral_ = np.clip(integral, -self.delta_max_, self.delta_max_)
+        return cmd
+
+    def internals(self) -> dict[str, np.ndarray]:
+        return {"integral": self.integral_}

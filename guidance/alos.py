@@ -1,0 +1,101 @@
+"""Adaptive line-of-sight depth guidance with a projection-bounded estimate (baseline)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from bench.plugin import Guidance, Observation, check_positive
+from bench.registry import GUIDANCE
+from guidance.los import pitch_limit
+
+REMUS_EXAMPLE_GAMMA = 0.01
+"""ALOS adaptation gain of the public REMUS ALOS + ADRC depth example (with Delta = 3 m)."""
+
+
+@GUIDANCE.register("alos")
+class ALOS(Guidance):
+    """Adaptive LOS: an attack-angle estimate added to the LOS angle.
+
+    .. math::
+
+        \\theta_G = \\hat\\alpha + \\arctan(z_e / \\Delta), \\qquad
+        \\dot{\\hat\\alpha} = \\mathrm{Proj}\\left(\\gamma
+        \\frac{\\Delta}{\\sqrt{\\Delta^2 + z_e^2}} z_e\\right)
+
+    (Fossen 2023; vertical law of Fossen & Aguiar 2024 on a horizontal path).
+    Sign decision: with ``z_e = z - z_ref`` and ``theta`` nose-up positive the
+    formula is used as written: a persistent ``z_e > 0`` (too deep) raises
+    ``alpha_hat`` and so ``theta_G``; at equilibrium ``alpha_hat = alpha``
+    (``z_dot = U sin(alpha - theta) = 0``).
+
+    Projection: the simple (discontinuous) projection operator onto
+    ``|alpha_hat| <= M_alpha`` (Ioannou & Sun 1996; Krstic,
+    Kanellakopoulos & Kokotovic 1995, App. E): the update ``tau`` is used
+    unchanged inside the bound or when it points inward, and set to zero when
+    ``|alpha_hat| = M_alpha`` and ``alpha_hat tau > 0``.  Discretised with
+    forward Euler at the control period, an interior step that would cross
+    the bound is stopped at it (the Euclidean projection of the Euler step
+    onto the interval, Goodwin & Sin 1984), so ``|alpha_hat| <= M_alpha``
+    holds at every step.  The step returns ``theta_G`` with the current
+    estimate, then updates it.
+
+    Parameters
+    ----------
+    lookahead : float, default 3.0
+        Look-ahead ``Delta`` (m); the shared rule for every LOS-type law.
+    gamma : float, default 0.01
+        Adaptation gain (1/(m s)); the public REMUS ALOS depth example's value
+        with ``Delta = 3 m`` (MSS's long-path REMUS example: 0.001 with 20 m).
+    alpha_max_deg : float, default 20.0
+        Projection bound ``M_alpha`` (deg); MSS's REMUS ALOS example.
+    theta_max_deg : float or None, default None
+        Optional limit on ``|theta_G|`` (deg), by clipping.
+
+    References
+    ----------
+    Fossen, T. I. (2023) An adaptive line-of-sight (ALOS) guidance law for
+    path following of aircraft and marine craft. IEEE Trans. Control Systems
+    Technology 31(6).
+    Fossen, T. I. and Aguiar, A. P. (2024) A uniform semiglobal exponential
+    stable adaptive line-of-sight (ALOS) guidance law for 3-D path following.
+    Automatica 163, 111556.
+    Ioannou, P. A. and Sun, J. (1996) Robust Adaptive Control. Prentice Hall
+    (projection operator).
+    """
+
+    internal_names = ("alpha_hat",)
+
+    def __init__(
+        self,
+        lookahead: float = 3.0,
+        gamma: float = REMUS_EXAMPLE_GAMMA,
+        alpha_max_deg: float = 20.0,
+        theta_max_deg: float | None = None,
+    ) -> None:
+        self.lookahead = lookahead
+        self.gamma = gamma
+        self.alpha_max_deg = alpha_max_deg
+        self.theta_max_deg = theta_max_deg
+
+    def reset(self, plant, h: float, batch: int) -> None:
+        check_positive("alos guidance", lookahead=self.lookahead, gamma=self.gamma,
+                       alpha_max_deg=self.alpha_max_deg, h=h)
+        self.alpha_max_ = math.radians(self.alpha_max_deg)
+        self.theta_max_ = pitch_limit("alos guidance", self.theta_max_deg)
+        self.h_ = float(h)
+        self.alpha_hat_ = np.zeros(batch)
+
+    def step(self, t: float, obs: Observation) -> np.ndarray:
+        ze, d = obs.z_e, self.lookahead
+        a = self.alpha_hat_
+        theta_g = np.clip(a + np.arctan(ze / d), -self.theta_max_, self.theta_max_)
+        tau = self.gamma * d * ze / np.sqrt(d * d + ze * ze)
+        m = self.alpha_max_
+        tau = np.where((np.abs(a) >= m) & (a * tau > 0.0), 0.0, tau)
+        self.alpha_hat_ = np.clip(a + self.h_ * tau, -m, m)
+        return theta_g
+
+    def internals(self) -> dict[str, np.ndarray]:
+        return {"alpha_hat": self.alpha_hat_}

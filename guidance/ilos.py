@@ -1,0 +1,87 @@
+"""Integral line-of-sight depth guidance (baseline)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from bench.plugin import Guidance, Observation, check_positive
+from bench.registry import GUIDANCE
+from guidance.alos import REMUS_EXAMPLE_GAMMA
+from guidance.los import pitch_limit
+
+
+@GUIDANCE.register("ilos")
+class ILOS(Guidance):
+    """Integral LOS, vertical form of Borhaug, Pavlov & Pettersen (2008).
+
+    .. math::
+
+        \\theta_G = \\arctan\\frac{z_e + \\kappa z_{int}}{\\Delta}, \\qquad
+        \\dot z_{int} = \\frac{\\Delta z_e}{\\Delta^2 + (z_e + \\kappa z_{int})^2}
+
+    (REFERENCES.md section 4, by analogy with Fossen's MSS ``ILOSpsi``).
+    Sign decision: with ``z_e = z - z_ref`` the formula is used as written; a
+    persistent ``z_e > 0`` (too deep) grows ``z_int`` and so raises
+    ``theta_G`` (more nose-up), the direction that removes the error, and at
+    equilibrium ``kappa z_int = Delta tan(alpha)`` cancels the attack angle.
+    The horizontal law's ``-atan`` is absent because here ``theta_G > 0`` must
+    follow ``z_e > 0``.  The integral's rate falls as ``1 / z_int^2`` when
+    ``kappa z_int`` grows, which bounds it without extra anti-windup.
+    ``z_int`` starts at 0 and is integrated by forward Euler at the control
+    period; the step returns ``theta_G`` with the current ``z_int``, then
+    updates it.
+
+    Default ``kappa`` (``None``): ``kappa = gamma Delta^2`` with the ALOS
+    gain ``gamma = 0.01`` of the public REMUS ALOS depth example.  Linearised
+    at small errors (``theta - alpha`` tracked exactly), both laws then give
+    the same error dynamics ``s^2 + (U / Delta) s + U gamma``, so ILOS and
+    ALOS are compared at equal integral strength.
+
+    Parameters
+    ----------
+    lookahead : float, default 3.0
+        Look-ahead ``Delta`` (m); the shared rule for every LOS-type law.
+    kappa : float or None, default None
+        Integral gain (dimensionless); ``None``: ``0.01 Delta^2``.
+    theta_max_deg : float or None, default None
+        Optional limit on ``|theta_G|`` (deg), by clipping.
+
+    References
+    ----------
+    Borhaug, E., Pavlov, A. and Pettersen, K. Y. (2008) Integral LOS control
+    for path following of underactuated marine surface vessels in the
+    presence of constant ocean currents. Proc. 47th IEEE Conference on Decision and Control.
+    Fossen, T. I. (2021) Handbook of Marine Craft Hydrodynamics and Motion
+    Control, 2nd ed., Wiley, Sec. 12.4 (ILOS).
+    """
+
+    internal_names = ("z_int",)
+
+    def __init__(
+        self,
+        lookahead: float = 3.0,
+        kappa: float | None = None,
+        theta_max_deg: float | None = None,
+    ) -> None:
+        self.lookahead = lookahead
+        self.kappa = kappa
+        self.theta_max_deg = theta_max_deg
+
+    def reset(self, plant, h: float, batch: int) -> None:
+        check_positive("ilos guidance", lookahead=self.lookahead, h=h)
+        self.kappa_ = (REMUS_EXAMPLE_GAMMA * self.lookahead**2 if self.kappa is None
+                       else float(self.kappa))
+        check_positive("ilos guidance", kappa=self.kappa_)
+        self.theta_max_ = pitch_limit("ilos guidance", self.theta_max_deg)
+        self.h_ = float(h)
+        self.z_int_ = np.zeros(batch)
+
+    def step(self, t: float, obs: Observation) -> np.ndarray:
+        ze, d = obs.z_e, self.lookahead
+        arg = ze + self.kappa_ * self.z_int_
+        theta_g = np.clip(np.arctan(arg / d), -self.theta_max_, self.theta_max_)
+        self.z_int_ = self.z_int_ + self.h_ * d * ze / (d * d + arg * arg)
+        return theta_g
+
+    def internals(self) -> dict[str, np.ndarray]:
+        return {"z_int": self.z_int_}

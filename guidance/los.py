@@ -1,0 +1,56 @@
+"""Plain line-of-sight depth guidance without attack-angle compensation (baseline)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from bench.plugin import Guidance, Observation, check_positive
+from bench.registry import GUIDANCE
+
+
+def pitch_limit(owner: str, theta_max_deg: float | None) -> float:
+    """Resolve an optional pitch-reference limit (deg) to radians (``inf`` when ``None``)."""
+    if theta_max_deg is None:
+        return math.inf
+    check_positive(owner, theta_max_deg=theta_max_deg)
+    return math.radians(theta_max_deg)
+
+
+@GUIDANCE.register("los")
+class LOS(Guidance):
+    """Proportional LOS for a horizontal depth path: ``theta_G = atan(z_e / Delta)``.
+
+    With ``z_e = z - z_ref > 0`` (too deep) the reference is nose-up
+    (``theta_G > 0``).  No attack-angle compensation: at equilibrium
+    ``theta = alpha`` and the depth settles with the offset
+    ``z_e = Delta tan(alpha)`` (about -13 cm for REMUS at trim), the known
+    weakness the ILOS and ALOS laws remove.  The law has no state.
+
+    Parameters
+    ----------
+    lookahead : float, default 3.0
+        Look-ahead distance ``Delta`` (m); the shared rule for every LOS-type
+        law (the public REMUS ALOS depth example's 3 m).
+    theta_max_deg : float or None, default None
+        Optional limit on ``|theta_G|`` (deg), by clipping.
+
+    References
+    ----------
+    Fossen, T. I. (2021) Handbook of Marine Craft Hydrodynamics and Motion
+    Control, 2nd ed., Wiley, Sec. 12.4 (LOS guidance for path following).
+    """
+
+    def __init__(self, lookahead: float = 3.0, theta_max_deg: float | None = None) -> None:
+        self.lookahead = lookahead
+        self.theta_max_deg = theta_max_deg
+
+    def reset(self, plant, h: float, batch: int) -> None:
+        check_positive("los guidance", lookahead=self.lookahead, h=h)
+        self.theta_max_ = pitch_limit("los guidance", self.theta_max_deg)
+        self.batch_ = batch
+
+    def step(self, t: float, obs: Observation) -> np.ndarray:
+        theta_g = np.arctan(obs.z_e / self.lookahead)
+        return np.clip(theta_g, -self.theta_max_, self.theta_max_)
