@@ -218,11 +218,11 @@ def verdicts(traj: Trajectory) -> np.ndarray:
 
 
 HEADLINE = (
-    ("depth", "AAE"), ("depth", "SDE"), ("depth", "MAE"),
-    ("pitch", "AAE"), ("pitch", "SDE"), ("pitch", "MAE"),
-    ("elevator", "IACI"), ("elevator", "SDCI"),
+    ("depth", "AAE", "cm"), ("depth", "SDE", "cm"), ("depth", "MAE", "cm"),
+    ("pitch", "AAE", "deg"), ("pitch", "SDE", "deg"), ("pitch", "MAE", "deg"),
+    ("elevator", "IACI", "deg s"), ("elevator", "SDCI", "deg"),
 )
-"""The Table 2 indices in display order."""
+"""The Table 2 indices, with units, in display order."""
 
 
 def headline_table(table: pd.DataFrame, by: list[str]) -> pd.DataFrame:
@@ -231,9 +231,8 @@ def headline_table(table: pd.DataFrame, by: list[str]) -> pd.DataFrame:
     for key, group in table.groupby(by, sort=False):
         key = key if isinstance(key, tuple) else (key,)
         row = dict(zip(by, key))
-        for signal, metric in HEADLINE:
+        for signal, metric, unit in HEADLINE:
             sel = group[(group["signal"] == signal) & (group["metric"] == metric)]
-            unit = sel["unit"].iloc[0] if len(sel) else ""
             v = sel["value"].to_numpy(float)
             v = v[np.isfinite(v)]
             row[f"{signal} {metric} [{unit}]"] = (
