@@ -56,13 +56,18 @@ class Scenario:
             raise ValueError(
                 f"scenario final_window ({final_window} s) is longer than the duration ({duration} s)"
             )
-        if t_step < 0:
-            raise ValueError(f"scenario t_step must be >= 0, got {t_step!r}")
-        if kind == "sine" and not period > 0:
-            raise ValueError(f"sine scenario period must be positive, got {period!r}")
+        for label, value in (("z0", z0), ("amplitude", amplitude), ("offset", offset)):
+            if not math.isfinite(value):
+                raise ValueError(f"scenario {label} must be a finite number, got {value!r}")
+        if not (math.isfinite(t_step) and t_step >= 0):
+            raise ValueError(f"scenario t_step must be a finite number >= 0, got {t_step!r}")
+        if kind == "sine" and not (math.isfinite(period) and period > 0):
+            raise ValueError(f"sine scenario period must be a positive finite number, got {period!r}")
         if kind == "staircase":
             if len(levels) == 0 or len(levels) != len(times):
                 raise ValueError("staircase scenario needs equally many levels and times (at least one)")
+            if not (np.all(np.isfinite(levels)) and np.all(np.isfinite(times))):
+                raise ValueError("staircase levels and times must be finite numbers")
             if np.any(np.diff(times) <= 0) or times[0] < 0:
                 raise ValueError("staircase times must be >= 0 and strictly increasing")
         self.name = name

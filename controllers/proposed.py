@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from bench.plugin import Controller, Observation, check_positive
@@ -61,7 +63,12 @@ class ProposedController(Controller):
 
     def reset(self, plant, h: float, batch: int) -> None:
         check_positive("proposed controller", tc=self.tc, h=h)
-        self.sigma_ = 1.0 / self.tc if self.sigma is None else float(self.sigma)
+        if self.sigma is None:
+            self.sigma_ = 1.0 / self.tc
+        elif np.ndim(self.sigma) == 0:
+            self.sigma_ = float(self.sigma)
+        else:  # one value per run, shape (B,)
+            self.sigma_ = np.asarray(self.sigma, dtype=float)
         check_positive("proposed controller", sigma=self.sigma_)
         p = plant.params
         self.m_theta_ = (p.Iyy - p.Mqd) / (p.Muuds * p.u**2)
@@ -89,9 +96,12 @@ class ProposedController(Controller):
 
 def initial_elevator(plant, d0: str | float) -> float:
     """Resolve an initial integrator value: ``"trim"`` or a number (rad)."""
-    if d0 == "trim":
+    if isinstance(d0, str) and d0 == "trim":
         return plant.trim()[1]
     try:
-        return float(d0)
+        value = float(d0)
     except (TypeError, ValueError):
-        raise ValueError(f"initial elevator must be 'trim' or a number in rad, got {d0!r}") from None
+        value = math.nan
+    if not math.isfinite(value):
+        raise ValueError(f"initial elevator d0 must be 'trim' or a finite number in rad, got {d0!r}")
+    return value

@@ -66,19 +66,20 @@ class ProposedGuidance(Guidance):
             check_positive("proposed guidance", theta_max_deg=self.theta_max_deg)
         self.h_ = float(h)
         self.speed_ = float(plant.u)
-        self.alpha_max_ = math.radians(self.alpha_max_deg) if self.alpha_max_deg else math.inf
-        self.theta_max_ = math.radians(self.theta_max_deg) if self.theta_max_deg else math.inf
+        # np.radians: a limit may be one value per run, shape (B,)
+        self.alpha_max_ = math.inf if self.alpha_max_deg is None else np.radians(self.alpha_max_deg)
+        self.theta_max_ = math.inf if self.theta_max_deg is None else np.radians(self.theta_max_deg)
         self.alpha_hat_ = np.zeros(batch)
 
     def step(self, t: float, obs: Observation) -> np.ndarray:
         ze, ze_dot = obs.z_e, obs.z_e_dot
         L, tf = self.lookahead, self.tf
         theta_g = np.arctan(ze / L) + self.alpha_hat_
-        if self.theta_max_ < math.inf:
+        if self.theta_max_deg is not None:
             theta_g = np.clip(theta_g, -self.theta_max_, self.theta_max_)
         m_z = -np.sqrt(ze * ze + L * L) / (self.speed_ * L)
         alpha = self.alpha_hat_ + self.h_ * m_z * (-6.0 * ze / tf**2 - 4.0 * ze_dot / tf)
-        if self.alpha_max_ < math.inf:
+        if self.alpha_max_deg is not None:
             alpha = np.clip(alpha, -self.alpha_max_, self.alpha_max_)
         self.alpha_hat_ = alpha
         return theta_g

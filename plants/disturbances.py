@@ -52,6 +52,8 @@ class Ballast:
             )
         if not (math.isfinite(x_fraction) and abs(x_fraction) <= 0.5):
             raise ValueError(f"ballast x_fraction must lie in [-0.5, 0.5] of the length, got {x_fraction!r}")
+        if not math.isfinite(z_tank):
+            raise ValueError(f"ballast z_tank must be a finite number (m), got {z_tank!r}")
         self.onset = onset
         self.fill_time = fill_time
         self.mass_fraction = mass_fraction

@@ -113,7 +113,13 @@ class PlantParams:
             raise ValueError(f"unknown plant parameters {unknown}; valid ones are {sorted(names)}")
         if missing:
             raise ValueError(f"missing plant parameters {missing}")
-        return cls(**{k: (v if k == "name" else float(v)) for k, v in values.items()})
+        converted = {}
+        for k, v in values.items():
+            try:
+                converted[k] = v if k == "name" else float(v)
+            except (TypeError, ValueError):
+                raise ValueError(f"plant parameter {k!r} must be a number, got {v!r}") from None
+        return cls(**converted)
 
     @property
     def delta_max(self) -> float:

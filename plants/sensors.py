@@ -48,6 +48,8 @@ class Sensors:
                             ("gyro_std_deg_s", gyro_std_deg_s)):
             if not (math.isfinite(value) and value >= 0):
                 raise ValueError(f"sensor {name} must be a finite number >= 0, got {value!r}")
+        if isinstance(seed_base, bool) or int(seed_base) != seed_base or seed_base < 0:
+            raise ValueError(f"sensor seed_base must be an integer >= 0, got {seed_base!r}")
         self.depth_std = depth_std
         self.pitch_std_deg = pitch_std_deg
         self.gyro_std_deg_s = gyro_std_deg_s

@@ -25,6 +25,7 @@ and is evaluated at every RK4 stage.
 from __future__ import annotations
 
 import math
+import numbers
 import warnings
 
 import numpy as np
@@ -193,6 +194,8 @@ class VerticalPlane:
 
     def substeps(self, h: float) -> int:
         """Number of RK4 sub-steps in a control period ``h``; ``h/dt`` must be an integer."""
+        if not (isinstance(h, numbers.Real) and math.isfinite(h) and h > 0):
+            raise ValueError(f"control period h must be a positive number of seconds, got {h!r}")
         n = round(h / self.dt)
         if n < 1 or abs(n * self.dt - h) > 1e-9 * h:
             raise ValueError(
@@ -258,7 +261,7 @@ class VerticalPlane:
         if abs(de) > 0.5 * self.delta_max:
             warnings.warn(
                 f"trim elevator {math.degrees(de):.2f} deg uses more than half the elevator range",
-                stacklevel=2,
+                stacklevel=1,
             )
         self._trim = (np.array([w, 0.0, z0, th]), float(de))
         return self._trim[0].copy(), float(de)
