@@ -69,9 +69,9 @@ def report_replay(cfg: DictConfig, traj, plant, out: Path) -> None:
     if traj.status[0] != "ok":
         print(f"\nreplay check skipped: the open-loop run {traj.message[0]}")
         return
-    err = replay_check(traj, plant)
+    err, _, _ = replay_check(traj, plant)
     print(f"\nreplay check: max |z_engine - z_independent| = {err:.3e} m over "
-          f"{traj.t[-1] + cfg.h:.1f} s at dt = {plant.dt} s (DOP853, rtol = atol = 1e-12)")
+          f"{traj.t[-1]:.1f} s at dt = {plant.dt} s (independent DOP853, rtol = atol = 1e-12)")
 
     def at(dt: float):
         c = cfg.copy()
@@ -81,13 +81,13 @@ def report_replay(cfg: DictConfig, traj, plant, out: Path) -> None:
         return tr, parts["plant"]
 
     h = float(cfg.h)
-    table = substep_convergence(at, [h, h / 2, h / 5, h / 10])
+    table = substep_convergence(at, [h, h / 2, h / 4, h / 8])
     write_table(table, out / "replay_convergence")
     print("sub-step convergence against the same independent solution:")
-    print(table.to_string(index=False, float_format=lambda v: f"{v:.3e}"))
-    print("note: RK4 is fourth order for smooth right-hand sides; the cross-flow terms w|w| and q|q|\n"
-          "have a discontinuous second derivative at zero, so the observed order is irregular when\n"
-          "w or q change sign inside a sub-step (see README, 'Numerics').")
+    print(table.to_string(index=False, float_format=lambda v: f"{v:.3g}"))
+    print("order_smooth: over the stretch before w or q first changes sign, where the model is smooth\n"
+          "and RK4 shows its fourth order. Over the whole run the order is irregular: w|w| and q|q|\n"
+          "have a discontinuous second derivative at zero (see README, 'Numerics').")
 
 
 def print_summary(table: pd.DataFrame, label: str) -> None:
@@ -102,7 +102,13 @@ def print_summary(table: pd.DataFrame, label: str) -> None:
           + ", ".join(f"{k} {v}" for k, v in runs["verdict"].value_counts().items()))
     for msg in runs.loc[runs["status"] != "ok", "message"].unique():
         print(f"  diverged: {msg}")
-    print(s.to_string(index=False, float_format=lambda v: f"{v:.4g}"))
+    timing = s["unit"].isin(["s", "1"])
+    for col in ("mean", "std", "min", "max"):
+        s[col] = [("never" if timing_row else "n/a") if np.isnan(v) else f"{v:.4g}"
+                  for v, timing_row in zip(s[col], timing)]
+    print(s.to_string(index=False))
+    print("(indices over the final window; times 'never' = the band was not held for 5 s "
+          "before the disturbance onset)")
 
 
 def error_row(cfg: DictConfig, label: str, exc: BaseException) -> pd.DataFrame:

@@ -68,12 +68,41 @@ def integrate_independent(
     return out
 
 
-def replay_check(traj, plant) -> float:
-    """Largest depth difference (m) between run 0 of a replay trajectory and the independent solution."""
+def smooth_horizon(t: np.ndarray, ref: np.ndarray) -> int:
+    """Number of leading samples before ``w`` or ``q`` of the reference solution first changes sign.
+
+    The cross-flow terms ``w|w|`` and ``q|q|`` are smooth away from zero, so
+    RK4's fourth order is visible on this leading stretch.
+    """
+    n = len(t)
+    for row in (ref[0], ref[1]):
+        moving = np.flatnonzero(np.abs(row) > 1e-8)  # ignore round-off about an exact zero at trim
+        if moving.size:
+            i0 = moving[0]
+            flips = np.flatnonzero(np.sign(row[i0:]) != np.sign(row[i0]))
+            if flips.size:
+                n = min(n, i0 + flips[0])
+    return n
+
+
+def replay_check(traj, plant) -> tuple[float, float, float]:
+    """Depth difference between run 0 of a replay trajectory and the independent solution.
+
+    Returns
+    -------
+    err : float
+        Largest ``|z_engine - z_independent|`` (m) over the run.
+    err_smooth : float
+        The same over the leading stretch before ``w`` or ``q`` first changes sign.
+    t_smooth : float
+        End of that stretch (s).
+    """
     x0 = np.array([traj["w"][0, 0], traj["q"][0, 0], traj["z"][0, 0], traj["theta"][0, 0]])
     dist = np.asarray(traj.meta["disturbance_vector"], float)
     ref = integrate_independent(plant.params, x0, traj.t, traj["delta_s"][0], dist)
-    return float(np.max(np.abs(traj["z"][0] - ref[2])))
+    diff = np.abs(traj["z"][0] - ref[2])
+    n = smooth_horizon(traj.t, ref)
+    return float(np.max(diff)), float(np.max(diff[:n])), float(traj.t[n - 1])
 
 
 def substep_convergence(simulate_with_dt, dts: list[float]) -> pd.DataFrame:
@@ -85,11 +114,13 @@ def substep_convergence(simulate_with_dt, dts: list[float]) -> pd.DataFrame:
     rows = []
     for dt in dts:
         traj, plant = simulate_with_dt(dt)
-        err = replay_check(traj, plant) if traj.status[0] == "ok" else np.nan
-        rows.append({"dt": dt, "max_depth_error_m": err})
+        err, err_s, t_s = replay_check(traj, plant) if traj.status[0] == "ok" else (np.nan,) * 3
+        rows.append({"dt": dt, "max_depth_error_m": err, "smooth_error_m": err_s, "smooth_until_s": t_s})
     table = pd.DataFrame(rows)
-    err = table["max_depth_error_m"].to_numpy()
-    order = np.full(len(dts), np.nan)
-    order[1:] = np.log(err[:-1] / err[1:]) / np.log(np.asarray(dts[:-1]) / np.asarray(dts[1:]))
-    table["observed_order"] = order
+    ratio = np.log(np.asarray(dts[:-1]) / np.asarray(dts[1:]))
+    for col, name in (("max_depth_error_m", "order"), ("smooth_error_m", "order_smooth")):
+        err = table[col].to_numpy()
+        order = np.full(len(dts), np.nan)
+        order[1:] = np.log(err[:-1] / err[1:]) / ratio
+        table[name] = order
     return table

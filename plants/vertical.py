@@ -35,6 +35,8 @@ from plants.params import FIELDS, G, PlantParams
 
 IDX = {name: i for i, name in enumerate(FIELDS)}
 
+_WARNED_TRIM: set = set()
+
 DIST_FIELDS = ("t_on", "t_fill", "mass", "x", "z")
 """Order of the packed ballast-disturbance vector."""
 
@@ -258,10 +260,12 @@ class VerticalPlane:
                 f"trim elevator {math.degrees(de):.2f} deg exceeds the limit "
                 f"{self.params.delta_max_deg} deg for plant {self.params.name!r}"
             )
-        if abs(de) > 0.5 * self.delta_max:
+        if abs(de) > 0.5 * self.delta_max and self.params not in _WARNED_TRIM:
+            _WARNED_TRIM.add(self.params)  # once per parameter set and process
             warnings.warn(
-                f"trim elevator {math.degrees(de):.2f} deg uses more than half the elevator range",
-                stacklevel=1,
+                f"plant {self.params.name!r}: trim elevator {math.degrees(de):.2f} deg uses more than "
+                f"half the elevator range ({self.params.delta_max_deg} deg)",
+                stacklevel=2,
             )
         self._trim = (np.array([w, 0.0, z0, th]), float(de))
         return self._trim[0].copy(), float(de)
