@@ -18,7 +18,7 @@ from bench.trajectory import Trajectory
 
 def collect(sweep_dir: Path) -> pd.DataFrame:
     """Concatenate every job's ``metrics.parquet`` below ``sweep_dir``."""
-    files = sorted(sweep_dir.glob("*/metrics.parquet"), key=lambda p: p.parent.name)
+    files = sorted(sweep_dir.glob("*/metrics.parquet"), key=lambda p: _job_key(p.parent))
     if not files:
         return pd.DataFrame()
     return pd.concat([pd.read_parquet(f) for f in files], ignore_index=True)
@@ -53,7 +53,7 @@ class AggregateSweep(Callback):
         print("\ncombined sweep table (mean ± std over seeds, final window):")
         print(text)
         jobs = sorted((p for p in sweep_dir.iterdir() if p.is_dir() and (p / "meta.json").exists()),
-                      key=lambda p: int(p.name) if p.name.isdigit() else p.name)
+                      key=_job_key)
         previews = [(load_preview(j), j) for j in jobs]
         previews = [(t, j) for t, j in previews if t is not None]
         if previews and config.get("plot", True):
@@ -63,6 +63,12 @@ class AggregateSweep(Callback):
             plot_runs([t for t, _ in previews], labels, sweep_dir / "sweep_figure.png",
                       title=f"sweep {sweep_dir.name}: seed 0 of each job")
         print(f"\nsweep results written to {sweep_dir}")
+
+
+def _job_key(job_dir: Path) -> tuple[int, str]:
+    """Sort jobs by their number (Hydra's subdir), then by name."""
+    name = job_dir.name
+    return (int(name), "") if name.isdigit() else (1 << 30, name)
 
 
 def _job_of(job_dir: Path) -> str:

@@ -195,8 +195,9 @@ def verdicts(traj: Trajectory) -> np.ndarray:
 
     ``converges``: final-window depth MAE within :data:`CONVERGED_FRACTION` of
     the step size.  Otherwise ``oscillates`` when the final-window depth error
-    crosses its mean more than four times with a standard deviation above
-    2 cm, else ``offset`` (bounded, slowly varying error).
+    crosses its mean at least twice (one full period inside the window) with
+    a standard deviation above 2 cm, else ``offset`` (bounded error that
+    neither settles nor swings back within the window).
     """
     step = traj.meta.get("step_size", 0.0) or 1.0
     win = final_window(traj)
@@ -210,7 +211,7 @@ def verdicts(traj: Trajectory) -> np.ndarray:
         crossings = np.sum(np.diff(np.sign(centred)) != 0)
         if np.max(np.abs(e[b])) <= CONVERGED_FRACTION * step:
             out[b] = "converges"
-        elif crossings > 4 and e[b].std() > 0.02:
+        elif crossings >= 2 and e[b].std() > 0.02:
             out[b] = "oscillates"
         else:
             out[b] = "offset"

@@ -106,3 +106,24 @@ def test_cli_unknown_option_lists_valid_ones(tmp_path):
 def test_cli_window_order_warning(tmp_path):
     proc = cli(["guidance.tf=6", "seeds=1", *SHORT, f"results_dir={tmp_path}"], tmp_path)
     assert "td < tc < tf" in proc.stderr
+
+
+def test_atomic_write_gives_normal_permissions_and_cleans_up(tmp_path):
+    from bench.results import atomic_write, write_text
+
+    out = write_text(tmp_path / "a.txt", "x")
+    assert out.stat().st_mode & 0o777 == 0o666 & ~_current_umask()
+
+    def broken(p):
+        p.write_text("half")
+        raise RuntimeError("crash while writing")
+
+    with pytest.raises(RuntimeError):
+        atomic_write(tmp_path / "b.txt", broken)
+    assert not (tmp_path / "b.txt").exists() and not list(tmp_path.glob(".*.tmp"))
+
+
+def _current_umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
