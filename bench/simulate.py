@@ -1,11 +1,41 @@
-"""The batched closed loop: plant, sensors, estimators, guidance and controller."""
+"""The batched closed loop: plant, sensors, estimators, guidance and controller.
+
+Performance notes (figures in ``docs/performance.md``; ``depthbench-perf``
+reproduces them):
+
+* With the numba plant kernel the per-step glue runs in three compiled calls
+  between the plug-ins (:func:`plants.kernels.measure`,
+  :func:`plants.kernels.pitch_sample`, :func:`plants.kernels.command_advance`):
+  measurements, channel samples, saturation, logging of the engine's signals,
+  RK4 over the period for the live runs and the envelope test.  A plug-in
+  output that is not a float64 array of length ``B`` makes that step fall
+  back to numpy.  Other kernels (the numpy backend, or a plant subclass with
+  its own kernel) use the plain numpy loop.  Both paths compute the same
+  operations run by run, so results agree to round-off.
+* Large batches (``B >= 2 * BLOCK_MIN_RUNS``) are split into blocks of runs,
+  each with its own plug-in copies, simulated in threads: the compiled
+  kernels release the GIL, so one block integrates while another runs its
+  numpy plug-ins.  ``DEPTHBENCH_THREADS=1`` keeps one block.
+* Every run is computed by the same operations whatever the batch, its split
+  or its neighbours: a run's result never depends on the rest of the batch.
+* Plug-ins receive fresh arrays every step, as before (views of one array
+  allocated per step), so a plug-in may keep references to its inputs.
+* Logs are preallocated, written time-major into a small staging block and
+  copied to the ``(B, n)`` arrays a block at a time; ``log`` selects signals,
+  ``log_every`` decimates, ``log_dtype`` may halve the memory.
+"""
 
 from __future__ import annotations
 
 import copy
+import dataclasses
 import math
+import os
+import threading
 import warnings
 from collections.abc import Iterable, Sequence
+from concurrent.futures import ThreadPoolExecutor
+from typing import Any
 
 import numpy as np
 
@@ -13,11 +43,23 @@ from bench.plugin import ChannelSample, Controller, Estimator, Guidance, Observa
 from bench.scenario import Scenario
 from bench.trajectory import CORE_SIGNALS, STATUS_DIVERGED, STATUS_OK, Trajectory
 from plants.disturbances import Ballast, no_disturbance
-from plants.sensors import Sensors
+from plants.sensors import NoiseStream, Sensors
 from plants.vertical import VerticalPlane, ballast_mass
 
 NOISE_CHUNK = 256
 """Control steps of noise drawn at a time (does not change the realisation)."""
+
+METRIC_SIGNALS = ("z", "z_ref", "theta", "theta_ref", "delta_s", "z_e_hat", "theta_e_hat")
+"""The signals :func:`bench.metrics.compute_metrics` reads (``log="metrics"``)."""
+
+LOG_PRESETS = {"all": None, "metrics": METRIC_SIGNALS, "none": ()}
+"""Named signal selections for ``simulate(log=...)`` (``None`` = every signal)."""
+
+BLOCK_MIN_RUNS = 128
+"""Smallest block of runs simulated by its own thread (batches of at least twice this split)."""
+
+STAGE_BYTES = 8 * 2**20
+"""Size of the time-major staging block of the logs (bytes, at most, per block of runs)."""
 
 
 class Envelope:
@@ -64,6 +106,149 @@ def _clone(plugin):
     return copy.deepcopy(plugin)
 
 
+
+def _fused_kernels(kernel):
+    """The compiled step helpers when ``kernel`` is the numba RK4 kernel, else ``None``."""
+    try:
+        from plants import kernels
+    except ImportError:
+        return None
+    return kernels if kernel is kernels.rk4_advance else None
+
+
+def _available_threads() -> int:
+    """Threads for blocks of runs: ``DEPTHBENCH_THREADS``, else the usable cores."""
+    env = os.environ.get("DEPTHBENCH_THREADS")
+    if env:
+        try:
+            return max(1, int(env))
+        except ValueError:
+            raise ValueError(f"DEPTHBENCH_THREADS must be a positive integer, got {env!r}") from None
+    try:
+        return len(os.sched_getaffinity(0))
+    except AttributeError:  # pragma: no cover - not Linux
+        return os.cpu_count() or 1
+
+
+def _select_signals(log, available: list[str]) -> list[str]:
+    """Resolve ``simulate(log=...)`` to logged names, in the canonical order."""
+    if log is None:
+        return list(available)
+    if isinstance(log, str):
+        if log not in LOG_PRESETS:
+            raise ValueError(
+                f"unknown log preset {log!r}; valid ones are {sorted(LOG_PRESETS)} "
+                "or a sequence of signal names"
+            )
+        wanted = LOG_PRESETS[log]
+        if wanted is None:
+            return list(available)
+    else:
+        wanted = list(log)
+    unknown = sorted({str(n) for n in wanted} - set(available))
+    if unknown:
+        raise ValueError(f"cannot log unknown signals {unknown}; valid ones are {available}")
+    wanted = set(wanted)
+    return [n for n in available if n in wanted]
+
+
+class _Logs:
+    """The logs of a block of runs: rows of the final arrays and a staging block.
+
+    A logged instant is written into one staging row (shape ``(n_signals, B)``,
+    contiguous per signal); every ``n_stage`` instants the block is copied,
+    transposed, into the final ``(B, n_log)`` arrays.  The staging row stride
+    is an odd number of cache lines so that this copy does not thrash one
+    cache set.  Staging is float64 whatever the log dtype (the copy rounds).
+    """
+
+    def __init__(self, arrays: dict[str, np.ndarray], batch: int, n_log: int) -> None:
+        self.arrays = arrays
+        self.slot = {name: i for i, name in enumerate(arrays)}
+        self.n_log = n_log
+        self.batch = batch
+        width = -(-batch // 8) * 8
+        width += 8 if (width // 8) % 2 == 0 else 0
+        per_row = max(1, 8 * len(arrays) * width)
+        self.n_stage = max(1, min(64, n_log, STAGE_BYTES // per_row))
+        self.stage = np.empty((max(1, len(arrays)), self.n_stage, width))
+        self.rows = [self.stage[:, r, :batch] for r in range(self.n_stage)]
+        self.done = 0  # logged instants already copied to the final arrays
+
+    def slots(self, names: Sequence[str]) -> np.ndarray:
+        """Staging slots of ``names`` (-1 for a signal that is not logged)."""
+        return np.array([self.slot.get(n, -1) for n in names], dtype=np.int64)
+
+    def row(self, j: int) -> np.ndarray:
+        return self.rows[j - self.done]
+
+    def written(self, j: int) -> None:
+        """Instant ``j`` is complete: copy the block out when it is full."""
+        if j + 1 - self.done == self.n_stage:
+            self.flush(j + 1)
+
+    def flush(self, j_end: int) -> None:
+        done = self.done
+        if j_end > done:
+            for s, arr in enumerate(self.arrays.values()):
+                arr[:, done:j_end] = self.stage[s, : j_end - done, : self.batch].T
+            self.done = j_end
+
+    def finish(self, j_end: int) -> None:
+        """Copy what is staged; instants never reached (every run failed) become NaN."""
+        self.flush(j_end)
+        if self.done < self.n_log:
+            for arr in self.arrays.values():
+                arr[:, self.done:] = np.nan
+
+
+def _log_values(row: np.ndarray, slot: dict, values: dict) -> None:
+    """numpy path: ``row[slot[name]] = value`` for the logged ones among ``values``."""
+    for name, value in values.items():
+        s = slot.get(name)
+        if s is not None:
+            row[s] = value() if callable(value) else value
+
+
+@dataclasses.dataclass
+class _Setup:
+    """What every block of runs shares (read only)."""
+
+    plant: VerticalPlane
+    kernel: Any
+    fused: Any
+    envelope: Envelope
+    h: float
+    n_sub: int
+    n_steps: int
+    log_every: int
+    p: np.ndarray
+    dvec: np.ndarray
+    x0: np.ndarray
+    delta0: float
+    z_ref_list: list
+    z_ref_dot_list: list
+    stop: threading.Event = dataclasses.field(default_factory=threading.Event)
+
+
+@dataclasses.dataclass
+class _Block:
+    """Runs ``lo .. hi - 1``: their plug-ins, noise, outcome and log rows."""
+
+    lo: int
+    hi: int
+    est_z: Estimator
+    est_th: Estimator
+    guidance: Guidance
+    controller: Controller
+    noise: Any
+    logs: _Logs
+    internal_plan: list
+    status: np.ndarray
+    t_fail: np.ndarray
+    message: list
+
+
 def simulate(
     plant: VerticalPlane,
     guidance: Guidance,
@@ -76,6 +261,8 @@ def simulate(
     h: float = 0.05,
     log_every: int = 1,
     envelope: Envelope | None = None,
+    log: str | Iterable[str] | None = None,
+    log_dtype=np.float64,
 ) -> Trajectory:
     """Simulate ``B`` closed-loop runs at once, one per seed index.
 
@@ -107,16 +294,42 @@ def simulate(
         Log every ``log_every``-th control instant (memory for large batches).
     envelope : Envelope, optional
         Divergence bounds.
+    log : None, str or iterable of str, default None
+        Signals to record: ``None`` or ``"all"``: every core signal and plug-in
+        internal; ``"metrics"``: only :data:`METRIC_SIGNALS` (what
+        :func:`bench.metrics.compute_metrics` reads); ``"none"``: nothing
+        (status, message and failure times only); or a sequence of names from
+        :data:`bench.trajectory.CORE_SIGNALS` and the ``guidance.<name>``-style
+        internals.  The selection never changes the simulation itself.
+    log_dtype : numpy floating dtype, default float64
+        Storage type of the logs; ``float32`` halves their memory (values are
+        computed in float64 and rounded when stored, a relative 6e-8).
 
     Returns
     -------
     Trajectory
         Logged signals, per-run status, message and failure time.
+
+    Notes
+    -----
+    Log memory is ``itemsize * B * ceil(n_steps / log_every)`` bytes per
+    signal: at ``B = 10000`` over 2400 steps the 24 signals of the proposed
+    cascade take 4.6 GB in float64, the 7 metric signals 1.3 GB, or 0.67 GB
+    in float32.  Batches of at least ``2 * BLOCK_MIN_RUNS`` runs are simulated
+    as blocks in threads (see the module notes); each block gets its own
+    copies of the plug-ins, reset for its number of runs.
     """
     if not (isinstance(h, (int, float)) and math.isfinite(h) and h > 0):
         raise ValueError(f"control period h must be a positive number of seconds, got {h!r}")
     if int(log_every) != log_every or log_every < 1:
         raise ValueError(f"log_every must be a positive integer, got {log_every!r}")
+    log_every = int(log_every)
+    try:
+        log_dtype = np.dtype(log_dtype)
+    except TypeError:
+        raise ValueError(f"log_dtype must be a numpy floating-point type, got {log_dtype!r}") from None
+    if log_dtype.kind != "f":
+        raise ValueError(f"log_dtype must be a numpy floating-point type, got {log_dtype}")
     seeds = np.arange(seeds) if isinstance(seeds, (int, np.integer)) else np.asarray(list(seeds))
     if seeds.ndim != 1 or len(seeds) == 0:
         raise ValueError("seeds must be a positive count or a non-empty sequence of integers")
@@ -129,116 +342,74 @@ def simulate(
         raise ValueError(f"scenario duration {scenario.duration} s is shorter than h = {h} s")
     batch = len(seeds)
 
-    est_z, est_th = (estimator if isinstance(estimator, Sequence) else (estimator, estimator))
-    est_z, est_th = _clone(est_z), _clone(est_th)
-    guidance, controller = _clone(guidance), _clone(controller)
-    check_windows(est_z, controller, guidance)
-    for layer in (est_z, est_th, guidance, controller):
-        layer.reset(plant, h, batch)
-
     kernel = plant.kernel()
-    p, dvec = plant.p, disturbance.pack(plant.params)
-    x0, delta0 = plant.trim(scenario.z0)
-    x = np.repeat(x0[:, None], batch, axis=1).copy()
-    u = plant.u
-    delta_max = plant.delta_max
-    rate_step = math.inf if plant.rate_limit_deg is None else math.radians(plant.rate_limit_deg) * h
+    fused = _fused_kernels(kernel)
+    n_blocks = 1
+    if fused is not None:
+        n_blocks = max(1, min(_available_threads(), batch // BLOCK_MIN_RUNS))
+    bounds = [batch * i // n_blocks for i in range(n_blocks + 1)]
 
+    pair = estimator if isinstance(estimator, Sequence) else (estimator, estimator)
+    layers = []
+    for i in range(n_blocks):
+        est_z, est_th = _clone(pair[0]), _clone(pair[1])
+        guid, ctrl = _clone(guidance), _clone(controller)
+        if i == 0:
+            check_windows(est_z, ctrl, guid)
+        n = bounds[i + 1] - bounds[i]
+        with warnings.catch_warnings():
+            if i > 0:  # the same resets as block 0's: do not repeat its warnings
+                warnings.simplefilter("ignore")
+            for layer in (est_z, est_th, guid, ctrl):
+                layer.reset(plant, h, n)
+        layers.append((est_z, est_th, guid, ctrl))
+
+    dvec = disturbance.pack(plant.params)
+    x0, delta0 = plant.trim(scenario.z0)
     t_grid = h * np.arange(n_steps)
     z_ref_all, z_ref_dot_all = scenario.reference(t_grid)
+    setup = _Setup(plant, kernel, fused, envelope, h, n_sub, n_steps, log_every, plant.p, dvec, x0,
+                   delta0, z_ref_all.tolist(), z_ref_dot_all.tolist())
+
     n_log = (n_steps + log_every - 1) // log_every
-    internal_keys = [
-        (f"{prefix}.{name}", layer, name)
-        for prefix, layer in (("guidance", guidance), ("controller", controller),
-                              ("est_depth", est_z), ("est_pitch", est_th))
-        for name in layer.internal_names
-    ]
-    logs = {k: np.full((batch, n_log), np.nan) for k in CORE_SIGNALS}
-    logs.update({k: np.full((batch, n_log), np.nan) for k, _, _ in internal_keys})
+    est_z, est_th, guid, ctrl = layers[0]
+    prefixed = (("guidance", 2), ("controller", 3), ("est_depth", 0), ("est_pitch", 1))
+    internal_keys = [(f"{prefix}.{name}", index, name) for prefix, index in prefixed
+                     for name in layers[0][index].internal_names]
+    names = _select_signals(log, list(CORE_SIGNALS) + [key for key, _, _ in internal_keys])
+    signals = {name: np.empty((batch, n_log), dtype=log_dtype) for name in names}
 
-    noise = sensors.stream(seeds)
     status = np.full(batch, STATUS_OK, dtype=object)
-    message = ["stayed within the envelope"] * batch
     t_fail = np.full(batch, np.nan)
-    alive = np.ones(batch, dtype=bool)
-    max_pitch = math.radians(envelope.max_pitch_deg)
-    delta = np.full(batch, delta0)
-    theta_ref_prev = None
-    chunk = np.empty((3, 0, batch))
+    blocks = []
+    for i, (lo, hi) in enumerate(zip(bounds[:-1], bounds[1:], strict=True)):
+        logs = _Logs({name: arr[lo:hi] for name, arr in signals.items()}, hi - lo, n_log)
+        plan = []
+        for index in (2, 3, 0, 1):  # guidance, controller, est_depth, est_pitch
+            pairs = [(logs.slot[key], name) for key, idx, name in internal_keys
+                     if idx == index and key in logs.slot]
+            if pairs:
+                plan.append((layers[i][index], pairs))
+        blocks.append(_Block(lo, hi, *layers[i], sensors.stream(seeds[lo:hi]), logs, plan,
+                             status[lo:hi], t_fail[lo:hi], ["stayed within the envelope"] * (hi - lo)))
 
-    with np.errstate(invalid="ignore", over="ignore", divide="ignore"):
-        for k in range(n_steps):
-            t = k * h
-            c = k % NOISE_CHUNK
-            if c == 0:
-                chunk = noise.draw(min(NOISE_CHUNK, n_steps - k))
-            w, q, z, th = x[0], x[1], x[2], x[3]
-            z_ref = np.full(batch, z_ref_all[k])
-            z_ref_dot = np.full(batch, z_ref_dot_all[k])
-            z_meas = z + chunk[0, c]
-            th_meas = th + chunk[1, c]
-            q_meas = q + chunk[2, c]
-            obs = Observation(t, z_meas, th_meas, q_meas, z_ref, z_ref_dot)
-
-            z_dot = -u * np.sin(th) + w * np.cos(th)
-            obs.z_e, obs.z_e_dot = est_z.step(
-                t, ChannelSample(z_meas - z_ref, z - z_ref, z_dot - z_ref_dot)
-            )
-            theta_ref = guidance.step(t, obs)
-            theta_ref_dot = (np.zeros(batch) if theta_ref_prev is None
-                             else (theta_ref - theta_ref_prev) / h)
-            theta_ref_prev = theta_ref
-            obs.theta_ref = theta_ref
-            obs.theta_e, obs.theta_e_dot = est_th.step(
-                t, ChannelSample(th_meas - theta_ref, th - theta_ref, q - theta_ref_dot,
-                                 q_meas - theta_ref_dot)
-            )
-            cmd = controller.step(t, obs)
-            target = np.clip(cmd, -delta_max, delta_max)
-            if rate_step < math.inf:
-                target = delta + np.clip(target - delta, -rate_step, rate_step)
-            delta = target
-
-            if k % log_every == 0:
-                j = k // log_every
-                row = {
-                    "z": z, "z_ref": z_ref, "theta": th, "theta_ref": theta_ref,
-                    "delta_s": delta, "delta_cmd": cmd, "w": w, "q": q,
-                    "z_meas": z_meas, "theta_meas": th_meas, "q_meas": q_meas,
-                    "z_e_hat": obs.z_e, "z_e_dot_hat": obs.z_e_dot,
-                    "theta_e_hat": obs.theta_e, "theta_e_dot_hat": obs.theta_e_dot,
-                    "alpha": np.arctan2(w, u),
-                    "ballast_mass": np.full(batch, ballast_mass(t, dvec[0], dvec[1], dvec[2])),
-                }
-                for key, value in row.items():
-                    logs[key][:, j] = value
-                for key, layer, name in internal_keys:
-                    logs[key][:, j] = layer.internals()[name]
-                if not np.all(alive):
-                    for key in logs:
-                        logs[key][~alive, j] = np.nan
-
-            kernel(x, delta, t, h, n_sub, p, dvec)
-
-            bad = alive & ~(
-                np.isfinite(x).all(axis=0)
-                & (np.abs(x[3]) <= max_pitch)
-                & (np.abs(x[2] - z_ref) <= envelope.max_depth_error)
-            )
-            if np.any(bad):
-                for b in np.flatnonzero(bad):
-                    status[b] = STATUS_DIVERGED
-                    t_fail[b] = t + h
-                    message[b] = _failure_reason(x[:, b], z_ref[b], t + h, envelope)
-                alive &= ~bad
-                x[:, ~alive] = np.nan
-                if not np.any(alive):
-                    break
+    if len(blocks) == 1:
+        _run_block(setup, blocks[0])
+    else:
+        with ThreadPoolExecutor(max_workers=len(blocks)) as pool:
+            futures = [pool.submit(_run_block, setup, blk) for blk in blocks]
+            try:
+                for future in futures:
+                    future.result()
+            except BaseException:  # an error in one block or an interrupt: stop the others
+                setup.stop.set()
+                raise
+    message = [m for blk in blocks for m in blk.message]
 
     meta = {
         "plant": plant.params.name,
-        "guidance": guidance.label(),
-        "controller": controller.label(),
+        "guidance": guid.label(),
+        "controller": ctrl.label(),
         "estimator": est_z.label(),
         "scenario": scenario.name,
         "h": h,
@@ -248,10 +419,262 @@ def simulate(
         "final_window": scenario.final_window,
         "step_size": scenario.step_size(),
         "trim_delta": delta0,
-        "u": u,
+        "u": plant.u,
     }
     t_log = t_grid[::log_every]
-    return Trajectory(t_log, logs, seeds, status.astype(str), message, t_fail, meta)
+    return Trajectory(t_log, signals, seeds, status.astype(str), message, t_fail, meta)
+
+
+def _run_block(setup: _Setup, blk: _Block) -> None:
+    """Simulate one block of runs to the end (or until all its runs failed)."""
+    # errstate is per thread (context): set it in the thread that computes
+    with np.errstate(invalid="ignore", over="ignore", divide="ignore"):
+        if setup.fused is not None:
+            _loop_fused(setup, blk)
+        else:
+            _loop_numpy(setup, blk)
+
+
+def _loop_fused(setup: _Setup, blk: _Block) -> None:
+    """The loop with the compiled step helpers (see the module notes)."""
+    fused = setup.fused
+    plant, envelope, h, n_sub, n_steps, log_every = (setup.plant, setup.envelope, setup.h, setup.n_sub,
+                                                      setup.n_steps, setup.log_every)
+    p, dvec = setup.p, setup.dvec
+    z_ref_list, z_ref_dot_list = setup.z_ref_list, setup.z_ref_dot_list
+    est_z, est_th, guidance, controller = blk.est_z, blk.est_th, blk.guidance, blk.controller
+    logs, internal_plan, noise = blk.logs, blk.internal_plan, blk.noise
+    status, t_fail, message = blk.status, blk.t_fail, blk.message
+    batch = blk.hi - blk.lo
+    slot, logging = logs.slot, bool(logs.arrays)
+
+    x = np.ascontiguousarray(np.repeat(setup.x0[:, None], batch, axis=1), dtype=np.float64)
+    xw, xq, xz, xth = x  # views: every kernel advances x in place
+    u = plant.u
+    delta_max = plant.delta_max
+    rate_step = math.inf if plant.rate_limit_deg is None else math.radians(plant.rate_limit_deg) * h
+    max_pitch = math.radians(envelope.max_pitch_deg)
+    max_err = envelope.max_depth_error
+    t_on, t_fill, water = float(dvec[0]), float(dvec[1]), float(dvec[2])
+
+    alive = np.ones(batch, dtype=bool)
+    dead = None  # mask of the failed runs, once there are any
+    bad = np.zeros(batch, dtype=bool)
+    delta = np.full(batch, setup.delta0)
+    theta_ref_prev = None
+    j = -1
+
+    measure, pitch_sample = fused.measure, fused.pitch_sample
+    command_advance, advance = fused.command_advance, fused.advance_checked
+    m_slots, p_slots, c_slots = (logs.slots(fused.MEASURE_LOG), logs.slots(fused.PITCH_LOG),
+                                 logs.slots(fused.COMMAND_LOG))
+    m_none, p_none, c_none = (np.full(len(s), -1, dtype=np.int64) for s in (m_slots, p_slots, c_slots))
+    row0 = logs.rows[0]
+    f64 = np.dtype(np.float64)
+    noise_buf = np.zeros((batch, min(NOISE_CHUNK, n_steps), 3))
+    chunk = noise_buf
+    stop = setup.stop
+
+    for k in range(n_steps):
+        t = k * h
+        c = k % NOISE_CHUNK
+        if c == 0:
+            if stop.is_set():  # another block failed: give up
+                return
+            chunk = _draw_run_major(noise, min(NOISE_CHUNK, n_steps - k), noise_buf)
+        z_ref_k = z_ref_list[k]
+        lg = logging and k % log_every == 0
+        if lg:
+            j = k // log_every
+            row = logs.row(j)
+            sl_m, sl_p, sl_c = m_slots, p_slots, c_slots
+        else:
+            row, sl_m, sl_p, sl_c = row0, m_none, p_none, c_none
+
+        # one fresh array per step for every engine-made signal a plug-in sees (views of it)
+        m = np.empty((13, batch))
+        measure(x, chunk, c, z_ref_k, z_ref_dot_list[k], u, m, row, sl_m, t, t_on, t_fill, water)
+        (z_ref, z_ref_dot, z_meas, th_meas, q_meas, y_z, y_z_true, ydot_z_true,
+         s_y, s_true, s_rate, s_meas, new) = m
+        obs = Observation(t, z_meas, th_meas, q_meas, z_ref, z_ref_dot)
+        z_e, z_e_dot = obs.z_e, obs.z_e_dot = est_z.step(t, ChannelSample(y_z, y_z_true, ydot_z_true))
+        theta_ref = guidance.step(t, obs)
+
+        first = theta_ref_prev is None
+        try:
+            ok = pitch_sample(xth, xq, th_meas, q_meas, theta_ref, theta_ref if first else theta_ref_prev,
+                              h, first, m, row, sl_p, z_e, z_e_dot) == 0
+        except TypeError:  # a plug-in output that is not a float64 array
+            ok = False
+        if not ok:
+            theta_ref_dot = np.zeros(batch) if first else (theta_ref - theta_ref_prev) / h
+            s_y, s_true = th_meas - theta_ref, xth - theta_ref
+            s_rate, s_meas = xq - theta_ref_dot, q_meas - theta_ref_dot
+            if lg:
+                _log_values(row, slot, {"theta_ref": theta_ref, "z_e_hat": z_e, "z_e_dot_hat": z_e_dot})
+        theta_ref_prev = theta_ref
+        obs.theta_ref = theta_ref
+        th_e, th_e_dot = obs.theta_e, obs.theta_e_dot = est_th.step(
+            t, ChannelSample(s_y, s_true, s_rate, s_meas))
+        cmd = controller.step(t, obs)
+
+        try:
+            n_bad = command_advance(x, cmd, delta, delta_max, rate_step, new, row, sl_c, th_e, th_e_dot,
+                                    t, h, n_sub, p, dvec, alive, z_ref_k, max_pitch, max_err, bad)
+        except TypeError:
+            n_bad = -1
+        if n_bad < 0:  # numpy for this step's command, then the compiled advance
+            new = np.minimum(np.maximum(cmd, -delta_max), delta_max)  # = np.clip, NaN kept
+            if rate_step < math.inf:
+                new = delta + np.clip(new - delta, -rate_step, rate_step)
+            if lg:
+                _log_values(row, slot, {"delta_s": new, "delta_cmd": cmd, "theta_e_hat": th_e,
+                                        "theta_e_dot_hat": th_e_dot})
+            new = np.ascontiguousarray(np.broadcast_to(new, (batch,)), dtype=f64)
+            n_bad = advance(x, new, t, h, n_sub, p, dvec, alive, z_ref_k, max_pitch, max_err, bad)
+        delta = new
+
+        if lg:
+            for layer, pairs in internal_plan:
+                state = layer.internals()
+                for s, name in pairs:
+                    row[s] = state[name]
+            if dead is not None:
+                row[:, dead] = np.nan
+            logs.written(j)
+        if n_bad:
+            dead = _record_failures(x, bad, alive, status, t_fail, message, z_ref_k, t + h, envelope)
+            if not np.any(alive):
+                break
+    if logging:
+        logs.finish(j + 1)
+
+
+def _loop_numpy(setup: _Setup, blk: _Block) -> None:
+    """The plain numpy loop, for any plant kernel."""
+    kernel, plant, envelope, h, n_sub, n_steps, log_every = (
+        setup.kernel, setup.plant, setup.envelope, setup.h, setup.n_sub, setup.n_steps, setup.log_every)
+    p, dvec = setup.p, setup.dvec
+    z_ref_list, z_ref_dot_list = setup.z_ref_list, setup.z_ref_dot_list
+    est_z, est_th, guidance, controller = blk.est_z, blk.est_th, blk.guidance, blk.controller
+    logs, internal_plan, noise = blk.logs, blk.internal_plan, blk.noise
+    status, t_fail, message = blk.status, blk.t_fail, blk.message
+    batch = blk.hi - blk.lo
+    slot, logging = logs.slot, bool(logs.arrays)
+
+    x = np.ascontiguousarray(np.repeat(setup.x0[:, None], batch, axis=1), dtype=np.float64)
+    xw, xq, xz, xth = x  # views: every kernel advances x in place
+    u = plant.u
+    delta_max = plant.delta_max
+    rate_step = math.inf if plant.rate_limit_deg is None else math.radians(plant.rate_limit_deg) * h
+    max_pitch = math.radians(envelope.max_pitch_deg)
+    max_err = envelope.max_depth_error
+    t_on, t_fill, water = float(dvec[0]), float(dvec[1]), float(dvec[2])
+
+    alive = np.ones(batch, dtype=bool)
+    dead = None
+    delta = np.full(batch, setup.delta0)
+    theta_ref_prev = None
+    chunk = np.empty((3, 0, batch))
+    j = -1
+
+    for k in range(n_steps):
+        t = k * h
+        c = k % NOISE_CHUNK
+        if c == 0:
+            chunk = noise.draw(min(NOISE_CHUNK, n_steps - k))
+        z_ref_k = z_ref_list[k]
+        z_ref = np.full(batch, z_ref_k)
+        z_ref_dot = np.full(batch, z_ref_dot_list[k])
+        z_meas = xz + chunk[0, c]
+        th_meas = xth + chunk[1, c]
+        q_meas = xq + chunk[2, c]
+        obs = Observation(t, z_meas, th_meas, q_meas, z_ref, z_ref_dot)
+
+        z_dot = -u * np.sin(xth) + xw * np.cos(xth)
+        z_e, z_e_dot = obs.z_e, obs.z_e_dot = est_z.step(
+            t, ChannelSample(z_meas - z_ref, xz - z_ref, z_dot - z_ref_dot))
+        theta_ref = guidance.step(t, obs)
+        theta_ref_dot = (np.zeros(batch) if theta_ref_prev is None
+                         else (theta_ref - theta_ref_prev) / h)
+        theta_ref_prev = theta_ref
+        obs.theta_ref = theta_ref
+        th_e, th_e_dot = obs.theta_e, obs.theta_e_dot = est_th.step(
+            t, ChannelSample(th_meas - theta_ref, xth - theta_ref, xq - theta_ref_dot,
+                             q_meas - theta_ref_dot))
+        cmd = controller.step(t, obs)
+        target = np.minimum(np.maximum(cmd, -delta_max), delta_max)  # = np.clip, NaN kept
+        if rate_step < math.inf:
+            target = delta + np.clip(target - delta, -rate_step, rate_step)
+        delta = target
+
+        if logging and k % log_every == 0:
+            j = k // log_every
+            row = logs.row(j)
+            _log_values(row, slot, {
+                "z": xz, "z_ref": z_ref, "theta": xth, "theta_ref": theta_ref,
+                "delta_s": delta, "delta_cmd": cmd, "w": xw, "q": xq,
+                "z_meas": z_meas, "theta_meas": th_meas, "q_meas": q_meas,
+                "z_e_hat": z_e, "z_e_dot_hat": z_e_dot,
+                "theta_e_hat": th_e, "theta_e_dot_hat": th_e_dot,
+                "alpha": lambda: np.arctan2(xw, u),
+                "ballast_mass": lambda t=t: ballast_mass(t, t_on, t_fill, water),
+            })
+            for layer, pairs in internal_plan:
+                state = layer.internals()
+                for s, name in pairs:
+                    row[s] = state[name]
+            if dead is not None:
+                row[:, dead] = np.nan
+            logs.written(j)
+
+        kernel(x, delta, t, h, n_sub, p, dvec)
+        bad = alive & ~(
+            np.isfinite(x).all(axis=0)
+            & (np.abs(xth) <= max_pitch)
+            & (np.abs(xz - z_ref_k) <= max_err)
+        )
+        if np.any(bad):
+            dead = _record_failures(x, bad, alive, status, t_fail, message, z_ref_k, t + h, envelope)
+            if not np.any(alive):
+                break
+    if logging:
+        logs.finish(j + 1)
+
+
+def _draw_run_major(noise, n: int, out: np.ndarray) -> np.ndarray:
+    """The next ``n`` steps of noise in run-major layout: ``out[b, i, channel]``.
+
+    For the standard :class:`plants.sensors.NoiseStream` each run's generator
+    fills its own contiguous block (``standard_normal(out=...)`` draws exactly
+    what ``NoiseStream.draw`` draws, in the same order), which avoids the
+    strided scatter of ``draw``; any other
+    stream is drawn with its ``draw`` and transposed.  Tested to be identical.
+    """
+    rngs = getattr(noise, "_rngs", None)
+    if type(noise) is NoiseStream and rngs is not None and len(rngs) == out.shape[0]:
+        block = out[:, :n]
+        if not noise.active:
+            block[...] = 0.0
+            return out
+        for b, rng in enumerate(rngs):
+            rng.standard_normal(out=out[b, :n])
+        block *= noise.stds
+        return out
+    out[:, :n] = np.transpose(noise.draw(n), (2, 1, 0))
+    return out
+
+
+def _record_failures(x, bad, alive, status, t_fail, message, z_ref, t, envelope) -> np.ndarray:
+    """Mark the runs in ``bad`` diverged at ``t``, set their state to NaN; returns ``~alive``."""
+    for b in np.flatnonzero(bad):
+        status[b] = STATUS_DIVERGED
+        t_fail[b] = t
+        message[b] = _failure_reason(x[:, b], z_ref, t, envelope)
+    alive &= ~bad
+    dead = ~alive
+    x[:, dead] = np.nan
+    return dead
 
 
 def _failure_reason(xb: np.ndarray, z_ref: float, t: float, env: Envelope) -> str:

@@ -2,10 +2,18 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from bench.plugin import ChannelSample, Estimator, check_positive
 from bench.registry import ESTIMATORS
+
+_add = np.add
+_multiply = np.multiply
+
+FULL_WEIGHTS_MAX = 4096
+"""Batches up to this size keep their weights repeated over the runs (see ``reset``)."""
 
 
 def fit_weights(n: int, h: float, degree: int) -> np.ndarray:
@@ -76,50 +84,94 @@ class Differentiator(Estimator):
         if self.n_filter < 2:
             raise ValueError(f"differentiator: n_filter must be at least 2, got {self.n_filter}")
         k, n = int(self.k), int(self.n_filter)
+        td = float(self.td)
+        h = float(h)
         p = fit_weights(k, h, 2)
-        # rows: y, y_dot, y_ddot = 2 * c2
-        self.quad_w_ = np.stack([p[0], p[1], 2.0 * p[2]])[:, None, :]
-        self.line_w_ = fit_weights(n, h, 1)[0]
-        self.h_ = float(h)
+        # The filter is linear, and each step is computed as three weighted sums (numpy
+        # reductions along the rows of small blocks, vectorised over the runs):
+        #   steps 1-2   a = c . window - (6 / td^2) y_hat - (4 / td) y_hat_dot,
+        #               c = 2 p2 + (6 / td^2) p0 + (4 / td) p1
+        #               (one sum instead of three fits; equal up to round-off);
+        #   step 3      a_f = line . (last n_filter values of a);
+        #   step 4      [a_f, y_hat, y_hat_dot]_next = T [a_f, y_hat, y_hat_dot],
+        #               T = [[1, 0, 0], [h^2 / 2, 1, h], [h, 0, 1]].
+        # The state block X = [a_f; y_hat; y_hat_dot] (3, width) feeds steps 1-2 and 4.
+        g_a, g_v = 6.0 / td**2, 4.0 / td
+        self.h_ = h
         self.batch_ = batch
-        # doubled ring buffers: a sample is written at i and i + n, so the
-        # window ending at i is the contiguous slice [i + 1, i + n + 1)
-        self.ybuf_ = np.zeros((batch, 2 * k))
-        self.abuf_ = np.zeros((batch, 2 * n))
-        self.yi_ = 0
-        self.ai_ = 0
+        self.k_, self.n_ = k, n
+        # Time-major doubled ring buffers (rows are instants, columns runs): a sample is
+        # written at rows i and i + k, so the window ending at i is the contiguous block of
+        # rows [i + 1, i + k + 1).  Every sum runs along rows in the same order for every
+        # run; a batch of one gets a spare column so that numpy reduces it in that order
+        # too (batch invariance, bit for bit).
+        width = max(batch, 2)
+        self.ybuf_ = np.zeros((2 * k, width))
+        self.abuf_ = np.zeros((2 * n, width))
+        self.ytmp_ = np.zeros((k + 2, width))
+        self.atmp_ = np.zeros((n, width))
+        self.ttmp_ = np.zeros((3, 3, width))
+        self.x_ = np.zeros((3, width))
+        acc_w = (2.0 * p[2] + g_a * p[0] + g_v * p[1])[:, None]
+        state_w = np.array([[-g_a], [-g_v]])
+        line_w = fit_weights(n, h, 1)[0][:, None]
+        taylor = np.array([[1.0, 0.0, 0.0], [0.5 * h * h, 1.0, h], [h, 0.0, 1.0]])[:, :, None]
+        if width <= FULL_WEIGHTS_MAX:  # weights repeated over the runs: numpy multiplies two
+            # plain arrays 2x faster than it broadcasts a column (identical products)
+            acc_w, state_w, line_w, taylor = (np.repeat(w, width, axis=-1)
+                                              for w in (acc_w, state_w, line_w, taylor))
+        # per step: the ring rows to write and the windows to read, cycling with the step count
+        period = k * n // math.gcd(k, n)
+        self.plan_ = [
+            (self.ybuf_[i::k, :batch], self.ybuf_[i + 1:i + k + 1],
+             self.abuf_[j::n, :batch], self.abuf_[j + 1:j + n + 1])
+            for i, j in ((s % k, s % n) for s in range(1, period + 1))
+        ]
+        x = self.x_
+        self.ops_ = (self.ytmp_[:k], acc_w, x[1:], state_w, self.ytmp_[k:], self.ytmp_, self.atmp_,
+                     line_w, x[0], taylor, x, self.ttmp_)
+        self.pos_ = -1
         self.started_ = False
         self.y_hat_ = np.zeros(batch)
         self.y_hat_dot_ = np.zeros(batch)
         self.a_f_ = np.zeros(batch)
+        self.seen_ = (None, None)
 
     def step(self, t: float, sample: ChannelSample) -> tuple[np.ndarray, np.ndarray]:
         y = sample.y
-        k, n = int(self.k), int(self.n_filter)
+        batch = self.batch_
         first = not self.started_
         if first:
-            self.ybuf_[:] = y[:, None]
+            self.ybuf_[:, :batch] = y
             self.y_hat_ = y.copy()
             self.started_ = True
-        i = self.yi_ = (self.yi_ + 1) % k
-        self.ybuf_[:, i] = y
-        self.ybuf_[:, i + k] = y
-        window = self.ybuf_[:, i + 1:i + k + 1]
-        y_nom, yd_nom, ydd_nom = (window[None, :, :] * self.quad_w_).sum(axis=2)
-        td = self.td
-        a = ydd_nom - 6.0 * (self.y_hat_ - y_nom) / td**2 - 4.0 * (self.y_hat_dot_ - yd_nom) / td
+        y_hat, y_hat_dot = self.y_hat_, self.y_hat_dot_
+        seen_hat, seen_dot = self.seen_
+        if y_hat is not seen_hat or y_hat_dot is not seen_dot:  # state set from outside (start, a test)
+            self.x_[1, :batch] = y_hat
+            self.x_[2, :batch] = y_hat_dot
+        pos = self.pos_ = (self.pos_ + 1) % len(self.plan_)
+        y_write, y_window, a_write, a_window = self.plan_[pos]
+        fit, acc_w, state, state_w, fit_state, terms, line, line_w, a_f_row, taylor, x, taylor_terms = (
+            self.ops_)
+        # 1-2: quadratic fit of the window and planned acceleration, one weighted sum
+        y_write[...] = y
+        _multiply(y_window, acc_w, fit)
+        _multiply(state, state_w, fit_state)
+        a = _add.reduce(terms, 0)[:batch]
+        # 3: intercept of the straight line through the last n_filter accelerations
         if first:
-            self.abuf_[:] = a[:, None]
-        j = self.ai_ = (self.ai_ + 1) % n
-        self.abuf_[:, j] = a
-        self.abuf_[:, j + n] = a
-        a_f = (self.abuf_[:, j + 1:j + n + 1] * self.line_w_).sum(axis=1)
-        out = self.y_hat_, self.y_hat_dot_
-        h = self.h_
-        self.y_hat_ = self.y_hat_ + h * self.y_hat_dot_ + 0.5 * h * h * a_f
-        self.y_hat_dot_ = self.y_hat_dot_ + h * a_f
-        self.a_f_ = a_f
-        return out
+            self.abuf_[:, :batch] = a
+        a_write[...] = a
+        _multiply(a_window, line_w, line)
+        _add.reduce(line, 0, None, a_f_row)
+        # 4: second-order Taylor step to the next sample (fresh arrays for the outputs)
+        _multiply(taylor, x, taylor_terms)
+        nxt = _add.reduce(taylor_terms, 1)
+        state[...] = nxt[1:]
+        self.a_f_, self.y_hat_, self.y_hat_dot_ = nxt[:, :batch]
+        self.seen_ = (self.y_hat_, self.y_hat_dot_)
+        return y_hat, y_hat_dot
 
     def internals(self) -> dict[str, np.ndarray]:
         return {"y_hat": self.y_hat_, "y_hat_dot": self.y_hat_dot_, "a_f": self.a_f_}

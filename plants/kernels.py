@@ -1,22 +1,107 @@
-"""Compiled (numba) RK4 kernel for the vertical-plane model.
+"""Compiled (numba) kernels: the RK4 plant step and the closed loop's fused helpers.
 
 The same :func:`plants.vertical.rhs` source is compiled for scalars and looped
 over runs, so the numba and numpy paths evaluate identical formulas; tests
 check that they agree to round-off.  Importing this module raises
-``ImportError`` when numba is unavailable, and the plant falls back to numpy.
+``ImportError`` when numba is unavailable, and the plant falls back to numpy
+(and :func:`bench.simulate.simulate` to its pure-numpy loop).
+
+Every kernel treats each run (column) with the same scalar code, whatever the
+batch size, the position of the run or the thread that computes it; no
+fast-math flags are set.  A run's result therefore never depends on the rest
+of the batch (batch invariance holds bit for bit).
+
+Besides :func:`rk4_advance`, the plant's public kernel, three helpers fuse the
+engine's per-step glue, which in numpy costs a dozen array calls each (see
+:mod:`bench.simulate`):
+
+* :func:`measure`: noisy measurements, the depth reference, the depth
+  channel's sample;
+* :func:`pitch_sample`: the pitch channel's sample once the guidance has run;
+* :func:`command_advance`: saturation and rate limit of the command, then RK4
+  over one control period for the runs still alive and the envelope test
+  (:func:`advance_checked` without the command part).
+
+They also write the engine's logged signals into a staging row, and release
+the GIL (``nogil``), so that blocks of runs can be simulated in threads.
 """
 
 from __future__ import annotations
 
+import hashlib
+import math
+from pathlib import Path
+
 import numba
+import numpy as np
 
 from plants import vertical
+
+
+def _drop_stale_cache() -> None:
+    """Delete numba's on-disk cache of this module when ``plants/vertical.py`` changed.
+
+    numba keys its cache on this file only, so an edit of the inlined
+    :func:`plants.vertical.rhs` would otherwise keep running the old compiled
+    equations.  A stamp of ``vertical.py``'s text sits beside the cache.
+    """
+    cache = Path(__file__).with_name("__pycache__")
+    stamp = cache / "kernels.vertical.sha256"
+    digest = hashlib.sha256(Path(vertical.__file__).read_bytes()).hexdigest()
+    try:
+        if stamp.exists() and stamp.read_text() == digest:
+            return
+        for f in cache.glob("kernels.*.nb[ic]"):
+            f.unlink()
+        cache.mkdir(exist_ok=True)
+        stamp.write_text(digest)
+    except OSError:  # read-only install: numba then caches elsewhere or not at all
+        pass
+
+
+_drop_stale_cache()
 
 _rhs = numba.njit(cache=True, inline="always")(vertical.rhs)
 _ballast = numba.njit(cache=True, inline="always")(vertical.ballast_mass)
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")
+def _consts(p, d):
+    """The packed parameters and disturbance as tuples (registers, not memory)."""
+    return ((p[0], p[1], p[2], p[3], p[4], p[5], p[6], p[7], p[8], p[9], p[10], p[11], p[12],
+             p[13], p[14], p[15], p[16], p[17], p[18], p[19], p[20], p[21], p[22]),
+            (d[0], d[1], d[2], d[3], d[4]))
+
+
+@numba.njit(cache=True, inline="always")
+def _period(w, q, z, th, de, t0, dt, n_sub, p, d):
+    """One run over one control period: ``n_sub`` RK4 sub-steps, elevator held.
+
+    ``p`` and ``d`` are the tuples of :func:`_consts`: loaded once per call
+    instead of from memory in every stage (about 25 % faster; same values).
+    """
+    half = 0.5 * dt
+    sixth = dt / 6.0
+    for i in range(n_sub):
+        t = t0 + i * dt
+        dm1 = _ballast(t, d[0], d[1], d[2])
+        dm2 = _ballast(t + half, d[0], d[1], d[2])
+        dm4 = _ballast(t + dt, d[0], d[1], d[2])
+        k1w, k1q, k1z, k1t = _rhs(w, q, z, th, de, dm1, p, d)
+        k2w, k2q, k2z, k2t = _rhs(w + half * k1w, q + half * k1q, z + half * k1z,
+                                  th + half * k1t, de, dm2, p, d)
+        k3w, k3q, k3z, k3t = _rhs(w + half * k2w, q + half * k2q, z + half * k2z,
+                                  th + half * k2t, de, dm2, p, d)
+        k4w, k4q, k4z, k4t = _rhs(w + dt * k3w, q + dt * k3q, z + dt * k3z,
+                                  th + dt * k3t, de, dm4, p, d)
+        w = w + sixth * (k1w + 2.0 * k2w + 2.0 * k3w + k4w)
+        q = q + sixth * (k1q + 2.0 * k2q + 2.0 * k3q + k4q)
+        z = z + sixth * (k1z + 2.0 * k2z + 2.0 * k3z + k4z)
+        th = th + sixth * (k1t + 2.0 * k2t + 2.0 * k3t + k4t)
+    return w, q, z, th
+
+
+@numba.njit(cache=True, nogil=True)
 def rk4_advance(x, delta, t0, h, n_sub, p, d):
     """Advance states ``x`` (shape ``(4, B)``) over one control period, in place.
 
@@ -24,33 +109,230 @@ def rk4_advance(x, delta, t0, h, n_sub, p, d):
     held constant; ballast water evaluated at every stage time.
     """
     dt = h / n_sub
-    half = 0.5 * dt
-    sixth = dt / 6.0
-    nb = x.shape[1]
-    for b in range(nb):
-        w = x[0, b]
-        q = x[1, b]
-        z = x[2, b]
-        th = x[3, b]
-        de = delta[b]
-        for i in range(n_sub):
-            t = t0 + i * dt
-            dm1 = _ballast(t, d[0], d[1], d[2])
-            dm2 = _ballast(t + half, d[0], d[1], d[2])
-            dm4 = _ballast(t + dt, d[0], d[1], d[2])
-            k1w, k1q, k1z, k1t = _rhs(w, q, z, th, de, dm1, p, d)
-            k2w, k2q, k2z, k2t = _rhs(w + half * k1w, q + half * k1q, z + half * k1z,
-                                      th + half * k1t, de, dm2, p, d)
-            k3w, k3q, k3z, k3t = _rhs(w + half * k2w, q + half * k2q, z + half * k2z,
-                                      th + half * k2t, de, dm2, p, d)
-            k4w, k4q, k4z, k4t = _rhs(w + dt * k3w, q + dt * k3q, z + dt * k3z,
-                                      th + dt * k3t, de, dm4, p, d)
-            w = w + sixth * (k1w + 2.0 * k2w + 2.0 * k3w + k4w)
-            q = q + sixth * (k1q + 2.0 * k2q + 2.0 * k3q + k4q)
-            z = z + sixth * (k1z + 2.0 * k2z + 2.0 * k3z + k4z)
-            th = th + sixth * (k1t + 2.0 * k2t + 2.0 * k3t + k4t)
+    pt, dd = _consts(p, d)
+    for b in range(x.shape[1]):
+        w, q, z, th = _period(x[0, b], x[1, b], x[2, b], x[3, b], delta[b], t0, dt, n_sub, pt, dd)
         x[0, b] = w
         x[1, b] = q
         x[2, b] = z
         x[3, b] = th
     return x
+
+
+# -- fused helpers of the closed loop (bench.simulate) ------------------------------------
+#
+# Arguments that come from plug-ins are typed float64 1-D of any layout, with fixed
+# signatures: an array of another dtype, read-only or not an array raises TypeError, and a
+# wrong length makes the kernel return -1 before writing anything; the engine then falls
+# back to numpy for that step.  A logging row ``row`` (float64, shape (n, B)) receives
+# signal ``i`` of the kernel's list in row ``slots[i]`` when that is >= 0.
+
+MEASURE_LOG = ("z", "z_ref", "theta", "w", "q", "z_meas", "theta_meas", "q_meas", "alpha",
+               "ballast_mass")
+"""Signals :func:`measure` can log, in the order of its ``slots``."""
+PITCH_LOG = ("theta_ref", "z_e_hat", "z_e_dot_hat")
+"""Signals :func:`pitch_sample` can log, in the order of its ``slots``."""
+COMMAND_LOG = ("delta_s", "delta_cmd", "theta_e_hat", "theta_e_dot_hat")
+"""Signals :func:`command_advance` can log, in the order of its ``slots``."""
+PITCH_ROW = 8
+"""First row of the step array where :func:`pitch_sample` writes (after :func:`measure`'s 8)."""
+
+_t = numba.types
+_F8 = _t.float64
+_V = _F8[:]  # plug-in arrays: any layout
+_M = _F8[:, ::1]
+_S = _t.int64[::1]
+_BOOL = _t.boolean[::1]
+_ROW = _F8[:, :]
+
+
+def _sigs(make):
+    return [make(_ROW)]
+
+
+@numba.njit(_sigs(lambda row: _t.void(_M, _F8[:, :, ::1], _t.int64, _F8, _F8, _F8, _M, row, _S, _F8,
+                                       _F8, _F8, _F8)),
+            cache=True, nogil=True)
+def measure(x, noise, c, z_ref, z_ref_dot, u, out, row, slots, t, t_on, t_fill, water):
+    """Measurements and the depth channel's sample at one control instant.
+
+    ``x`` is ``(4, B)`` ``[w, q, z, theta]``; ``noise`` a run-major chunk
+    ``(B, n, 3)`` (depth, pitch, gyro) of which step ``c`` is used; ``out``
+    ``(8, B)`` receives ``z_ref, z_ref_dot, z_meas, theta_meas, q_meas`` and the
+    depth-error sample ``z_meas - z_ref``, ``z - z_ref``, ``z_dot - z_ref_dot``.
+    Logs :data:`MEASURE_LOG` (``alpha = atan2(w, u)``; the ballast water at
+    time ``t`` from ``t_on, t_fill, water``).
+    """
+    dm = _ballast(t, t_on, t_fill, water) if slots[9] >= 0 else 0.0
+    for b in range(x.shape[1]):
+        w = x[0, b]
+        q = x[1, b]
+        z = x[2, b]
+        th = x[3, b]
+        z_meas = z + noise[b, c, 0]
+        th_meas = th + noise[b, c, 1]
+        q_meas = q + noise[b, c, 2]
+        out[0, b] = z_ref
+        out[1, b] = z_ref_dot
+        out[2, b] = z_meas
+        out[3, b] = th_meas
+        out[4, b] = q_meas
+        out[5, b] = z_meas - z_ref
+        out[6, b] = z - z_ref
+        z_dot = -u * np.sin(th) + w * np.cos(th)
+        out[7, b] = z_dot - z_ref_dot
+        if slots[0] >= 0:
+            row[slots[0], b] = z
+        if slots[1] >= 0:
+            row[slots[1], b] = z_ref
+        if slots[2] >= 0:
+            row[slots[2], b] = th
+        if slots[3] >= 0:
+            row[slots[3], b] = w
+        if slots[4] >= 0:
+            row[slots[4], b] = q
+        if slots[5] >= 0:
+            row[slots[5], b] = z_meas
+        if slots[6] >= 0:
+            row[slots[6], b] = th_meas
+        if slots[7] >= 0:
+            row[slots[7], b] = q_meas
+        if slots[8] >= 0:
+            row[slots[8], b] = np.arctan2(w, u)
+        if slots[9] >= 0:
+            row[slots[9], b] = dm
+
+
+@numba.njit(_sigs(lambda row: _t.int64(_V, _V, _V, _V, _V, _V, _F8, _t.boolean, _M, row, _S, _V, _V)),
+            cache=True, nogil=True)
+def pitch_sample(th, q, th_meas, q_meas, theta_ref, theta_ref_prev, h, first, out, row, slots,
+                 z_e, z_e_dot):
+    """The pitch channel's sample once the guidance has given ``theta_ref``.
+
+    Rows :data:`PITCH_ROW` to ``PITCH_ROW + 3`` of ``out`` ``(n, B)`` receive
+    ``theta_meas - theta_ref``, ``theta - theta_ref``, ``q - theta_ref_dot`` and
+    ``q_meas - theta_ref_dot``, with ``theta_ref_dot`` the backward difference
+    ``(theta_ref - theta_ref_prev) / h`` (zero when ``first``).  Logs
+    :data:`PITCH_LOG`.  Returns 0, or -1 (nothing written) when a plug-in
+    array does not have ``B`` elements.
+    """
+    nb = out.shape[1]
+    if (theta_ref.shape[0] != nb or theta_ref_prev.shape[0] != nb or z_e.shape[0] != nb
+            or z_e_dot.shape[0] != nb):
+        return -1
+    for b in range(nb):
+        ref = theta_ref[b]
+        rate = 0.0 if first else (ref - theta_ref_prev[b]) / h
+        out[PITCH_ROW, b] = th_meas[b] - ref
+        out[PITCH_ROW + 1, b] = th[b] - ref
+        out[PITCH_ROW + 2, b] = q[b] - rate
+        out[PITCH_ROW + 3, b] = q_meas[b] - rate
+        if slots[0] >= 0:
+            row[slots[0], b] = ref
+        if slots[1] >= 0:
+            row[slots[1], b] = z_e[b]
+        if slots[2] >= 0:
+            row[slots[2], b] = z_e_dot[b]
+    return 0
+
+
+@numba.njit(cache=True, inline="always")
+def _clip(v, lo, hi):
+    """``numpy.clip`` on a float: ``nan`` passes through."""
+    if v != v:
+        return v
+    if v < lo:
+        return lo
+    if v > hi:
+        return hi
+    return v
+
+
+@numba.njit(cache=True, inline="always")
+def _advance_run(x, de, t0, dt, n_sub, pt, dd, alive, z_ref, max_pitch, max_err, bad, b):
+    """Advance run ``b`` (elevator ``de``) if alive, test the envelope; 1 if it just failed."""
+    if not alive[b]:
+        bad[b] = False
+        return 0
+    w, q, z, th = _period(x[0, b], x[1, b], x[2, b], x[3, b], de, t0, dt, n_sub, pt, dd)
+    x[0, b] = w
+    x[1, b] = q
+    x[2, b] = z
+    x[3, b] = th
+    ok = (math.isfinite(w) and math.isfinite(q) and math.isfinite(z) and math.isfinite(th)
+          and abs(th) <= max_pitch and abs(z - z_ref) <= max_err)
+    bad[b] = not ok
+    return 0 if ok else 1
+
+
+def _command_signature(row):
+    c = _F8[::1]  # engine-owned vectors are contiguous (plug-in ones: any layout)
+    return _t.int64(_M, _V, c, _F8, _F8, c, row, _S, _V, _V, _F8, _F8, _t.int64, c, c, _BOOL,
+                    _F8, _F8, _F8, _BOOL)
+
+
+@numba.njit(cache=True)
+def _command_span(lo, hi, x, cmd, delta_prev, delta_max, rate_step, delta, row, slots, th_e, th_e_dot,
+                  t0, h, n_sub, p, d, alive, z_ref, max_pitch, max_err, bad):
+    """:func:`command_advance` for the runs ``lo <= b < hi``."""
+    dt = h / n_sub
+    pt, dd = _consts(p, d)
+    n_bad = 0
+    for b in range(lo, hi):
+        # saturation and rate limit, written out here: an inlined helper costs ~20 % speed
+        v = _clip(cmd[b], -delta_max, delta_max)
+        if rate_step < np.inf:
+            v = delta_prev[b] + _clip(v - delta_prev[b], -rate_step, rate_step)
+        delta[b] = v
+        if slots[0] >= 0:
+            row[slots[0], b] = v
+        if slots[1] >= 0:
+            row[slots[1], b] = cmd[b]
+        if slots[2] >= 0:
+            row[slots[2], b] = th_e[b]
+        if slots[3] >= 0:
+            row[slots[3], b] = th_e_dot[b]
+        n_bad += _advance_run(x, v, t0, dt, n_sub, pt, dd, alive, z_ref, max_pitch, max_err, bad, b)
+    return n_bad
+
+
+@numba.njit(_sigs(_command_signature), cache=True, nogil=True)
+def command_advance(x, cmd, delta_prev, delta_max, rate_step, delta, row, slots, th_e, th_e_dot,
+                    t0, h, n_sub, p, d, alive, z_ref, max_pitch, max_err, bad):
+    """Elevator from the command, logging, RK4 over one period and the envelope test.
+
+    ``delta[b]`` = ``cmd[b]`` clipped to ``+-delta_max`` (and moved by at most
+    ``rate_step`` from ``delta_prev[b]`` when that is finite); logs
+    :data:`COMMAND_LOG`; then as :func:`advance_checked`.  Returns the number
+    of runs that just failed, or -1 (nothing written) on a length mismatch.
+    """
+    nb = x.shape[1]
+    if cmd.shape[0] != nb or th_e.shape[0] != nb or th_e_dot.shape[0] != nb:
+        return -1
+    return _command_span(0, nb, x, cmd, delta_prev, delta_max, rate_step, delta, row, slots, th_e,
+                         th_e_dot, t0, h, n_sub, p, d, alive, z_ref, max_pitch, max_err, bad)
+
+
+@numba.njit(cache=True)
+def _advance_span(lo, hi, x, delta, t0, h, n_sub, p, d, alive, z_ref, max_pitch, max_err, bad):
+    """:func:`advance_checked` for the runs ``lo <= b < hi``."""
+    dt = h / n_sub
+    pt, dd = _consts(p, d)
+    n_bad = 0
+    for b in range(lo, hi):
+        n_bad += _advance_run(x, delta[b], t0, dt, n_sub, pt, dd, alive, z_ref, max_pitch, max_err, bad,
+                              b)
+    return n_bad
+
+
+@numba.njit(cache=True, nogil=True)
+def advance_checked(x, delta, t0, h, n_sub, p, d, alive, z_ref, max_pitch, max_err, bad):
+    """RK4 over one control period for the live runs, then the envelope test.
+
+    Runs with ``alive[b]`` false are left untouched (the engine keeps them at
+    NaN).  ``bad[b]`` is set for a live run whose new state is non-finite,
+    pitched beyond ``max_pitch`` or off the reference ``z_ref`` by more than
+    ``max_err``; returns the number of such runs.
+    """
+    return _advance_span(0, x.shape[1], x, delta, t0, h, n_sub, p, d, alive, z_ref, max_pitch, max_err,
+                         bad)

@@ -1,0 +1,336 @@
+"""The optimised engine against the plain-Python reference, the saved pre-optimisation
+results, and itself (kernels, blocks of runs, logging options, fallbacks).
+
+The reference (:mod:`bench.perf_reference`) is an independent scalar implementation of
+the same closed loop; agreement to 1e-9 over a whole run checks the engine's glue
+(sensors, channel samples, saturation, ZOH, RK4 sub-steps, ballast, envelope) as well as
+the proposed plug-ins.  ``tests/data/engine_regression.npz`` holds z, theta, theta_ref and
+delta_s of a noisy 120 s run with seeds=3 computed by the engine *before* the performance
+work (commit e3aca11).
+"""
+
+from __future__ import annotations
+
+import math
+import warnings
+from pathlib import Path
+
+import numpy as np
+import pytest
+from omegaconf import OmegaConf
+
+import bench.simulate as engine
+import plants
+from bench.perf_reference import poly_fit_weights, simulate_reference
+from bench.scenario import Scenario
+from bench.simulate import Envelope, simulate
+from controllers.proposed import ProposedController
+from estimators.differentiator import Differentiator, fit_weights
+from estimators.truth import Truth
+from guidance.proposed import ProposedGuidance
+
+ROOT = Path(__file__).resolve().parents[1]
+FIXTURE = Path(__file__).with_name("data") / "engine_regression.npz"
+METRIC_KEYS = ("z", "theta", "theta_ref", "delta_s")
+TOL = 1e-9
+
+
+def make_plant(backend="auto", **overrides):
+    cfg = OmegaConf.to_container(OmegaConf.load(ROOT / "conf" / "plant" / "remus100.yaml"))
+    cfg.pop("_target_")
+    cfg["backend"] = backend
+    cfg.update(overrides)
+    plant = plants.make_plant(**cfg)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", UserWarning)
+        plant.trim()
+    return plant
+
+
+def cascade(**kw):
+    return (ProposedGuidance(**kw.pop("guidance", {})), ProposedController(**kw.pop("controller", {})),
+            Differentiator(**kw.pop("estimator", {})))
+
+
+def assert_close(a, b, keys=None, tol=TOL):
+    keys = keys or sorted(set(a.signals) & set(b.signals))
+    for key in keys:
+        x, y = a[key], b[key]
+        assert x.shape == y.shape, key
+        np.testing.assert_array_equal(np.isnan(x), np.isnan(y), err_msg=key)
+        np.testing.assert_allclose(x, y, rtol=0, atol=tol, err_msg=key)
+    assert list(a.status) == list(b.status)
+    assert a.message == b.message
+    np.testing.assert_array_equal(a.t_fail, b.t_fail)
+
+
+def assert_identical(a, i, b, j):
+    assert a.signals.keys() == b.signals.keys()
+    for key in a.signals:
+        np.testing.assert_array_equal(a[key][i], b[key][j], err_msg=key)
+    assert a.status[i] == b.status[j] and a.message[i] == b.message[j]
+    np.testing.assert_array_equal(a.t_fail[i], b.t_fail[j])
+
+
+# --------------------------------------------------------------------------------------
+# the reference as an oracle
+# --------------------------------------------------------------------------------------
+@pytest.mark.parametrize("backend", ["numba", "numpy"])
+def test_reference_matches_engine_noise_free(backend):
+    """Ideal sensors, ballast, 60 s: every logged signal to 1e-9 (both plant backends)."""
+    plant = make_plant(backend)
+    scen = Scenario(duration=60.0, final_window=30.0)
+    args = (plant, *cascade(), scen, plants.Sensors(ideal=True), plants.Ballast(onset=20.0))
+    eng = simulate(*args, seeds=1)
+    ref = simulate_reference(*args, seeds=1)
+    assert eng.signals.keys() == ref.signals.keys()
+    assert_close(eng, ref)
+    assert np.ptp(eng["z"]) > 1.5 and np.ptp(eng["delta_s"]) > 0.05  # a real manoeuvre
+
+
+def test_reference_matches_engine_noisy_with_options():
+    """Noisy sensors (same streams), rate limit, bounded guidance, a pair of estimators,
+    log decimation, two seeds: to 1e-9."""
+    plant = make_plant("numba", rate_limit_deg=20.0)
+    scen = Scenario(kind="sine", amplitude=2.0, period=30.0, duration=40.0, final_window=20.0)
+    guid = ProposedGuidance(alpha_max_deg=15.0, theta_max_deg=30.0)
+    est = (Differentiator(), Differentiator(td=1.5, k=6, n_filter=5))
+    args = (plant, guid, ProposedController(sigma=0.2), est, scen, plants.Sensors(), plants.Ballast(onset=10))
+    eng = simulate(*args, seeds=[3, 8], log_every=3)
+    ref = simulate_reference(*args, seeds=[3, 8], log_every=3)
+    assert_close(eng, ref)
+
+
+def test_reference_matches_engine_on_divergence():
+    """Runs leaving the envelope: same failure step, message and NaN tail."""
+    plant = make_plant("numba")
+    args = (plant, *cascade(), Scenario(duration=30.0, final_window=10.0), plants.Sensors(),
+            plants.Ballast())
+    env = Envelope(max_pitch_deg=14.72)  # some seeds cross it, some do not
+    eng = simulate(*args, seeds=8, envelope=env)
+    ref = simulate_reference(*args, seeds=8, envelope=env)
+    assert 0 < np.sum(eng.status == "diverged") < 8
+    assert_close(eng, ref)
+
+
+def test_reference_fit_weights_agree_with_engine():
+    for n, degree in ((10, 2), (10, 1), (5, 1), (3, 2)):
+        np.testing.assert_allclose(poly_fit_weights(n, 0.05, degree), fit_weights(n, 0.05, degree),
+                                   rtol=1e-9, atol=1e-9)
+
+
+def test_reference_refuses_other_plugins():
+    with pytest.raises(TypeError, match="only the proposed cascade"):
+        simulate_reference(make_plant(), ProposedGuidance(), ProposedController(), Truth(),
+                           Scenario(duration=1.0, final_window=0.5))
+
+
+# --------------------------------------------------------------------------------------
+# kernels
+# --------------------------------------------------------------------------------------
+def test_numba_and_numpy_kernels_agree():
+    """The compiled and the numpy RK4 advance agree to round-off over 400 periods."""
+    numba_plant, numpy_plant = make_plant("numba"), make_plant("numpy")
+    assert numba_plant.kernel() is not numpy_plant.kernel()
+    rng = np.random.default_rng(0)
+    x0 = np.repeat(numba_plant.trim()[0][:, None], 5, axis=1) + rng.normal(0, 0.02, (4, 5))
+    dvec = plants.Ballast(onset=5.0, fill_time=3.0).pack(numba_plant.params)
+    xa, xb = x0.copy(), x0.copy()
+    for k in range(400):
+        delta = np.clip(numba_plant.trim()[1] + 0.1 * np.sin(0.05 * k + np.arange(5)), -0.2, 0.2)
+        numba_plant.kernel()(xa, delta, 0.05 * k, 0.05, 5, numba_plant.p, dvec)
+        numpy_plant.kernel()(xb, delta, 0.05 * k, 0.05, 5, numpy_plant.p, dvec)
+    np.testing.assert_allclose(xa, xb, rtol=1e-12, atol=1e-13)
+    assert np.ptp(xa[3]) > 0.05  # the states moved
+
+
+def test_engine_backends_agree():
+    """Whole closed loop, noisy: fused numba path against the plain numpy loop."""
+    args = (*cascade(), Scenario(duration=30.0, final_window=10.0), plants.Sensors(), plants.Ballast(onset=5))
+    a = simulate(make_plant("numba"), *args, seeds=3)
+    b = simulate(make_plant("numpy"), *args, seeds=3)
+    assert_close(a, b, tol=1e-10)
+
+
+# --------------------------------------------------------------------------------------
+# results unchanged by the optimisation
+# --------------------------------------------------------------------------------------
+@pytest.mark.parametrize("backend", ["auto", "numpy"])
+def test_results_unchanged_against_saved_run(backend):
+    """Noisy 120 s run, seeds=3, ballast: z, theta, theta_ref, delta_s as before, to 1e-9."""
+    saved = np.load(FIXTURE)
+    tr = simulate(make_plant(backend), *cascade(), Scenario(), plants.Sensors(), plants.Ballast(), seeds=3)
+    np.testing.assert_array_equal(tr.t, saved["t"])
+    np.testing.assert_array_equal(tr.seeds, saved["seeds"])
+    for key in METRIC_KEYS:
+        assert tr[key].shape == saved[key].shape
+        np.testing.assert_allclose(tr[key], saved[key], rtol=0, atol=TOL, err_msg=key)
+    assert np.all(tr.success)
+
+
+def test_batch_invariance_16():
+    """Run i of a batch of 16 equals seed i simulated alone, bit for bit."""
+    args = (make_plant(), *cascade(), Scenario(duration=20.0, final_window=10.0), plants.Sensors(),
+            plants.Ballast(onset=5.0))
+    batch = simulate(*args, seeds=16)
+    for i in (0, 7, 15):
+        assert_identical(batch, i, simulate(*args, seeds=[i]), 0)
+
+
+def test_blocks_of_runs_in_threads_change_nothing(monkeypatch):
+    """A batch split into blocks simulated in threads equals the unsplit batch, bit for bit,
+    including runs that fail (status, message, NaN tails)."""
+    n = 2 * engine.BLOCK_MIN_RUNS + 3
+    args = (make_plant(), *cascade(), Scenario(duration=8.0, final_window=4.0), plants.Sensors(),
+            plants.Ballast())
+    env = Envelope(max_pitch_deg=14.72)  # the pitch peaks near 14.7 deg at about 4 s
+    monkeypatch.setenv("DEPTHBENCH_THREADS", "2")
+    split = simulate(*args, seeds=n, envelope=env)
+    monkeypatch.setenv("DEPTHBENCH_THREADS", "1")
+    whole = simulate(*args, seeds=n, envelope=env)
+    assert 0 < np.sum(whole.status == "diverged") < n
+    for i in range(n):
+        assert_identical(split, i, whole, i)
+
+
+class FailingController(ProposedController):
+    def step(self, t, obs):
+        if t >= 0.5:
+            raise RuntimeError("controller failed on purpose")
+        return super().step(t, obs)
+
+
+def test_an_error_in_a_block_propagates(monkeypatch):
+    monkeypatch.setenv("DEPTHBENCH_THREADS", "2")
+    with pytest.raises(RuntimeError, match="on purpose"):
+        simulate(make_plant(), ProposedGuidance(), FailingController(), Differentiator(),
+                 Scenario(duration=2.0, final_window=1.0), seeds=2 * engine.BLOCK_MIN_RUNS)
+
+
+# --------------------------------------------------------------------------------------
+# logging options
+# --------------------------------------------------------------------------------------
+@pytest.fixture(scope="module")
+def full_run():
+    args = (make_plant(), *cascade(), Scenario(duration=20.0, final_window=10.0), plants.Sensors(),
+            plants.Ballast(onset=5.0))
+    return args, simulate(*args, seeds=2)
+
+
+def test_log_selection_does_not_change_results(full_run):
+    args, full = full_run
+    metrics = simulate(*args, seeds=2, log="metrics")
+    assert list(metrics.signals) == list(engine.METRIC_SIGNALS)
+    for key in metrics.signals:
+        np.testing.assert_array_equal(metrics[key], full[key])
+    some = simulate(*args, seeds=2, log=["est_pitch.a_f", "alpha", "z"], log_every=7)
+    assert list(some.signals) == ["z", "alpha", "est_pitch.a_f"]
+    for key in some.signals:
+        np.testing.assert_array_equal(some[key], full[key][:, ::7])
+    none = simulate(*args, seeds=2, log="none")
+    assert none.signals == {} and list(none.status) == list(full.status)
+    f32 = simulate(*args, seeds=2, log="metrics", log_dtype=np.float32)
+    assert f32["z"].dtype == np.float32
+    np.testing.assert_array_equal(f32["z"], full["z"].astype(np.float32))
+    assert all(v.flags.c_contiguous for v in full.signals.values())
+
+
+def test_log_metrics_is_enough_for_the_metrics(full_run):
+    from bench.metrics import compute_metrics
+
+    args, full = full_run
+    a = compute_metrics(full)
+    b = compute_metrics(simulate(*args, seeds=2, log="metrics"))
+    np.testing.assert_array_equal(a["value"].to_numpy(), b["value"].to_numpy())
+
+
+def test_bad_log_options():
+    args = (make_plant(), *cascade(), Scenario(duration=1.0, final_window=0.5))
+    with pytest.raises(ValueError, match="unknown log preset 'everything'"):
+        simulate(*args, log="everything")
+    with pytest.raises(ValueError, match=r"cannot log unknown signals \['depth'\]"):
+        simulate(*args, log=["z", "depth"])
+    with pytest.raises(ValueError, match="log_dtype must be a numpy floating-point type"):
+        simulate(*args, log_dtype=np.int32)
+
+
+# --------------------------------------------------------------------------------------
+# compiled glue: plug-in outputs it cannot take fall back to numpy
+# --------------------------------------------------------------------------------------
+class Float32Guidance(ProposedGuidance):
+    def step(self, t, obs):
+        return super().step(t, obs).astype(np.float32)
+
+
+class ReadOnlyController(ProposedController):
+    def step(self, t, obs):
+        return np.broadcast_to(super().step(t, obs), (len(obs.z_meas),))  # a read-only view
+
+
+class StridedController(ProposedController):
+    def step(self, t, obs):
+        return np.repeat(super().step(t, obs), 2)[::2]  # float64, not contiguous
+
+
+@pytest.mark.parametrize("guidance, controller", [
+    (Float32Guidance(), ProposedController()),
+    (ProposedGuidance(), ReadOnlyController()),
+    (ProposedGuidance(), StridedController()),
+])
+def test_unusual_plugin_outputs(guidance, controller):
+    """The fused loop accepts any float64 array and falls back to numpy for the rest:
+    it agrees with the plain numpy loop."""
+    args = (guidance, controller, Differentiator(), Scenario(duration=10.0, final_window=5.0),
+            plants.Sensors(), plants.Ballast(onset=2.0))
+    a = simulate(make_plant("numba"), *args, seeds=2)
+    b = simulate(make_plant("numpy"), *args, seeds=2)
+    assert_close(a, b, tol=1e-10)
+
+
+def test_run_major_noise_equals_the_stream():
+    from bench.simulate import _draw_run_major
+
+    seeds = np.array([4, 0, 9])
+    for sensors in (plants.Sensors(), plants.Sensors(ideal=True)):
+        draws = sensors.stream(seeds)
+        fast = sensors.stream(seeds)
+        buf = np.full((3, 40, 3), np.nan)
+        for n in (40, 17):
+            np.testing.assert_array_equal(_draw_run_major(fast, n, buf)[:, :n].transpose(2, 1, 0),
+                                          draws.draw(n))
+
+
+def test_perf_quick(tmp_path, capsys):
+    """``depthbench-perf --quick`` runs and writes its figures."""
+    import json
+
+    from bench.perf import main
+
+    out = tmp_path / "perf.json"
+    assert main(["--quick", "--batches", "1,4", "--duration", "2", "--json", str(out)]) == 0
+    text = capsys.readouterr().out
+    assert "Throughput" in text and "reference" in text
+    figures = json.loads(out.read_text())
+    assert set(figures["engine"]) == {"all", "metrics"}
+    assert figures["engine"]["all"]["4"]["ok_runs"] == 4
+    assert figures["reference"]["1"]["runs_per_s"] > 0
+    assert math.isfinite(figures["time_linearity"])
+
+
+def test_numba_cache_is_dropped_when_the_model_source_changes(tmp_path, monkeypatch):
+    """A changed plants/vertical.py must invalidate the compiled kernels' disk cache."""
+    from plants import kernels
+
+    cache = tmp_path / "__pycache__"
+    cache.mkdir()
+    (cache / "kernels.rk4_advance-1.py311.nbi").write_text("index")
+    (cache / "kernels.rk4_advance-1.py311.1.nbc").write_text("code")
+    (cache / "kernels.vertical.sha256").write_text("an old digest")
+    monkeypatch.setattr(kernels, "__file__", str(tmp_path / "kernels.py"))
+    kernels._drop_stale_cache()
+    assert not list(cache.glob("*.nb[ic]"))
+    digest = (cache / "kernels.vertical.sha256").read_text()
+    (cache / "kernels.keep-1.py311.nbi").write_text("index")
+    kernels._drop_stale_cache()  # same source: the cache is kept
+    assert (cache / "kernels.keep-1.py311.nbi").exists()
+    assert (cache / "kernels.vertical.sha256").read_text() == digest
