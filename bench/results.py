@@ -7,6 +7,7 @@ place with :func:`os.replace`, so a crash never leaves a half-written result.
 from __future__ import annotations
 
 import contextlib
+import functools
 import importlib.metadata
 import json
 import os
@@ -60,8 +61,9 @@ def write_table(table: pd.DataFrame, stem: str | Path) -> list[Path]:
     ]
 
 
-def versions() -> dict[str, Any]:
-    """Package versions, Python, platform and the git commit of the code (if any)."""
+@functools.cache
+def _versions() -> dict[str, Any]:
+    """Package versions, Python, platform and the git commit, looked up once per process."""
     out: dict[str, Any] = {"python": platform.python_version(), "platform": platform.platform()}
     for name in PACKAGES:
         try:
@@ -82,6 +84,11 @@ def versions() -> dict[str, Any]:
     except (OSError, subprocess.SubprocessError):
         out["git_commit"] = None
     return out
+
+
+def versions() -> dict[str, Any]:
+    """Package versions, Python, platform and the git commit of the code (if any)."""
+    return dict(_versions())
 
 
 def write_versions(path: str | Path) -> Path:

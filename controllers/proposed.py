@@ -77,15 +77,18 @@ class ProposedController(Controller):
         d0 = initial_elevator(plant, self.d0)
         self.d_hat_ = np.full(batch, d0)
         self.acc_ = np.zeros(batch)
+        self.c6_ = 6.0 / self.tc**2
+        self.c4_ = 4.0 / self.tc
+        self.gain_ = self.h_ * self.sigma_ * self.m_theta_
 
     def step(self, t: float, obs: Observation) -> np.ndarray:
-        tc = self.tc
-        acc = -6.0 * obs.theta_e / tc**2 - 4.0 * obs.theta_e_dot / tc
+        acc = -(self.c6_ * obs.theta_e) - self.c4_ * obs.theta_e_dot
         raw = self.m_theta_ * acc + self.d_hat_
-        cmd = np.clip(raw, -self.delta_max_, self.delta_max_)
-        inc = self.h_ * self.sigma_ * self.m_theta_ * acc
+        cmd = np.minimum(np.maximum(raw, -self.delta_max_), self.delta_max_)
+        inc = self.gain_ * acc
         if self.anti_windup:
-            inc = np.where((raw != cmd) & (np.sign(inc) == np.sign(raw)), 0.0, inc)
+            # skip the update while saturated and pushing further out (raw*inc > 0)
+            inc = inc * ~((raw != cmd) & (raw * inc > 0))
         self.d_hat_ = self.d_hat_ + inc
         self.acc_ = acc
         return cmd

@@ -70,15 +70,19 @@ class ProposedGuidance(Guidance):
         self.alpha_max_ = math.inf if self.alpha_max_deg is None else np.radians(self.alpha_max_deg)
         self.theta_max_ = math.inf if self.theta_max_deg is None else np.radians(self.theta_max_deg)
         self.alpha_hat_ = np.zeros(batch)
+        self.c6_ = 6.0 / self.tf**2
+        self.c4_ = 4.0 / self.tf
+        self.l2_ = self.lookahead**2
+        self.gain_ = -self.h_ / (self.speed_ * self.lookahead)
 
     def step(self, t: float, obs: Observation) -> np.ndarray:
         ze, ze_dot = obs.z_e, obs.z_e_dot
-        L, tf = self.lookahead, self.tf
-        theta_g = np.arctan(ze / L) + self.alpha_hat_
+        theta_g = np.arctan(ze / self.lookahead) + self.alpha_hat_
         if self.theta_max_deg is not None:
             theta_g = np.clip(theta_g, -self.theta_max_, self.theta_max_)
-        m_z = -np.sqrt(ze * ze + L * L) / (self.speed_ * L)
-        alpha = self.alpha_hat_ + self.h_ * m_z * (-6.0 * ze / tf**2 - 4.0 * ze_dot / tf)
+        # h * M_z * acc with M_z = -sqrt(ze^2 + L^2) / (U L)
+        alpha = self.alpha_hat_ + self.gain_ * np.sqrt(ze * ze + self.l2_) * (
+            -(self.c6_ * ze) - self.c4_ * ze_dot)
         if self.alpha_max_deg is not None:
             alpha = np.clip(alpha, -self.alpha_max_, self.alpha_max_)
         self.alpha_hat_ = alpha
