@@ -39,12 +39,15 @@ def build(cfg: DictConfig) -> dict[str, Any]:
     return parts
 
 
-def execute(parts: dict[str, Any], seeds, h: float = 0.05, log_every: int = 1):
-    """Simulate built parts and score them: returns ``(trajectory, metrics table)``."""
+def execute(parts: dict[str, Any], seeds, h: float = 0.05, log_every: int = 1, log: str = "all"):
+    """Simulate built parts and score them: returns ``(trajectory, metrics table)``.
+
+    ``log="metrics"`` keeps only the signals the indices need (large batches).
+    """
     traj = simulate(
         parts["plant"], parts["guidance"], parts["controller"], parts["estimator"],
         parts["scenario"], sensors=parts["sensors"], disturbance=parts["disturbance"],
-        seeds=seeds, h=h, log_every=log_every, envelope=parts["envelope"],
+        seeds=seeds, h=h, log_every=log_every, envelope=parts["envelope"], log=log,
     )
     dist = parts["disturbance"].pack(parts["plant"].params)
     traj.meta["disturbance_vector"] = dist.tolist()
@@ -92,7 +95,7 @@ def run(
     parts = build(cfg)
     parts.update(objects)
     return execute(parts, seeds=seeds if not isinstance(seeds, int) else range(seeds),
-                   h=cfg.h if h is None else h, log_every=cfg.log_every)
+                   h=cfg.h if h is None else h, log_every=cfg.log_every, log=cfg.log)
 
 
 def resolved_yaml(cfg: DictConfig) -> str:

@@ -39,7 +39,7 @@ def run_job(cfg: DictConfig, out: Path, label: str) -> pd.DataFrame:
     write_versions(out / "versions.json")
     parts = build(cfg)
     traj, table = execute(parts, seeds=range(int(cfg.seeds)), h=float(cfg.h),
-                          log_every=int(cfg.log_every))
+                          log_every=int(cfg.log_every), log=str(cfg.log))
     table["job"] = label
     write_table(table, out / "metrics")
     write_table(summarise(table, by=["job"]), out / "summary")
@@ -63,22 +63,22 @@ def run_job(cfg: DictConfig, out: Path, label: str) -> pd.DataFrame:
 
 def report_replay(cfg: DictConfig, traj, plant, out: Path) -> None:
     """For replay runs: compare with the independent integration and print the sub-step study."""
-    from bench.api import build as build_parts
     from bench.validate import replay_check, substep_convergence
-
-    if traj.status[0] != "ok":
-        print(f"\nreplay check skipped: the open-loop run {traj.message[0]}")
-        return
-    err, _, _ = replay_check(traj, plant)
-    print(f"\nreplay check: max |z_engine - z_independent| = {err:.3e} m over "
-          f"{traj.t[-1]:.1f} s at dt = {plant.dt} s (independent DOP853, rtol = atol = 1e-12)")
 
     def at(dt: float):
         c = cfg.copy()
         c.plant.dt = dt
-        parts = build_parts(c)
-        tr, _ = execute(parts, seeds=[0], h=float(cfg.h), log_every=1)
+        parts = build(c)
+        tr, _ = execute(parts, seeds=[0], h=float(cfg.h), log_every=1, log="all")
         return tr, parts["plant"]
+
+    if traj.status[0] != "ok":
+        print(f"\nreplay check skipped: the open-loop run {traj.message[0]}")
+        return
+    ref_traj, _ = at(plant.dt)  # run 0 with every signal logged, whatever cfg.log says
+    err, _, _ = replay_check(ref_traj, plant)
+    print(f"\nreplay check: max |z_engine - z_independent| = {err:.3e} m over "
+          f"{ref_traj.t[-1]:.1f} s at dt = {plant.dt} s (independent DOP853, rtol = atol = 1e-12)")
 
     h = float(cfg.h)
     table = substep_convergence(at, [h, h / 2, h / 4, h / 8])

@@ -13,6 +13,7 @@ defaults:
 seeds: 10               # number of seed indices 0..seeds-1 (common random numbers)
 h: 0.05                 # control period (s); plant.dt is the RK4 sub-step
 log_every: 1            # log every n-th control instant
+log: all                # signals to keep: all | metrics (only what the indices need) | none
 save_trajectory: false  # also write trajectory.parquet (SI units, radians)
 plot: true              # write figure.png (Fig. 3 style)
 results_dir: results    # where runs and sweeps are written (relative to the working directory)

@@ -127,3 +127,17 @@ def _current_umask() -> int:
     mask = os.umask(0)
     os.umask(mask)
     return mask
+
+
+def test_cli_replay_matches_independent_integration(tmp_path):
+    """The must-show of the model check: 1e-5 m over 30 s, fourth order on the smooth stretch."""
+    import re
+
+    proc = cli(["controller=replay", "scenario.duration=30", "scenario.final_window=10",
+                "disturbance=none", "sensors=ideal", "seeds=1", "log=metrics", "plot=false",
+                f"results_dir={tmp_path}"], tmp_path)
+    err = float(re.search(r"z_independent\| = ([0-9.e+-]+) m", proc.stdout).group(1))
+    assert err < 1e-5
+    table = pd.read_csv(next((tmp_path / "runs").iterdir()) / "replay_convergence.csv")
+    orders = table["order_smooth"].dropna().to_numpy()
+    assert len(orders) == 3 and ((orders > 3.7) & (orders < 4.3)).all()

@@ -25,7 +25,7 @@ from bench.simulate import simulate
 from bench.trajectory import STATUS_DIVERGED, STATUS_OK, Trajectory
 from controllers import tuning
 
-pytestmark = pytest.mark.filterwarnings("ignore:trim elevator.*:UserWarning")
+pytestmark = pytest.mark.filterwarnings("ignore:.*trim elevator.*:UserWarning")
 
 ROOT = Path(__file__).resolve().parents[1]
 CONF = ROOT / "conf"
