@@ -99,15 +99,23 @@ class Plugin:
         """Row key such as ``proposed[tf=6]`` built from non-default parameters."""
         sig = inspect.signature(type(self).__init__)
         changed = [
-            f"{k}={v}" for k, v in self.get_params().items()
+            f"{k}={np.asarray(v).tolist() if isinstance(v, np.ndarray) else v}"
+            for k, v in self.get_params().items()
             if sig.parameters[k].default is not inspect.Parameter.empty
-            and v != sig.parameters[k].default
+            and not _same(v, sig.parameters[k].default)
         ]
         return f"{self.name}[{','.join(changed)}]" if changed else self.name
 
     def internals(self) -> dict[str, np.ndarray]:
         """Current internal states, keyed by :attr:`internal_names` (arrays ``(B,)``)."""
         return {}
+
+
+def _same(value: Any, default: Any) -> bool:
+    """Whether a parameter equals its default (arrays compare element-wise)."""
+    if isinstance(value, np.ndarray) or isinstance(default, np.ndarray):
+        return bool(np.array_equal(np.asarray(value, dtype=object), np.asarray(default, dtype=object)))
+    return bool(value == default)
 
 
 class Estimator(Plugin):

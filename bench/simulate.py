@@ -82,18 +82,24 @@ class Envelope:
         self.max_depth_error = max_depth_error
 
 
-def check_windows(estimator: Estimator, controller: Controller, guidance: Guidance) -> None:
+def check_windows(
+    estimator: Estimator | Sequence[Estimator], controller: Controller, guidance: Guidance
+) -> None:
     """Warn when the planning windows break the paper's ordering ``td < tc < tf``.
 
     Only the plug-ins that have such a window (attributes ``td``, ``tc``,
-    ``tf``) take part; the ordering is a recommendation, not a requirement
-    (the paper itself runs ``tf = 6 < tc = 9``).
+    ``tf``) take part; with a pair of estimators the larger ``td`` counts.
+    Windows may be per-run arrays; the warning fires if any run breaks the
+    order.  The ordering is a recommendation, not a requirement (the paper
+    itself runs ``tf = 6 < tc = 9``).
     """
-    windows = [(n, getattr(p, n, None)) for n, p in
-               (("td", estimator), ("tc", controller), ("tf", guidance))]
+    estimators = estimator if isinstance(estimator, Sequence) else (estimator,)
+    tds = [np.max(e.td) for e in estimators if getattr(e, "td", None) is not None]
+    windows = [("td", max(tds) if tds else None), ("tc", getattr(controller, "tc", None)),
+               ("tf", getattr(guidance, "tf", None))]
     present = [(n, v) for n, v in windows if v is not None]
     for (n1, v1), (n2, v2) in zip(present, present[1:]):
-        if not v1 < v2:
+        if not np.all(np.asarray(v1) < np.asarray(v2)):
             warnings.warn(
                 f"planning windows break td < tc < tf: {n1} = {v1} s is not below {n2} = {v2} s "
                 "(legal, but the layers no longer converge in sequence)",
@@ -355,7 +361,7 @@ def simulate(
         est_z, est_th = _clone(pair[0]), _clone(pair[1])
         guid, ctrl = _clone(guidance), _clone(controller)
         if i == 0:
-            check_windows(est_z, ctrl, guid)
+            check_windows((est_z, est_th), ctrl, guid)
         n = bounds[i + 1] - bounds[i]
         with warnings.catch_warnings():
             if i > 0:  # the same resets as block 0's: do not repeat its warnings

@@ -277,12 +277,8 @@ def test_noise_stream_chunks_are_independent_of_chunk_size():
     assert not np.any(plants.Sensors(ideal=True).stream(seeds).draw(10))
 
 
-@pytest.mark.xfail(strict=True, raises=ValueError,
-                   reason="bench.simulate.check_windows compares windows with `not v1 < v2`, which "
-                          "fails for per-run (array) windows: 'truth value of an array ... ambiguous'")
 def test_per_run_windows_are_accepted(plant):
-    """DESIGN: parameters may be arrays of shape (B,).  Known bug, reported (simulate.py is
-    being optimised by someone else); strict xfail so that the fix is noticed."""
+    """DESIGN: parameters may be arrays of shape (B,); the window check handles them."""
     tr = run(plant, 2, controller=ProposedController(tc=np.array([9.0, 8.0])),
              scenario=Scenario(duration=1.0, final_window=0.5))
     assert list(tr.status) == ["ok", "ok"]
