@@ -16,7 +16,7 @@ import numpy as np
 import pandas as pd
 from hydra.core.hydra_config import HydraConfig
 from hydra.types import RunMode
-from omegaconf import DictConfig, OmegaConf
+from omegaconf import DictConfig
 
 from bench.api import build, execute, resolved_yaml
 from bench.metrics import summarise
@@ -43,7 +43,7 @@ def run_job(cfg: DictConfig, out: Path, label: str) -> pd.DataFrame:
     table["job"] = label
     write_table(table, out / "metrics")
     write_table(summarise(table, by=["job"]), out / "summary")
-    meta = {k: v for k, v in traj.meta.items()}
+    meta = dict(traj.meta)
     write_text(out / "meta.json", json.dumps(meta, indent=2, default=float) + "\n")
     preview = traj.run(0)
     preview.signals = {k: v for k, v in preview.signals.items() if k in PREVIEW_SIGNALS}
@@ -145,4 +145,4 @@ def main() -> None:
     app()
 
 
-__all__ = ["app", "main", "OmegaConf"]
+__all__ = ["app", "main"]
