@@ -153,6 +153,14 @@ class Controller(Plugin):
         """Return the elevator command (rad), already within ``+-plant.delta_max``."""
         raise NotImplementedError
 
+    def applied(self, delta: np.ndarray) -> None:
+        """Receive the elevator actually applied this period (after saturation and rate limit).
+
+        Called by the loop right after :meth:`step` when a subclass overrides
+        it (e.g. an observer fed with the applied input).  ``delta`` may be a
+        buffer the loop reuses: copy it to keep it.
+        """
+
 
 def check_positive(owner: str, **values: float) -> None:
     """Raise ``ValueError`` naming the first parameter that is not a positive finite number."""

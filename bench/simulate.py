@@ -449,6 +449,7 @@ def _loop_fused(setup: _Setup, blk: _Block) -> None:
     p, dvec = setup.p, setup.dvec
     z_ref_list, z_ref_dot_list = setup.z_ref_list, setup.z_ref_dot_list
     est_z, est_th, guidance, controller = blk.est_z, blk.est_th, blk.guidance, blk.controller
+    notify = type(controller).applied is not Controller.applied  # only call an overridden hook
     logs, internal_plan, noise = blk.logs, blk.internal_plan, blk.noise
     status, t_fail, message = blk.status, blk.t_fail, blk.message
     batch = blk.hi - blk.lo
@@ -539,6 +540,8 @@ def _loop_fused(setup: _Setup, blk: _Block) -> None:
             new = np.ascontiguousarray(np.broadcast_to(new, (batch,)), dtype=f64)
             n_bad = advance(x, new, t, h, n_sub, p, dvec, alive, z_ref_k, max_pitch, max_err, bad)
         delta = new
+        if notify:
+            controller.applied(delta)
 
         if lg:
             for layer, pairs in internal_plan:
@@ -563,6 +566,7 @@ def _loop_numpy(setup: _Setup, blk: _Block) -> None:
     p, dvec = setup.p, setup.dvec
     z_ref_list, z_ref_dot_list = setup.z_ref_list, setup.z_ref_dot_list
     est_z, est_th, guidance, controller = blk.est_z, blk.est_th, blk.guidance, blk.controller
+    notify = type(controller).applied is not Controller.applied  # only call an overridden hook
     logs, internal_plan, noise = blk.logs, blk.internal_plan, blk.noise
     status, t_fail, message = blk.status, blk.t_fail, blk.message
     batch = blk.hi - blk.lo
@@ -613,6 +617,8 @@ def _loop_numpy(setup: _Setup, blk: _Block) -> None:
         if rate_step < math.inf:
             target = delta + np.clip(target - delta, -rate_step, rate_step)
         delta = target
+        if notify:
+            controller.applied(delta)
 
         if logging and k % log_every == 0:
             j = k // log_every

@@ -39,7 +39,8 @@ class ADRC(Controller):
     matrix exponential of the augmented matrix.  Its poles are
     ``exp(-omega_o h)``, stable for every ``h`` (no forward-Euler limit).  The
     command at ``t_k`` uses the one-step prediction ``z_k`` (data up to
-    ``t_{k-1}``), then the ESO absorbs ``y_k`` and the applied ``u_k``.
+    ``t_{k-1}``), then the ESO absorbs ``y_k`` and the applied ``u_k`` (in
+    :meth:`applied`, called by the loop right after :meth:`step`).
     Feeding the applied input keeps ``z_3`` from winding up.
 
     ``b0 = plant.params.pitch_input_gain()`` (negative for REMUS-like
@@ -112,11 +113,8 @@ class ADRC(Controller):
         self.gamma_ = e[:3, 3:].copy()
         self.h_ = float(h)
         self.delta_max_ = plant.delta_max
-        self.rate_step_ = (math.inf if plant.rate_limit_deg is None
-                           else math.radians(plant.rate_limit_deg) * h)
         d0 = initial_elevator(plant, self.d0)
-        # the loop starts from the trim elevator; the rate limit acts from there
-        self.applied_ = np.full(batch, plant.trim()[1])
+        self.y_ = np.zeros(batch)
         self.z1_ = np.zeros(batch)
         self.z2_ = np.zeros(batch)
         self.z3_ = np.full(batch, -b0 * d0)
@@ -129,17 +127,16 @@ class ADRC(Controller):
             self.started_ = True
         wc = self.wc_
         raw = (wc * wc * (obs.theta_ref - self.z1_) - 2.0 * wc * self.z2_ - self.z3_) / self.b0_
-        cmd = np.clip(raw, -self.delta_max_, self.delta_max_)
-        applied = cmd
-        if self.rate_step_ < math.inf:
-            applied = self.applied_ + np.clip(cmd - self.applied_, -self.rate_step_, self.rate_step_)
-        self.applied_ = applied
-        f, g = self.phi_, self.gamma_
+        self.y_ = y
+        return np.clip(raw, -self.delta_max_, self.delta_max_)
+
+    def applied(self, delta: np.ndarray) -> None:
+        """ESO update with this period's measurement and the elevator the loop applied."""
+        f, g, y = self.phi_, self.gamma_, self.y_
         z1, z2, z3 = self.z1_, self.z2_, self.z3_
-        self.z1_ = f[0, 0] * z1 + f[0, 1] * z2 + f[0, 2] * z3 + g[0, 0] * applied + g[0, 1] * y
-        self.z2_ = f[1, 0] * z1 + f[1, 1] * z2 + f[1, 2] * z3 + g[1, 0] * applied + g[1, 1] * y
-        self.z3_ = f[2, 0] * z1 + f[2, 1] * z2 + f[2, 2] * z3 + g[2, 0] * applied + g[2, 1] * y
-        return cmd
+        self.z1_ = f[0, 0] * z1 + f[0, 1] * z2 + f[0, 2] * z3 + g[0, 0] * delta + g[0, 1] * y
+        self.z2_ = f[1, 0] * z1 + f[1, 1] * z2 + f[1, 2] * z3 + g[1, 0] * delta + g[1, 1] * y
+        self.z3_ = f[2, 0] * z1 + f[2, 1] * z2 + f[2, 2] * z3 + g[2, 0] * delta + g[2, 1] * y
 
     def internals(self) -> dict[str, np.ndarray]:
         return {"z1": self.z1_, "z2": self.z2_, "z3": self.z3_}

@@ -134,6 +134,8 @@ def run(plugin, group: str, plant, sig: dict[str, np.ndarray], channel: str | No
             assert isinstance(res, tuple) and len(res) == 2
         else:
             res = (plugin.step(k * H, observation(sig, k)),)
+            if group == "controller":  # as the loop does: report the applied elevator
+                plugin.applied(np.clip(res[0], -plant.delta_max, plant.delta_max))
         outputs.append(np.stack([np.array(r, dtype=float, copy=True) for r in res]))
         state = plugin.internals()
         assert sorted(state) == sorted(plugin.internal_names)
@@ -160,6 +162,7 @@ def controller_on(plant, ctrl, theta_e: np.ndarray, theta_e_dot: np.ndarray | No
         obs.theta_ref = ref
         obs.theta_e, obs.theta_e_dot = theta_e[:, k].copy(), theta_e_dot[:, k].copy()
         cmds[:, k] = ctrl.step(k * H, obs)
+        ctrl.applied(np.clip(cmds[:, k], -plant.delta_max, plant.delta_max))
     return cmds
 
 

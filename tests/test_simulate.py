@@ -282,3 +282,32 @@ def test_per_run_windows_are_accepted(plant):
     tr = run(plant, 2, controller=ProposedController(tc=np.array([9.0, 8.0])),
              scenario=Scenario(duration=1.0, final_window=0.5))
     assert list(tr.status) == ["ok", "ok"]
+
+
+class _Recorder(ProposedController):
+    """The proposed law, recording what the loop reports as applied."""
+
+    def reset(self, plant, h, batch):
+        super().reset(plant, h, batch)
+        self.seen_ = []
+
+    def applied(self, delta):
+        self.seen_.append(np.array(delta, copy=True))
+
+
+@pytest.mark.parametrize("backend", ["numba", "numpy"])
+def test_applied_hook_reports_saturated_rate_limited_elevator(backend, monkeypatch):
+    """Controller.applied receives exactly the logged (saturated, rate-limited) elevator."""
+    plant = make_plant(rate_limit_deg=2.0, backend=backend)
+    recorded = []
+    orig = _Recorder.reset
+
+    def keep(self, plant, h, batch):  # the loop works on a clone: capture it
+        orig(self, plant, h, batch)
+        recorded.append(self)
+
+    monkeypatch.setattr(_Recorder, "reset", keep)
+    tr = run(plant, 2, controller=_Recorder(), scenario=Scenario(duration=5.0, final_window=1.0))
+    seen = np.stack(recorded[0].seen_, axis=1)
+    np.testing.assert_array_equal(seen, tr["delta_s"])
+    assert np.max(np.abs(np.diff(tr["delta_s"], axis=1))) <= np.radians(2.0) * H + 1e-15
