@@ -236,6 +236,18 @@ class _Setup:
     z_ref_dot_list: list
     stop: threading.Event = dataclasses.field(default_factory=threading.Event)
 
+    def initial_state(self, batch: int) -> np.ndarray:
+        """The trimmed start for ``batch`` runs, C-contiguous ``(4, batch)``."""
+        return np.ascontiguousarray(np.repeat(self.x0[:, None], batch, axis=1), dtype=np.float64)
+
+    def limits(self) -> tuple[float, ...]:
+        """``u, delta_max, rate_step, max_pitch, max_err, t_on, t_fill, water`` as floats."""
+        plant, env, d = self.plant, self.envelope, self.dvec
+        rate = plant.rate_limit_deg
+        return (plant.u, plant.delta_max, math.inf if rate is None else math.radians(rate) * self.h,
+                math.radians(env.max_pitch_deg), env.max_depth_error,
+                float(d[0]), float(d[1]), float(d[2]))
+
 
 @dataclasses.dataclass
 class _Block:
@@ -444,8 +456,8 @@ def _run_block(setup: _Setup, blk: _Block) -> None:
 def _loop_fused(setup: _Setup, blk: _Block) -> None:
     """The loop with the compiled step helpers (see the module notes)."""
     fused = setup.fused
-    plant, envelope, h, n_sub, n_steps, log_every = (setup.plant, setup.envelope, setup.h, setup.n_sub,
-                                                      setup.n_steps, setup.log_every)
+    envelope, h, n_sub, n_steps, log_every = (setup.envelope, setup.h, setup.n_sub, setup.n_steps,
+                                              setup.log_every)
     p, dvec = setup.p, setup.dvec
     z_ref_list, z_ref_dot_list = setup.z_ref_list, setup.z_ref_dot_list
     est_z, est_th, guidance, controller = blk.est_z, blk.est_th, blk.guidance, blk.controller
@@ -455,14 +467,9 @@ def _loop_fused(setup: _Setup, blk: _Block) -> None:
     batch = blk.hi - blk.lo
     slot, logging = logs.slot, bool(logs.arrays)
 
-    x = np.ascontiguousarray(np.repeat(setup.x0[:, None], batch, axis=1), dtype=np.float64)
+    x = setup.initial_state(batch)
     xw, xq, xz, xth = x  # views: every kernel advances x in place
-    u = plant.u
-    delta_max = plant.delta_max
-    rate_step = math.inf if plant.rate_limit_deg is None else math.radians(plant.rate_limit_deg) * h
-    max_pitch = math.radians(envelope.max_pitch_deg)
-    max_err = envelope.max_depth_error
-    t_on, t_fill, water = float(dvec[0]), float(dvec[1]), float(dvec[2])
+    u, delta_max, rate_step, max_pitch, max_err, t_on, t_fill, water = setup.limits()
 
     alive = np.ones(batch, dtype=bool)
     dead = None  # mask of the failed runs, once there are any
@@ -561,8 +568,8 @@ def _loop_fused(setup: _Setup, blk: _Block) -> None:
 
 def _loop_numpy(setup: _Setup, blk: _Block) -> None:
     """The plain numpy loop, for any plant kernel."""
-    kernel, plant, envelope, h, n_sub, n_steps, log_every = (
-        setup.kernel, setup.plant, setup.envelope, setup.h, setup.n_sub, setup.n_steps, setup.log_every)
+    kernel, envelope, h, n_sub, n_steps, log_every = (
+        setup.kernel, setup.envelope, setup.h, setup.n_sub, setup.n_steps, setup.log_every)
     p, dvec = setup.p, setup.dvec
     z_ref_list, z_ref_dot_list = setup.z_ref_list, setup.z_ref_dot_list
     est_z, est_th, guidance, controller = blk.est_z, blk.est_th, blk.guidance, blk.controller
@@ -572,14 +579,9 @@ def _loop_numpy(setup: _Setup, blk: _Block) -> None:
     batch = blk.hi - blk.lo
     slot, logging = logs.slot, bool(logs.arrays)
 
-    x = np.ascontiguousarray(np.repeat(setup.x0[:, None], batch, axis=1), dtype=np.float64)
+    x = setup.initial_state(batch)
     xw, xq, xz, xth = x  # views: every kernel advances x in place
-    u = plant.u
-    delta_max = plant.delta_max
-    rate_step = math.inf if plant.rate_limit_deg is None else math.radians(plant.rate_limit_deg) * h
-    max_pitch = math.radians(envelope.max_pitch_deg)
-    max_err = envelope.max_depth_error
-    t_on, t_fill, water = float(dvec[0]), float(dvec[1]), float(dvec[2])
+    u, delta_max, rate_step, max_pitch, max_err, t_on, t_fill, water = setup.limits()
 
     alive = np.ones(batch, dtype=bool)
     dead = None
