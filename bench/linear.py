@@ -31,8 +31,7 @@ def pitch_loop_matrix(plant: VerticalPlane, tc: float, sigma: float | None = Non
     """State matrix of the proposed controller regulating pitch on the linearised plant."""
     sigma = 1.0 / tc if sigma is None else sigma
     a, b = _plant_jacobian(plant)
-    p = plant.params
-    m_theta = (p.Iyy - p.Mqd) / (p.Muuds * p.u**2)
+    m_theta = plant.params.pitch_control_inertia()
     # delta = m_theta * (k_th theta + k_q q) + D_hat
     k = np.zeros(5)
     k[TH], k[Q] = -6.0 / tc**2, -4.0 / tc
@@ -51,7 +50,7 @@ def cascade_matrix(
     sigma = 1.0 / tc if sigma is None else sigma
     a, b = _plant_jacobian(plant)
     p = plant.params
-    m_theta = (p.Iyy - p.Mqd) / (p.Muuds * p.u**2)
+    m_theta = p.pitch_control_inertia()
     n = 6
     D, AL = 4, 5
     # z_dot row of the plant (z_e_dot = z_dot for a constant reference), extended

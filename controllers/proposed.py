@@ -70,8 +70,7 @@ class ProposedController(Controller):
         else:  # one value per run, shape (B,)
             self.sigma_ = np.asarray(self.sigma, dtype=float)
         check_positive("proposed controller", sigma=self.sigma_)
-        p = plant.params
-        self.m_theta_ = (p.Iyy - p.Mqd) / (p.Muuds * p.u**2)
+        self.m_theta_ = plant.params.pitch_control_inertia()
         self.delta_max_ = plant.delta_max
         self.h_ = float(h)
         d0 = initial_elevator(plant, self.d0)

@@ -144,6 +144,10 @@ class PlantParams:
         """Pack the model coefficients in the order of :data:`FIELDS`."""
         return np.array([getattr(self, f) for f in FIELDS], dtype=float)
 
+    def pitch_control_inertia(self) -> float:
+        """``M_theta = (Iyy - Mqd) / (Muuds u^2)`` (rad per rad/s^2), the model gain of Qu (11)."""
+        return (self.Iyy - self.Mqd) / (self.Muuds * self.u**2)
+
     def pitch_input_gain(self) -> float:
         """``b = d(q_dot)/d(delta_s)`` (rad/s^2 per rad) from the mass-matrix inverse."""
         a = self.mass_matrix()
