@@ -43,7 +43,7 @@ def run_job(cfg: DictConfig, out: Path, label: str) -> pd.DataFrame:
     table["job"] = label
     write_table(table, out / "metrics")
     write_table(summarise(table, by=["job"]), out / "summary")
-    meta = dict(traj.meta)
+    meta = dict(traj.meta, job=label)
     write_text(out / "meta.json", json.dumps(meta, indent=2, default=float) + "\n")
     preview = traj.run(0)
     preview.signals = {k: v for k, v in preview.signals.items() if k in PREVIEW_SIGNALS}

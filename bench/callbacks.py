@@ -52,16 +52,14 @@ class AggregateSweep(Callback):
         write_text(sweep_dir / "sweep_table.txt", text + "\n")
         print("\ncombined sweep table (mean ± std over seeds, final window):")
         print(text)
-        jobs = sorted((p for p in sweep_dir.iterdir() if p.is_dir() and (p / "meta.json").exists()),
-                      key=_job_key)
-        previews = [(load_preview(j), j) for j in jobs]
-        previews = [(t, j) for t, j in previews if t is not None]
-        if previews and config.get("plot", True):
-            from bench.plotting import plot_runs
+        if config.get("plot", True):
+            jobs = sorted((p for p in sweep_dir.iterdir() if p.is_dir()), key=_job_key)
+            previews = [t for t in map(load_preview, jobs) if t is not None]
+            if previews:
+                from bench.plotting import plot_runs
 
-            labels = [_job_of(j) for _, j in previews]
-            plot_runs([t for t, _ in previews], labels, sweep_dir / "sweep_figure.png",
-                      title=f"sweep {sweep_dir.name}: seed 0 of each job")
+                plot_runs(previews, [t.meta["job"] for t in previews], sweep_dir / "sweep_figure.png",
+                          title=f"sweep {sweep_dir.name}: seed 0 of each job")
         print(f"\nsweep results written to {sweep_dir}")
 
 
@@ -69,8 +67,3 @@ def _job_key(job_dir: Path) -> tuple[int, str]:
     """Sort jobs by their number (Hydra's subdir), then by name."""
     name = job_dir.name
     return (int(name), "") if name.isdigit() else (1 << 30, name)
-
-
-def _job_of(job_dir: Path) -> str:
-    frame = pd.read_parquet(job_dir / "metrics.parquet", columns=["job"])
-    return str(frame["job"].iloc[0])
