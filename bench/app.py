@@ -75,7 +75,8 @@ def report_replay(cfg: DictConfig, traj, plant, out: Path) -> None:
     if traj.status[0] != "ok":
         print(f"\nreplay check skipped: the open-loop run {traj.message[0]}")
         return
-    ref_traj, _ = at(plant.dt)  # run 0 with every signal logged, whatever cfg.log says
+    # the check needs the full state of run 0: re-run only if the job did not log it
+    ref_traj = traj if {"w", "q", "theta"} <= traj.signals.keys() else at(plant.dt)[0]
     err, _, _ = replay_check(ref_traj, plant)
     print(f"\nreplay check: max |z_engine - z_independent| = {err:.3e} m over "
           f"{ref_traj.t[-1]:.1f} s at dt = {plant.dt} s (independent DOP853, rtol = atol = 1e-12)")
