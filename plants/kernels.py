@@ -66,6 +66,13 @@ _ballast = numba.njit(cache=True, inline="always")(vertical.ballast_mass)
 
 
 @numba.njit(cache=True, inline="always")
+def _log(row, slot, b, value):
+    """Write ``value`` to the staging row ``slot`` of run ``b`` when the signal is logged (slot >= 0)."""
+    if slot >= 0:
+        row[slot, b] = value
+
+
+@numba.njit(cache=True, inline="always")
 def _consts(p, d):
     """The packed parameters and disturbance as tuples (registers, not memory)."""
     return ((p[0], p[1], p[2], p[3], p[4], p[5], p[6], p[7], p[8], p[9], p[10], p[11], p[12],
@@ -181,26 +188,17 @@ def measure(x, noise, c, z_ref, z_ref_dot, u, out, row, slots, t, t_on, t_fill, 
         out[6, b] = z - z_ref
         z_dot = -u * np.sin(th) + w * np.cos(th)
         out[7, b] = z_dot - z_ref_dot
-        if slots[0] >= 0:
-            row[slots[0], b] = z
-        if slots[1] >= 0:
-            row[slots[1], b] = z_ref
-        if slots[2] >= 0:
-            row[slots[2], b] = th
-        if slots[3] >= 0:
-            row[slots[3], b] = w
-        if slots[4] >= 0:
-            row[slots[4], b] = q
-        if slots[5] >= 0:
-            row[slots[5], b] = z_meas
-        if slots[6] >= 0:
-            row[slots[6], b] = th_meas
-        if slots[7] >= 0:
-            row[slots[7], b] = q_meas
+        _log(row, slots[0], b, z)
+        _log(row, slots[1], b, z_ref)
+        _log(row, slots[2], b, th)
+        _log(row, slots[3], b, w)
+        _log(row, slots[4], b, q)
+        _log(row, slots[5], b, z_meas)
+        _log(row, slots[6], b, th_meas)
+        _log(row, slots[7], b, q_meas)
         if slots[8] >= 0:
             row[slots[8], b] = np.arctan2(w, u)
-        if slots[9] >= 0:
-            row[slots[9], b] = dm
+        _log(row, slots[9], b, dm)
 
 
 @numba.njit(_sigs(lambda row: _t.int64(_V, _V, _V, _V, _V, _V, _F8, _t.boolean, _M, row, _S, _V, _V)),
@@ -227,12 +225,9 @@ def pitch_sample(th, q, th_meas, q_meas, theta_ref, theta_ref_prev, h, first, ou
         out[PITCH_ROW + 1, b] = th[b] - ref
         out[PITCH_ROW + 2, b] = q[b] - rate
         out[PITCH_ROW + 3, b] = q_meas[b] - rate
-        if slots[0] >= 0:
-            row[slots[0], b] = ref
-        if slots[1] >= 0:
-            row[slots[1], b] = z_e[b]
-        if slots[2] >= 0:
-            row[slots[2], b] = z_e_dot[b]
+        _log(row, slots[0], b, ref)
+        _log(row, slots[1], b, z_e[b])
+        _log(row, slots[2], b, z_e_dot[b])
     return 0
 
 
@@ -284,14 +279,10 @@ def _command_span(lo, hi, x, cmd, delta_prev, delta_max, rate_step, delta, row, 
         if rate_step < np.inf:
             v = delta_prev[b] + _clip(v - delta_prev[b], -rate_step, rate_step)
         delta[b] = v
-        if slots[0] >= 0:
-            row[slots[0], b] = v
-        if slots[1] >= 0:
-            row[slots[1], b] = cmd[b]
-        if slots[2] >= 0:
-            row[slots[2], b] = th_e[b]
-        if slots[3] >= 0:
-            row[slots[3], b] = th_e_dot[b]
+        _log(row, slots[0], b, v)
+        _log(row, slots[1], b, cmd[b])
+        _log(row, slots[2], b, th_e[b])
+        _log(row, slots[3], b, th_e_dot[b])
         n_bad += _advance_run(x, v, t0, dt, n_sub, pt, dd, alive, z_ref, max_pitch, max_err, bad, b)
     return n_bad
 
