@@ -12,12 +12,11 @@ work (commit e3aca11).
 from __future__ import annotations
 
 import math
-import warnings
 from pathlib import Path
 
 import numpy as np
 import pytest
-from omegaconf import OmegaConf
+from _support import trimmed_plant
 
 import bench.simulate as engine
 import plants
@@ -29,22 +28,13 @@ from estimators.differentiator import Differentiator, fit_weights
 from estimators.truth import Truth
 from guidance.proposed import ProposedGuidance
 
-ROOT = Path(__file__).resolve().parents[1]
 FIXTURE = Path(__file__).with_name("data") / "engine_regression.npz"
 METRIC_KEYS = ("z", "theta", "theta_ref", "delta_s")
 TOL = 1e-9
 
 
 def make_plant(backend="auto", **overrides):
-    cfg = OmegaConf.to_container(OmegaConf.load(ROOT / "conf" / "plant" / "remus100.yaml"))
-    cfg.pop("_target_")
-    cfg["backend"] = backend
-    cfg.update(overrides)
-    plant = plants.make_plant(**cfg)
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", UserWarning)
-        plant.trim()
-    return plant
+    return trimmed_plant("remus100", backend=backend, **overrides)
 
 
 def cascade(**kw):

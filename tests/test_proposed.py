@@ -10,30 +10,17 @@ the characteristic polynomial is Qu 21:
 from __future__ import annotations
 
 import math
-import warnings
-from pathlib import Path
 
 import control
 import numpy as np
 import pytest
-from omegaconf import OmegaConf
+from _support import trimmed_plant
 
-import plants
 from bench.plugin import Observation
 from controllers.proposed import ProposedController
 from guidance.proposed import ProposedGuidance
 
-CONF = Path(__file__).resolve().parents[1] / "conf" / "plant"
-
-
-def make_plant(name: str = "remus100") -> plants.VerticalPlane:
-    cfg = OmegaConf.to_container(OmegaConf.load(CONF / f"{name}.yaml"))
-    cfg.pop("_target_")
-    plant = plants.make_plant(**cfg)
-    with warnings.catch_warnings():  # REMUS trims at -8.7 deg, more than half its range
-        warnings.simplefilter("ignore", UserWarning)
-        plant.trim()
-    return plant
+make_plant = trimmed_plant
 
 
 @pytest.fixture(scope="module")

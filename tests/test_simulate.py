@@ -9,7 +9,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from omegaconf import OmegaConf
+from _support import trimmed_plant
 
 import plants
 from bench.scenario import Scenario
@@ -19,21 +19,12 @@ from estimators.differentiator import Differentiator
 from estimators.truth import Truth
 from guidance.proposed import ProposedGuidance
 
-CONF = Path(__file__).resolve().parents[1] / "conf" / "plant"
 H = 0.05
 SCENARIO = Scenario(duration=30.0, final_window=10.0)
 N_STEPS = round(SCENARIO.duration / H)
 
 
-def make_plant(name="remus100", **overrides):
-    cfg = OmegaConf.to_container(OmegaConf.load(CONF / f"{name}.yaml"))
-    cfg.pop("_target_")
-    cfg.update(overrides)
-    plant = plants.make_plant(**cfg)
-    with warnings.catch_warnings():  # REMUS trims at -8.7 deg (> half the range): warned once
-        warnings.simplefilter("ignore", UserWarning)
-        plant.trim()
-    return plant
+make_plant = trimmed_plant
 
 
 @pytest.fixture(scope="module")

@@ -1,0 +1,28 @@
+"""Helpers shared by the test modules."""
+
+from __future__ import annotations
+
+import warnings
+from pathlib import Path
+
+from omegaconf import OmegaConf
+
+import plants
+
+PLANT_CONF = Path(__file__).resolve().parents[1] / "conf" / "plant"
+
+
+def trimmed_plant(name: str = "remus100", **overrides) -> plants.VerticalPlane:
+    """A plant from ``conf/plant/<name>.yaml`` with overrides, its trim already computed.
+
+    The trim is done with the 'more than half the elevator range' warning
+    silenced (REMUS trims at -8.7 deg of 13.6 deg), so tests see no noise.
+    """
+    cfg = OmegaConf.to_container(OmegaConf.load(PLANT_CONF / f"{name}.yaml"))
+    cfg.pop("_target_")
+    cfg.update(overrides)
+    plant = plants.make_plant(**cfg)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", UserWarning)
+        plant.trim()
+    return plant
