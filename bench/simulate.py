@@ -20,9 +20,10 @@ reproduces them):
   or its neighbours: a run's result never depends on the rest of the batch.
 * Plug-ins receive fresh arrays every step, as before (views of one array
   allocated per step), so a plug-in may keep references to its inputs.
-* Logs are preallocated, written time-major into a small staging block and
-  copied to the ``(B, n)`` arrays a block at a time; ``log`` selects signals,
-  ``log_every`` decimates, ``log_dtype`` may halve the memory.
+* Logs are preallocated time-major, ``(signal, instant, run)``, and written
+  in place by the kernels; the returned ``(B, n)`` arrays are transposed
+  views (Fortran-ordered).  ``log`` selects signals, ``log_every``
+  decimates, ``log_dtype`` may halve the memory.
 """
 
 from __future__ import annotations
@@ -55,11 +56,11 @@ METRIC_SIGNALS = ("z", "z_ref", "theta", "theta_ref", "delta_s", "z_e_hat", "the
 LOG_PRESETS = {"all": None, "metrics": METRIC_SIGNALS, "none": ()}
 """Named signal selections for ``simulate(log=...)`` (``None`` = every signal)."""
 
-BLOCK_MIN_RUNS = 128
-"""Smallest block of runs simulated by its own thread (batches of at least twice this split)."""
+BLOCK_MIN_RUNS = 1024
+"""Smallest block of runs simulated by its own thread (batches of at least twice this split).
 
-STAGE_BYTES = 8 * 2**20
-"""Size of the time-major staging block of the logs (bytes, at most, per block of runs)."""
+Smaller blocks lose more to the plug-ins' GIL-held numpy calls than the
+threads gain (measured in ``docs/performance.md``)."""
 
 
 class Envelope:
@@ -159,53 +160,31 @@ def _select_signals(log, available: list[str]) -> list[str]:
 
 
 class _Logs:
-    """The logs of a block of runs: rows of the final arrays and a staging block.
+    """The logs of a block of runs: time-major rows of one store, written in place.
 
-    A logged instant is written into one staging row (shape ``(n_signals, B)``,
-    contiguous per signal); every ``n_stage`` instants the block is copied,
-    transposed, into the final ``(B, n_log)`` arrays.  The staging row stride
-    is an odd number of cache lines so that this copy does not thrash one
-    cache set.  Staging is float64 whatever the log dtype (the copy rounds).
+    ``store`` has shape ``(n_signals, n_log, b)`` (a view of the batch's
+    store); row ``j``, ``store[:, j, :]``, receives instant ``j`` of every
+    signal, contiguous over the runs, straight from the kernels and the
+    plug-ins.  The returned ``(B, n_log)`` arrays are transposed views of the
+    store, so nothing is copied or transposed.  ``spare`` is a float64 row
+    the kernels get at instants that are not logged (they write nothing).
     """
 
-    def __init__(self, arrays: dict[str, np.ndarray], batch: int, n_log: int) -> None:
-        self.arrays = arrays
-        self.slot = {name: i for i, name in enumerate(arrays)}
-        self.n_log = n_log
-        self.batch = batch
-        width = -(-batch // 8) * 8
-        width += 8 if (width // 8) % 2 == 0 else 0
-        per_row = max(1, 8 * len(arrays) * width)
-        self.n_stage = max(1, min(64, n_log, STAGE_BYTES // per_row))
-        self.stage = np.empty((max(1, len(arrays)), self.n_stage, width))
-        self.rows = [self.stage[:, r, :batch] for r in range(self.n_stage)]
-        self.done = 0  # logged instants already copied to the final arrays
+    def __init__(self, store: np.ndarray, names: Sequence[str]) -> None:
+        self.store = store
+        self.slot = {name: i for i, name in enumerate(names)}
+        self.spare = np.empty((1, store.shape[2]))
 
     def slots(self, names: Sequence[str]) -> np.ndarray:
-        """Staging slots of ``names`` (-1 for a signal that is not logged)."""
+        """Rows of ``names`` in the store (-1 for a signal that is not logged)."""
         return np.array([self.slot.get(n, -1) for n in names], dtype=np.int64)
 
     def row(self, j: int) -> np.ndarray:
-        return self.rows[j - self.done]
-
-    def written(self, j: int) -> None:
-        """Instant ``j`` is complete: copy the block out when it is full."""
-        if j + 1 - self.done == self.n_stage:
-            self.flush(j + 1)
-
-    def flush(self, j_end: int) -> None:
-        done = self.done
-        if j_end > done:
-            for s, arr in enumerate(self.arrays.values()):
-                arr[:, done:j_end] = self.stage[s, : j_end - done, : self.batch].T
-            self.done = j_end
+        return self.store[:, j, :]
 
     def finish(self, j_end: int) -> None:
-        """Copy what is staged; instants never reached (every run failed) become NaN."""
-        self.flush(j_end)
-        if self.done < self.n_log:
-            for arr in self.arrays.values():
-                arr[:, self.done:] = np.nan
+        """Instants never reached (every run failed before them) become NaN."""
+        self.store[:, j_end:, :] = np.nan
 
 
 def _log_values(row: np.ndarray, slot: dict, values: dict) -> None:
@@ -326,7 +305,8 @@ def simulate(
     Returns
     -------
     Trajectory
-        Logged signals, per-run status, message and failure time.
+        Logged signals (``(B, n)`` arrays: views of one time-major store, so
+        Fortran-ordered), per-run status, message and failure time.
 
     Notes
     -----
@@ -395,13 +375,14 @@ def simulate(
     internal_keys = [(f"{prefix}.{name}", index, name) for prefix, index in prefixed
                      for name in layers[0][index].internal_names]
     names = _select_signals(log, list(CORE_SIGNALS) + [key for key, _, _ in internal_keys])
-    signals = {name: np.empty((batch, n_log), dtype=log_dtype) for name in names}
+    store = np.empty((len(names), n_log, batch), dtype=log_dtype)  # time-major: see _Logs
+    signals = {name: store[i].T for i, name in enumerate(names)}
 
     status = np.full(batch, STATUS_OK, dtype=object)
     t_fail = np.full(batch, np.nan)
     blocks = []
     for i, (lo, hi) in enumerate(zip(bounds[:-1], bounds[1:], strict=True)):
-        logs = _Logs({name: arr[lo:hi] for name, arr in signals.items()}, hi - lo, n_log)
+        logs = _Logs(store[:, :, lo:hi], names)
         plan = []
         for index in (2, 3, 0, 1):  # guidance, controller, est_depth, est_pitch
             pairs = [(logs.slot[key], name) for key, idx, name in internal_keys
@@ -465,7 +446,7 @@ def _loop_fused(setup: _Setup, blk: _Block) -> None:
     logs, internal_plan, noise = blk.logs, blk.internal_plan, blk.noise
     status, t_fail, message = blk.status, blk.t_fail, blk.message
     batch = blk.hi - blk.lo
-    slot, logging = logs.slot, bool(logs.arrays)
+    slot, logging = logs.slot, bool(logs.slot)
 
     x = setup.initial_state(batch)
     xw, xq, xz, xth = x  # views: every kernel advances x in place
@@ -483,7 +464,7 @@ def _loop_fused(setup: _Setup, blk: _Block) -> None:
     m_slots, p_slots, c_slots = (logs.slots(fused.MEASURE_LOG), logs.slots(fused.PITCH_LOG),
                                  logs.slots(fused.COMMAND_LOG))
     m_none, p_none, c_none = (np.full(len(s), -1, dtype=np.int64) for s in (m_slots, p_slots, c_slots))
-    row0 = logs.rows[0]
+    row0 = logs.spare
     f64 = np.dtype(np.float64)
     noise_buf = np.zeros((batch, min(NOISE_CHUNK, n_steps), 3))
     chunk = noise_buf
@@ -557,7 +538,6 @@ def _loop_fused(setup: _Setup, blk: _Block) -> None:
                     row[s] = state[name]
             if dead is not None:
                 row[:, dead] = np.nan
-            logs.written(j)
         if n_bad:
             dead = _record_failures(x, bad, alive, status, t_fail, message, z_ref_k, t + h, envelope)
             if not np.any(alive):
@@ -577,7 +557,7 @@ def _loop_numpy(setup: _Setup, blk: _Block) -> None:
     logs, internal_plan, noise = blk.logs, blk.internal_plan, blk.noise
     status, t_fail, message = blk.status, blk.t_fail, blk.message
     batch = blk.hi - blk.lo
-    slot, logging = logs.slot, bool(logs.arrays)
+    slot, logging = logs.slot, bool(logs.slot)
 
     x = setup.initial_state(batch)
     xw, xq, xz, xth = x  # views: every kernel advances x in place
@@ -640,7 +620,6 @@ def _loop_numpy(setup: _Setup, blk: _Block) -> None:
                     row[s] = state[name]
             if dead is not None:
                 row[:, dead] = np.nan
-            logs.written(j)
 
         kernel(x, delta, t, h, n_sub, p, dvec)
         bad = alive & ~(

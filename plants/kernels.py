@@ -61,8 +61,66 @@ def _drop_stale_cache() -> None:
 
 _drop_stale_cache()
 
-_rhs = numba.njit(cache=True, inline="always")(vertical.rhs)
+_rhs_sc = numba.njit(cache=True, inline="always")(vertical.rhs_sc)
 _ballast = numba.njit(cache=True, inline="always")(vertical.ballast_mass)
+
+# -- sine and cosine that vectorise -------------------------------------------------------
+#
+# libm's sin and cos are calls, which keep LLVM from vectorising the RK4 loop over runs;
+# they were most of its cost.  This pair is straight-line arithmetic: Cody-Waite reduction
+# by pi/2 (three-part constant: 33 + 33 + 53 bits, so j * PIO2_1 and j * PIO2_2 are exact
+# for |j| < 2**20, i.e. |x| < 1.6e6 rad), then Taylor polynomials to degree 17 (sine) and 18
+# (cosine) on |r| <= pi/4, whose truncation errors are below 1e-19.  Accuracy about one ulp
+# of numpy's (tested); the quadrant is chosen with selects, not branches.  NaN and inf give
+# NaN.  Beyond |x| ~ 1e6 accuracy degrades, but such a pitch angle has long failed the
+# envelope.  tests/test_plant.py derives the constants again from Machin's formula.
+
+PIO2_1 = float.fromhex("0x1.921fb54400000p+0")
+"""pi/2 rounded to 33 significant bits."""
+PIO2_2 = float.fromhex("0x1.0b4611a600000p-34")
+"""The next 33 bits of pi/2."""
+PIO2_3 = float.fromhex("0x1.3198a2e037073p-69")
+"""The rest of pi/2, to double precision."""
+TWO_OVER_PI = float.fromhex("0x1.45f306dc9c883p-1")
+"""2/pi to double precision."""
+_SIN = tuple((-1) ** k / math.factorial(2 * k + 1) for k in range(1, 9))  # z^3 ... z^17
+_COS = tuple((-1) ** k / math.factorial(2 * k) for k in range(2, 10))  # z^4 ... z^18
+
+
+@numba.njit(cache=True, inline="always")
+def _sincos(x):
+    """``(sin(x), cos(x))`` to about one ulp, branch-free (see the notes above)."""
+    j = np.floor(x * TWO_OVER_PI + 0.5)
+    r = ((x - j * PIO2_1) - j * PIO2_2) - j * PIO2_3
+    r2 = r * r
+    s1, s2, s3, s4, s5, s6, s7, s8 = _SIN
+    c2, c3, c4, c5, c6, c7, c8, c9 = _COS
+    sin_r = r + r * r2 * (s1 + r2 * (s2 + r2 * (s3 + r2 * (s4 + r2 * (s5 + r2 * (s6 + r2 * (
+        s7 + r2 * s8)))))))
+    cos_r = (1.0 - 0.5 * r2) + r2 * r2 * (c2 + r2 * (c3 + r2 * (c4 + r2 * (c5 + r2 * (c6 + r2 * (
+        c7 + r2 * (c8 + r2 * c9)))))))
+    n = j - 4.0 * np.floor(0.25 * j)  # quadrant 0..3
+    odd = (n == 1.0) | (n == 3.0)
+    s = cos_r if odd else sin_r
+    c = sin_r if odd else cos_r
+    return (-s if n >= 2.0 else s), (-c if (n == 1.0) | (n == 2.0) else c)
+
+
+@numba.njit(cache=True, nogil=True)
+def sincos(x):
+    """Elementwise :func:`_sincos` of a 1-D array: ``(sin(x), cos(x))``."""
+    s = np.empty_like(x)
+    c = np.empty_like(x)
+    for i in range(x.shape[0]):
+        s[i], c[i] = _sincos(x[i])
+    return s, c
+
+
+@numba.njit(cache=True, inline="always")
+def _rhs(w, q, th, de, dm, p, d):
+    """The model's derivatives with the vectorisable sine and cosine."""
+    s, c = _sincos(th)
+    return _rhs_sc(w, q, s, c, de, dm, p, d)
 
 
 @numba.njit(cache=True, inline="always")
@@ -80,12 +138,16 @@ def _consts(p, d):
             (d[0], d[1], d[2], d[3], d[4]))
 
 
-@numba.njit(cache=True, inline="always")
-def _period(w, q, z, th, de, t0, dt, n_sub, p, d):
-    """One run over one control period: ``n_sub`` RK4 sub-steps, elevator held.
+@numba.njit(cache=True)
+def _rk4_runs(x, delta, t0, dt, n_sub, p, d):
+    """``n_sub`` RK4 sub-steps of every run (column) of ``x``, elevator ``delta`` held.
 
-    ``p`` and ``d`` are the tuples of :func:`_consts`: loaded once per call
-    instead of from memory in every stage (about 25 % faster; same values).
+    The loop over runs is innermost and straight-line, so LLVM vectorises it
+    (several runs per SIMD instruction; a run's arithmetic is the same in a
+    vector lane as in the scalar remainder, so results do not depend on the
+    batch).  ``p`` and ``d`` are the tuples of :func:`_consts`: loaded once
+    instead of from memory in every stage.  The ballast water depends on time
+    only and is evaluated once per stage time for all runs.
     """
     half = 0.5 * dt
     sixth = dt / 6.0
@@ -94,18 +156,20 @@ def _period(w, q, z, th, de, t0, dt, n_sub, p, d):
         dm1 = _ballast(t, d[0], d[1], d[2])
         dm2 = _ballast(t + half, d[0], d[1], d[2])
         dm4 = _ballast(t + dt, d[0], d[1], d[2])
-        k1w, k1q, k1z, k1t = _rhs(w, q, z, th, de, dm1, p, d)
-        k2w, k2q, k2z, k2t = _rhs(w + half * k1w, q + half * k1q, z + half * k1z,
-                                  th + half * k1t, de, dm2, p, d)
-        k3w, k3q, k3z, k3t = _rhs(w + half * k2w, q + half * k2q, z + half * k2z,
-                                  th + half * k2t, de, dm2, p, d)
-        k4w, k4q, k4z, k4t = _rhs(w + dt * k3w, q + dt * k3q, z + dt * k3z,
-                                  th + dt * k3t, de, dm4, p, d)
-        w = w + sixth * (k1w + 2.0 * k2w + 2.0 * k3w + k4w)
-        q = q + sixth * (k1q + 2.0 * k2q + 2.0 * k3q + k4q)
-        z = z + sixth * (k1z + 2.0 * k2z + 2.0 * k3z + k4z)
-        th = th + sixth * (k1t + 2.0 * k2t + 2.0 * k3t + k4t)
-    return w, q, z, th
+        for b in range(x.shape[1]):
+            w = x[0, b]
+            q = x[1, b]
+            z = x[2, b]
+            th = x[3, b]
+            de = delta[b]
+            k1w, k1q, k1z, k1t = _rhs(w, q, th, de, dm1, p, d)
+            k2w, k2q, k2z, k2t = _rhs(w + half * k1w, q + half * k1q, th + half * k1t, de, dm2, p, d)
+            k3w, k3q, k3z, k3t = _rhs(w + half * k2w, q + half * k2q, th + half * k2t, de, dm2, p, d)
+            k4w, k4q, k4z, k4t = _rhs(w + dt * k3w, q + dt * k3q, th + dt * k3t, de, dm4, p, d)
+            x[0, b] = w + sixth * (k1w + 2.0 * k2w + 2.0 * k3w + k4w)
+            x[1, b] = q + sixth * (k1q + 2.0 * k2q + 2.0 * k3q + k4q)
+            x[2, b] = z + sixth * (k1z + 2.0 * k2z + 2.0 * k3z + k4z)
+            x[3, b] = th + sixth * (k1t + 2.0 * k2t + 2.0 * k3t + k4t)
 
 
 @numba.njit(cache=True, nogil=True)
@@ -115,14 +179,8 @@ def rk4_advance(x, delta, t0, h, n_sub, p, d):
     ``n_sub`` RK4 sub-steps of ``h / n_sub`` with ``delta`` (shape ``(B,)``)
     held constant; ballast water evaluated at every stage time.
     """
-    dt = h / n_sub
     pt, dd = _consts(p, d)
-    for b in range(x.shape[1]):
-        w, q, z, th = _period(x[0, b], x[1, b], x[2, b], x[3, b], delta[b], t0, dt, n_sub, pt, dd)
-        x[0, b] = w
-        x[1, b] = q
-        x[2, b] = z
-        x[3, b] = th
+    _rk4_runs(x, delta, t0, h / n_sub, n_sub, pt, dd)
     return x
 
 
@@ -131,8 +189,8 @@ def rk4_advance(x, delta, t0, h, n_sub, p, d):
 # Arguments that come from plug-ins are typed float64 1-D of any layout, with fixed
 # signatures: an array of another dtype, read-only or not an array raises TypeError, and a
 # wrong length makes the kernel return -1 before writing anything; the engine then falls
-# back to numpy for that step.  A logging row ``row`` (float64, shape (n, B)) receives
-# signal ``i`` of the kernel's list in row ``slots[i]`` when that is >= 0.
+# back to numpy for that step.  A logging row ``row`` (float64 or float32, shape (n, B))
+# receives signal ``i`` of the kernel's list in row ``slots[i]`` when that is >= 0.
 
 MEASURE_LOG = ("z", "z_ref", "theta", "w", "q", "z_meas", "theta_meas", "q_meas", "alpha",
                "ballast_mass")
@@ -150,11 +208,12 @@ _V = _F8[:]  # plug-in arrays: any layout
 _M = _F8[:, ::1]
 _S = _t.int64[::1]
 _BOOL = _t.boolean[::1]
-_ROW = _F8[:, :]
+_ROWS = (_F8[:, :], _t.float32[:, :])  # the log row: float64 or float32 logs, any layout
 
 
 def _sigs(make):
-    return [make(_ROW)]
+    """One signature per log row type."""
+    return [make(row) for row in _ROWS]
 
 
 @numba.njit(_sigs(lambda row: _t.void(_M, _F8[:, :, ::1], _t.int64, _F8, _F8, _F8, _M, row, _S, _F8,
@@ -186,7 +245,8 @@ def measure(x, noise, c, z_ref, z_ref_dot, u, out, row, slots, t, t_on, t_fill, 
         out[4, b] = q_meas
         out[5, b] = z_meas - z_ref
         out[6, b] = z - z_ref
-        z_dot = -u * np.sin(th) + w * np.cos(th)
+        sth, cth = _sincos(th)
+        z_dot = -u * sth + w * cth
         out[7, b] = z_dot - z_ref_dot
         _log(row, slots[0], b, z)
         _log(row, slots[1], b, z_ref)
@@ -243,48 +303,30 @@ def _clip(v, lo, hi):
     return v
 
 
-@numba.njit(cache=True, inline="always")
-def _advance_run(x, de, t0, dt, n_sub, pt, dd, alive, z_ref, max_pitch, max_err, bad, b):
-    """Advance run ``b`` (elevator ``de``) if alive, test the envelope; 1 if it just failed."""
-    if not alive[b]:
-        bad[b] = False
-        return 0
-    w, q, z, th = _period(x[0, b], x[1, b], x[2, b], x[3, b], de, t0, dt, n_sub, pt, dd)
-    x[0, b] = w
-    x[1, b] = q
-    x[2, b] = z
-    x[3, b] = th
-    ok = (math.isfinite(w) and math.isfinite(q) and math.isfinite(z) and math.isfinite(th)
-          and abs(th) <= max_pitch and abs(z - z_ref) <= max_err)
-    bad[b] = not ok
-    return 0 if ok else 1
+@numba.njit(cache=True)
+def _advance_live(x, delta, t0, h, n_sub, p, d, alive, z_ref, max_pitch, max_err, bad):
+    """RK4 over one period, then the envelope test; returns the number of runs that just failed.
+
+    Failed runs are NaN (set by the engine) and stay NaN, so every column is
+    integrated: a branch per run would stop the vectorisation.
+    """
+    pt, dd = _consts(p, d)
+    _rk4_runs(x, delta, t0, h / n_sub, n_sub, pt, dd)
+    n_bad = 0
+    for b in range(x.shape[1]):
+        th = x[3, b]
+        ok = (math.isfinite(x[0, b]) and math.isfinite(x[1, b]) and math.isfinite(x[2, b])
+              and math.isfinite(th) and abs(th) <= max_pitch and abs(x[2, b] - z_ref) <= max_err)
+        failed = alive[b] and not ok
+        bad[b] = failed
+        n_bad += failed
+    return n_bad
 
 
 def _command_signature(row):
     c = _F8[::1]  # engine-owned vectors are contiguous (plug-in ones: any layout)
     return _t.int64(_M, _V, c, _F8, _F8, c, row, _S, _V, _V, _F8, _F8, _t.int64, c, c, _BOOL,
                     _F8, _F8, _F8, _BOOL)
-
-
-@numba.njit(cache=True)
-def _command_span(lo, hi, x, cmd, delta_prev, delta_max, rate_step, delta, row, slots, th_e, th_e_dot,
-                  t0, h, n_sub, p, d, alive, z_ref, max_pitch, max_err, bad):
-    """:func:`command_advance` for the runs ``lo <= b < hi``."""
-    dt = h / n_sub
-    pt, dd = _consts(p, d)
-    n_bad = 0
-    for b in range(lo, hi):
-        # saturation and rate limit, written out here: an inlined helper costs ~20 % speed
-        v = _clip(cmd[b], -delta_max, delta_max)
-        if rate_step < np.inf:
-            v = delta_prev[b] + _clip(v - delta_prev[b], -rate_step, rate_step)
-        delta[b] = v
-        _log(row, slots[0], b, v)
-        _log(row, slots[1], b, cmd[b])
-        _log(row, slots[2], b, th_e[b])
-        _log(row, slots[3], b, th_e_dot[b])
-        n_bad += _advance_run(x, v, t0, dt, n_sub, pt, dd, alive, z_ref, max_pitch, max_err, bad, b)
-    return n_bad
 
 
 @numba.njit(_sigs(_command_signature), cache=True, nogil=True)
@@ -300,20 +342,17 @@ def command_advance(x, cmd, delta_prev, delta_max, rate_step, delta, row, slots,
     nb = x.shape[1]
     if cmd.shape[0] != nb or th_e.shape[0] != nb or th_e_dot.shape[0] != nb:
         return -1
-    return _command_span(0, nb, x, cmd, delta_prev, delta_max, rate_step, delta, row, slots, th_e,
-                         th_e_dot, t0, h, n_sub, p, d, alive, z_ref, max_pitch, max_err, bad)
-
-
-@numba.njit(cache=True)
-def _advance_span(lo, hi, x, delta, t0, h, n_sub, p, d, alive, z_ref, max_pitch, max_err, bad):
-    """:func:`advance_checked` for the runs ``lo <= b < hi``."""
-    dt = h / n_sub
-    pt, dd = _consts(p, d)
-    n_bad = 0
-    for b in range(lo, hi):
-        n_bad += _advance_run(x, delta[b], t0, dt, n_sub, pt, dd, alive, z_ref, max_pitch, max_err, bad,
-                              b)
-    return n_bad
+    for b in range(nb):
+        # saturation and rate limit, written out here: an inlined helper costs ~20 % speed
+        v = _clip(cmd[b], -delta_max, delta_max)
+        if rate_step < np.inf:
+            v = delta_prev[b] + _clip(v - delta_prev[b], -rate_step, rate_step)
+        delta[b] = v
+        _log(row, slots[0], b, v)
+        _log(row, slots[1], b, cmd[b])
+        _log(row, slots[2], b, th_e[b])
+        _log(row, slots[3], b, th_e_dot[b])
+    return _advance_live(x, delta, t0, h, n_sub, p, d, alive, z_ref, max_pitch, max_err, bad)
 
 
 @numba.njit(cache=True, nogil=True)
@@ -325,5 +364,4 @@ def advance_checked(x, delta, t0, h, n_sub, p, d, alive, z_ref, max_pitch, max_e
     pitched beyond ``max_pitch`` or off the reference ``z_ref`` by more than
     ``max_err``; returns the number of such runs.
     """
-    return _advance_span(0, x.shape[1], x, delta, t0, h, n_sub, p, d, alive, z_ref, max_pitch, max_err,
-                         bad)
+    return _advance_live(x, delta, t0, h, n_sub, p, d, alive, z_ref, max_pitch, max_err, bad)

@@ -53,8 +53,8 @@ def ballast_mass(t, t_on, t_fill, mass):
 def rhs(w, q, z, th, delta, dm, p, d):
     """Time derivatives ``(w_dot, q_dot, z_dot, theta_dot)`` of the model.
 
-    Works elementwise on floats and on numpy arrays of equal shape (the same
-    source serves the numpy path and the compiled kernel).
+    Works elementwise on floats and on numpy arrays of equal shape; the
+    numpy path integrates with it.  ``z`` does not enter the equations.
 
     Parameters
     ----------
@@ -69,6 +69,16 @@ def rhs(w, q, z, th, delta, dm, p, d):
     d : ndarray
         Packed disturbance in the order of :data:`DIST_FIELDS`.
     """
+    return rhs_sc(w, q, np.sin(th), np.cos(th), delta, dm, p, d)
+
+
+def rhs_sc(w, q, s, c, delta, dm, p, d):
+    """:func:`rhs` given ``s = sin(theta)`` and ``c = cos(theta)``.
+
+    The one source of the equations: :func:`rhs` calls it with numpy's sine
+    and cosine, the compiled kernel (:mod:`plants.kernels`) with its own
+    vectorisable ones.
+    """
     m = p[0]
     W = p[1]
     B = p[2]
@@ -82,8 +92,6 @@ def rhs(w, q, z, th, delta, dm, p, d):
     a21 = -(m * xg + p[10])
     a22 = Iyy - p[11]
     u = p[22]
-    s = np.sin(th)
-    c = np.cos(th)
     wa = w * np.abs(w)
     qa = q * np.abs(q)
     uu = u * u

@@ -170,6 +170,7 @@ def test_batch_invariance_16():
 def test_blocks_of_runs_in_threads_change_nothing(monkeypatch):
     """A batch split into blocks simulated in threads equals the unsplit batch, bit for bit,
     including runs that fail (status, message, NaN tails)."""
+    monkeypatch.setattr(engine, "BLOCK_MIN_RUNS", 128)  # the split, not the default threshold
     n = 2 * engine.BLOCK_MIN_RUNS + 3
     args = (make_plant(), *cascade(), Scenario(duration=8.0, final_window=4.0), plants.Sensors(),
             plants.Ballast())
@@ -191,6 +192,7 @@ class FailingController(ProposedController):
 
 
 def test_an_error_in_a_block_propagates(monkeypatch):
+    monkeypatch.setattr(engine, "BLOCK_MIN_RUNS", 128)
     monkeypatch.setenv("DEPTHBENCH_THREADS", "2")
     with pytest.raises(RuntimeError, match="on purpose"):
         simulate(make_plant(), ProposedGuidance(), FailingController(), Differentiator(),
@@ -222,7 +224,8 @@ def test_log_selection_does_not_change_results(full_run):
     f32 = simulate(*args, seeds=2, log="metrics", log_dtype=np.float32)
     assert f32["z"].dtype == np.float32
     np.testing.assert_array_equal(f32["z"], full["z"].astype(np.float32))
-    assert all(v.flags.c_contiguous for v in full.signals.values())
+    # (B, n) views of the time-major store the kernels write in place
+    assert all(v.flags.f_contiguous and v.shape == (2, len(full.t)) for v in full.signals.values())
 
 
 def test_log_metrics_is_enough_for_the_metrics(full_run):

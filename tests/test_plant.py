@@ -14,6 +14,7 @@ import dataclasses
 import itertools
 import math
 import warnings
+from fractions import Fraction
 from pathlib import Path
 
 import numpy as np
@@ -442,3 +443,49 @@ def test_bad_parameter_values(field, value, match):
     values[field] = value
     with pytest.raises(ValueError, match=match):
         PlantParams.from_mapping(values)
+
+
+# -- the compiled kernel's sine and cosine ------------------------------------------------
+
+def _pi_over_2(bits: int = 300) -> Fraction:
+    """pi/2 to ``bits`` bits from Machin's formula, pi/4 = 4 atan(1/5) - atan(1/239)."""
+    def atan_inv(x: int) -> int:  # atan(1/x) * 2**(bits + 20), as an integer
+        total, term, n, sign = 0, (1 << (bits + 20)) // x, 1, 1
+        while term:
+            total += sign * (term // n)
+            term //= x * x
+            n, sign = n + 2, -sign
+        return total
+
+    return Fraction(2 * (4 * atan_inv(5) - atan_inv(239)), 1 << (bits + 20))
+
+
+def test_sincos_reduction_constants_split_pi_over_2():
+    """PIO2_1 + PIO2_2 + PIO2_3 is pi/2 to ~2**-120; the first two have 33 significant bits,
+    so that j * PIO2_1 and j * PIO2_2 are exact for |j| < 2**20."""
+    kernels = pytest.importorskip("plants.kernels")
+    half_pi = _pi_over_2()
+    parts = [Fraction(v) for v in (kernels.PIO2_1, kernels.PIO2_2, kernels.PIO2_3)]
+    assert abs(sum(parts) - half_pi) < Fraction(1, 2**120)
+    for v in (kernels.PIO2_1, kernels.PIO2_2):
+        mantissa = Fraction(v) / Fraction(2) ** math.floor(math.log2(v))  # in [1, 2)
+        assert (mantissa * 2**32).denominator == 1
+    assert kernels.TWO_OVER_PI == float(1 / half_pi)
+
+
+@pytest.mark.parametrize("span", [math.pi / 4, 4.0, 100.0, 1e5])
+def test_sincos_within_two_ulp_of_numpy(span):
+    kernels = pytest.importorskip("plants.kernels")
+    x = np.random.default_rng(7).uniform(-span, span, 200_000)
+    x[:4] = [0.0, math.pi / 4, math.pi / 2, -math.pi]
+    s, c = kernels.sincos(x)
+    for mine, ref in ((s, np.sin(x)), (c, np.cos(x))):
+        ulp = np.spacing(np.maximum(np.abs(ref), np.finfo(float).tiny))
+        assert np.max(np.abs(mine - ref) / ulp) <= 2.0
+        assert np.max(np.abs(mine - ref)) <= 2.3e-16
+
+
+def test_sincos_non_finite_gives_nan():
+    kernels = pytest.importorskip("plants.kernels")
+    s, c = kernels.sincos(np.array([np.nan, np.inf, -np.inf]))
+    assert np.all(np.isnan(s)) and np.all(np.isnan(c))
