@@ -116,9 +116,9 @@ def rhs_sc(w, q, s, c, delta, dm, p, d):
         + p[21] * uu * delta
         - wdm * (d[4] * s + d[3] * c)
     )
-    det = a11 * a22 - a12 * a21
-    w_dot = (a22 * Z - a12 * M) / det
-    q_dot = (a11 * M - a21 * Z) / det
+    inv_det = 1.0 / (a11 * a22 - a12 * a21)  # the inverse mass matrix, without a division per run
+    w_dot = (a22 * inv_det) * Z - (a12 * inv_det) * M
+    q_dot = (a11 * inv_det) * M - (a21 * inv_det) * Z
     z_dot = -u * s + w * c
     return w_dot, q_dot, z_dot, q
 
