@@ -44,7 +44,7 @@ from bench.plugin import ChannelSample, Controller, Estimator, Guidance, Observa
 from bench.scenario import Scenario
 from bench.trajectory import CORE_SIGNALS, STATUS_DIVERGED, STATUS_OK, Trajectory
 from plants.disturbances import Ballast, no_disturbance
-from plants.sensors import NoiseStream, Sensors
+from plants.sensors import Sensors
 from plants.vertical import VerticalPlane, ballast_mass
 
 NOISE_CHUNK = 256
@@ -638,22 +638,12 @@ def _loop_numpy(setup: _Setup, blk: _Block) -> None:
 def _draw_run_major(noise, n: int, out: np.ndarray) -> np.ndarray:
     """The next ``n`` steps of noise in run-major layout: ``out[b, i, channel]``.
 
-    For the standard :class:`plants.sensors.NoiseStream` each run's generator
-    fills its own contiguous block (``standard_normal(out=...)`` draws exactly
-    what ``NoiseStream.draw`` draws, in the same order), which avoids the
-    strided scatter of ``draw``; any other
-    stream is drawn with its ``draw`` and transposed.  Tested to be identical.
+    A stream with ``draw_run_major`` (:class:`plants.sensors.NoiseStream`)
+    fills ``out`` itself, one contiguous block per run; any other stream is
+    drawn with its ``draw`` and transposed.
     """
-    rngs = getattr(noise, "_rngs", None)
-    if type(noise) is NoiseStream and rngs is not None and len(rngs) == out.shape[0]:
-        block = out[:, :n]
-        if not noise.active:
-            block[...] = 0.0
-            return out
-        for b, rng in enumerate(rngs):
-            rng.standard_normal(out=out[b, :n])
-        block *= noise.stds
-        return out
+    if hasattr(noise, "draw_run_major"):
+        return noise.draw_run_major(n, out)
     out[:, :n] = np.transpose(noise.draw(n), (2, 1, 0))
     return out
 

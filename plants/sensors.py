@@ -95,10 +95,20 @@ class NoiseStream:
 
     def draw(self, n_steps: int) -> np.ndarray:
         """Noise for the next ``n_steps`` control steps, shape ``(3, n_steps, B)``."""
-        out = np.zeros((3, n_steps, self.batch))
+        out = np.empty((self.batch, n_steps, 3))
+        return np.ascontiguousarray(np.transpose(self.draw_run_major(n_steps, out), (2, 1, 0)))
+
+    def draw_run_major(self, n_steps: int, out: np.ndarray) -> np.ndarray:
+        """The same draws as :meth:`draw`, written run-major into ``out[:, :n_steps]``.
+
+        ``out`` has shape ``(B, >= n_steps, 3)`` and is returned; each run's
+        generator fills its own contiguous block, which is what the engine reads.
+        """
+        block = out[:, :n_steps]
         if not self.active:
+            block[...] = 0.0
             return out
         for b, rng in enumerate(self._rngs):
-            out[:, :, b] = rng.standard_normal((n_steps, 3)).T
-        out *= self.stds[:, None, None]
+            rng.standard_normal(out=out[b, :n_steps])
+        block *= self.stds
         return out

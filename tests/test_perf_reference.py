@@ -281,16 +281,30 @@ def test_unusual_plugin_outputs(guidance, controller):
 
 
 def test_run_major_noise_equals_the_stream():
+    """The engine's run-major draws are each run's own generator, drawn in sequence: the
+    same numbers as an independent ``default_rng(SeedSequence([2025, seed]))``, and as
+    ``draw`` (also for a stream that only has ``draw``)."""
     from bench.simulate import _draw_run_major
 
+    class DrawOnly:
+        def __init__(self, stream):
+            self.stream = stream
+
+        def draw(self, n):
+            return self.stream.draw(n)
+
     seeds = np.array([4, 0, 9])
-    for sensors in (plants.Sensors(), plants.Sensors(ideal=True)):
-        draws = sensors.stream(seeds)
-        fast = sensors.stream(seeds)
-        buf = np.full((3, 40, 3), np.nan)
-        for n in (40, 17):
-            np.testing.assert_array_equal(_draw_run_major(fast, n, buf)[:, :n].transpose(2, 1, 0),
-                                          draws.draw(n))
+    sensors = plants.Sensors()
+    independent = [np.random.default_rng(np.random.SeedSequence([2025, int(s)])) for s in seeds]
+    fast, draws, other = sensors.stream(seeds), sensors.stream(seeds), DrawOnly(sensors.stream(seeds))
+    buf, buf2 = np.full((3, 40, 3), np.nan), np.full((3, 40, 3), np.nan)
+    for n in (40, 17):
+        expected = np.stack([g.standard_normal((n, 3)) * sensors.stds for g in independent])
+        np.testing.assert_array_equal(_draw_run_major(fast, n, buf)[:, :n], expected)
+        np.testing.assert_array_equal(draws.draw(n), expected.transpose(2, 1, 0))
+        np.testing.assert_array_equal(_draw_run_major(other, n, buf2)[:, :n], expected)
+    ideal = plants.Sensors(ideal=True).stream(seeds)
+    assert not np.any(_draw_run_major(ideal, 17, buf)[:, :17])
 
 
 def test_perf_quick(tmp_path, capsys):
