@@ -267,9 +267,14 @@ def run_benchmark(quick: bool = False, batches=None, duration: float | None = No
         echo(f"\nSingle {duration:g} s run (B = 1): engine {engine['all'][1]['wall_s'] * 1e3:.1f} ms "
              f"(metrics only {engine['metrics'][1]['wall_s'] * 1e3:.1f} ms), reference "
              f"{reference[1]['wall_s'] * 1e3:.1f} ms")
-    lin = engine["all"][b_lin]["wall_s"] / half["wall_s"]
+    full = engine["all"][b_lin]
+    lin = full["wall_s"] / half["wall_s"]
+    # affine fit through the two durations: a fixed cost per call plus a cost per run-step
+    marginal = (full["wall_s"] - half["wall_s"]) / (b_lin * (full["n_steps"] - half["n_steps"]))
+    fixed = full["wall_s"] - marginal * b_lin * full["n_steps"]
     echo(f"Time linearity (B = {b_lin}, log all): {duration:g} s takes {lin:.2f}x the time of "
-         f"{duration / 2:g} s (2.00 = linear)")
+         f"{duration / 2:g} s (2.00 = proportional); as a line: {fixed * 1e3:.0f} ms fixed + "
+         f"{marginal * 1e6:.3f} us per run-step")
     bs = [b for b in batches if b >= 100]
     if len(bs) > 1:
         per = ", ".join(f"B={b}: {engine['all'][b]['us_per_run_step']:.3f}/"
@@ -283,7 +288,8 @@ def run_benchmark(quick: bool = False, batches=None, duration: float | None = No
     echo(f"load average at the end: {machine['load_average_end'][0]:.2f}")
     return {"machine": machine, "engine": {k: {str(b): v for b, v in d.items()} for k, d in engine.items()},
             "reference": {str(b): v for b, v in reference.items()}, "time_half": half,
-            "time_linearity": lin, "extra": extra, "quick": quick, "duration": duration,
+            "time_linearity": lin, "time_fixed_s": fixed, "time_marginal_us_per_run_step": marginal * 1e6,
+            "extra": extra, "quick": quick, "duration": duration,
             "rounds": rounds}
 
 

@@ -321,7 +321,8 @@ def test_perf_quick(tmp_path, capsys):
     assert set(figures["engine"]) == {"all", "metrics"}
     assert figures["engine"]["all"]["4"]["ok_runs"] == 4
     assert figures["reference"]["1"]["runs_per_s"] > 0
-    assert math.isfinite(figures["time_linearity"])
+    assert math.isfinite(figures["time_linearity"]) and math.isfinite(figures["time_fixed_s"])
+    assert "ms fixed +" in text
 
 
 def test_numba_cache_is_dropped_when_the_model_source_changes(tmp_path, monkeypatch):
