@@ -47,8 +47,12 @@ from plants.disturbances import Ballast, no_disturbance
 from plants.sensors import Sensors
 from plants.vertical import VerticalPlane, ballast_mass
 
-NOISE_CHUNK = 256
-"""Control steps of noise drawn at a time (does not change the realisation)."""
+NOISE_CHUNK = 64
+"""Control steps of noise drawn at a time (does not change the realisation).
+
+The chunk is run-major, so each step reads one row per run from a different
+place: 64 steps keep a chunk of 1000 runs in 1.5 MB (few TLB misses) at a
+small cost in generator calls; 256 made the measurement kernel 1.5-3x slower."""
 
 METRIC_SIGNALS = ("z", "z_ref", "theta", "theta_ref", "delta_s", "z_e_hat", "theta_e_hat")
 """The signals :func:`bench.metrics.compute_metrics` reads (``log="metrics"``)."""
