@@ -101,7 +101,8 @@ def bandwidth_3db(num, den) -> float:
         return abs(np.polyval(num, s) / np.polyval(den, s)) ** 2 - 0.5
 
     grid = np.logspace(-8, 8, 1601)
-    values = np.array([excess(w) for w in grid])
+    s_grid = 1j * grid
+    values = np.abs(np.polyval(num, s_grid) / np.polyval(den, s_grid)) ** 2 - 0.5  # excess, at once
     below = np.flatnonzero(values < 0)
     if len(below) == 0 or below[0] == 0:
         raise ValueError("the transfer function does not cross -3 dB on 1e-8..1e8 rad/s")
