@@ -6,8 +6,11 @@ records a status row instead of taking a sweep down.
 
 from __future__ import annotations
 
+import importlib.util
 import json
 import logging
+import re
+import sys
 import traceback
 from pathlib import Path
 
@@ -33,8 +36,8 @@ def job_label(hc) -> str:
     return hc.job.override_dirname or "default"
 
 
-def run_job(cfg: DictConfig, out: Path, label: str) -> pd.DataFrame:
-    """Run one configured job, write its files under ``out`` and return its metrics table."""
+def run_job(cfg: DictConfig, out: Path, label: str) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """Run one configured job, write its files under ``out``; return its metrics table and summary."""
     write_text(out / "config_resolved.yaml", resolved_yaml(cfg))
     write_versions(out / "versions.json")
     parts = build(cfg)
@@ -42,12 +45,14 @@ def run_job(cfg: DictConfig, out: Path, label: str) -> pd.DataFrame:
                           log_every=int(cfg.log_every), log=str(cfg.log))
     table["job"] = label
     write_table(table, out / "metrics")
-    write_table(summarise(table, by=["job"]), out / "summary")
+    summary = summarise(table, by=["job"])
+    write_table(summary, out / "summary")
     meta = dict(traj.meta, job=label)
     write_text(out / "meta.json", json.dumps(meta, indent=2, default=float) + "\n")
+    # seed 0's main signals, for the sweep figure (bench.callbacks); internal, so parquet only
     preview = traj.run(0)
     preview.signals = {k: v for k, v in preview.signals.items() if k in PREVIEW_SIGNALS}
-    write_table(preview.to_frame(), out / "preview")
+    write_table(preview.to_frame(), out / "preview", csv=False)
     if cfg.save_trajectory:
         write_table(traj.to_frame(), out / "trajectory")
     if cfg.plot:
@@ -58,7 +63,7 @@ def run_job(cfg: DictConfig, out: Path, label: str) -> pd.DataFrame:
         plot_runs([traj], [label], out / "figure.png", title=title)
     if cfg.controller._target_ == "controllers.replay.Replay":
         report_replay(cfg, traj, parts["plant"], out)
-    return table
+    return table, summary
 
 
 def report_replay(cfg: DictConfig, traj, plant, out: Path) -> None:
@@ -91,9 +96,9 @@ def report_replay(cfg: DictConfig, traj, plant, out: Path) -> None:
           "have a discontinuous second derivative at zero (see README, 'Numerics').")
 
 
-def print_summary(table: pd.DataFrame, label: str) -> None:
-    """Print the per-index summary of one job."""
-    s = summarise(table)
+def print_summary(table: pd.DataFrame, label: str, summary: pd.DataFrame | None = None) -> None:
+    """Print the per-index summary of one job (``summary``: its ``summarise(table, by=["job"])``)."""
+    s = summarise(table) if summary is None else summary.drop(columns="job")
     s = s[s["signal"].isin(["depth", "pitch", "elevator", "convergence"])]
     runs = table.drop_duplicates("run")
     first = runs.iloc[0]
@@ -129,7 +134,7 @@ def app(cfg: DictConfig) -> None:
     out = Path(hc.runtime.output_dir)
     label = job_label(hc)
     try:
-        table = run_job(cfg, out, label)
+        table, summary = run_job(cfg, out, label)
     except Exception as exc:
         if hc.mode != RunMode.MULTIRUN:
             raise
@@ -137,12 +142,38 @@ def app(cfg: DictConfig) -> None:
         write_text(out / "error.txt", traceback.format_exc())
         write_table(error_row(cfg, label, exc), out / "metrics")
         return
-    print_summary(table, label)
+    print_summary(table, label, summary)
     print(f"\nresults written to {out}")
+
+
+SWEEPER_PLUGIN = "hydra_plugins.depthbench_sweeper"
+"""depthbench's Hydra sweeper (``conf/hydra/sweeper/depthbench.yaml``): composes each job once."""
+
+
+def sweeper_fallback(argv: list[str]) -> list[str]:
+    """The extra override ``hydra/sweeper=basic`` when depthbench's sweeper plug-in cannot be imported.
+
+    That happens with an editable install made before the plug-in existed; Hydra's
+    basic sweeper gives the same results, only composing each job's configuration
+    twice.  Nothing is added when the plug-in is there or ``argv`` chooses a sweeper.
+    """
+    if any(re.match(r"[+~]*hydra/sweeper\b", a) for a in argv):
+        return []
+    try:
+        if importlib.util.find_spec(SWEEPER_PLUGIN) is not None:
+            return []
+    except ImportError:  # no hydra_plugins package at all
+        pass
+    if any(a in ("-m", "--multirun") for a in argv):
+        print(f"depthbench: the sweeper plug-in {SWEEPER_PLUGIN} is not importable (an install older "
+              "than it?), so Hydra's basic sweeper runs the sweep; reinstall depthbench "
+              "(pip install -e .) to compose each job once.", file=sys.stderr)
+    return ["hydra/sweeper=basic"]
 
 
 def main() -> None:
     """Console-script entry point."""
+    sys.argv.extend(sweeper_fallback(sys.argv[1:]))
     app()
 
 

@@ -111,20 +111,24 @@ def compute_metrics(traj: Trajectory) -> pd.DataFrame:
         rows[("elevator", metric, "deg s" if metric == "IACI" else "deg")] = v
     rows.update(transient_metrics(traj))
 
-    b = traj.batch
-    frames = []
-    for (signal, metric, unit), value in rows.items():
-        frames.append(pd.DataFrame({
-            "run": np.arange(b), "seed": traj.seeds, "status": traj.status,
-            "message": traj.message, "t_fail": traj.t_fail,
-            "signal": signal, "metric": metric, "unit": unit, "value": np.asarray(value, float),
-        }))
-    table = pd.concat(frames, ignore_index=True)
+    # one block of B rows per (signal, metric), built as whole columns (one DataFrame, not one per block)
+    b, k = traj.batch, len(rows)
+    keys = list(rows)
+    status = np.asarray(traj.status)
+    value = np.concatenate([np.broadcast_to(np.asarray(v, float), (b,)) for v in rows.values()])
+    value[np.tile(status != "ok", k)] = np.nan
+    columns: dict[str, object] = {
+        "run": np.tile(np.arange(b), k), "seed": np.tile(np.asarray(traj.seeds), k),
+        "status": np.tile(status, k), "message": np.tile(np.array(traj.message, dtype=object), k),
+        "t_fail": np.tile(np.asarray(traj.t_fail, float), k),
+    }
+    for i, name in enumerate(("signal", "metric", "unit")):
+        columns[name] = np.repeat(np.array([key[i] for key in keys], dtype=object), b)
+    columns["value"] = value
     for key in ("plant", "guidance", "controller", "estimator", "scenario"):
-        table[key] = traj.meta.get(key, "")
-    table.loc[table["status"] != "ok", "value"] = np.nan
-    table["verdict"] = verdicts(traj)[table["run"].to_numpy()]
-    return table
+        columns[key] = traj.meta.get(key, "")
+    columns["verdict"] = np.tile(verdicts(traj), k)
+    return pd.DataFrame(columns)
 
 
 def transient_metrics(traj: Trajectory) -> dict[tuple[str, str, str], np.ndarray]:
@@ -232,9 +236,11 @@ def headline_table(table: pd.DataFrame, by: list[str]) -> pd.DataFrame:
     for key, group in table.groupby(by, sort=False):
         key = key if isinstance(key, tuple) else (key,)
         row = dict(zip(by, key))
+        signals = group["signal"].to_numpy(object)
+        metrics = group["metric"].to_numpy(object)
+        values = group["value"].to_numpy(float)
         for signal, metric, unit in HEADLINE:
-            sel = group[(group["signal"] == signal) & (group["metric"] == metric)]
-            v = sel["value"].to_numpy(float)
+            v = values[(signals == signal) & (metrics == metric)]
             v = v[np.isfinite(v)]
             row[f"{signal} {metric} [{unit}]"] = (
                 f"{v.mean():.3g} ± {v.std(ddof=1) if v.size > 1 else 0.0:.2g}" if v.size else "n/a"

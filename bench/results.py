@@ -52,13 +52,13 @@ def write_text(path: str | Path, text: str) -> Path:
     return atomic_write(path, lambda p: p.write_text(text, encoding="utf-8"))
 
 
-def write_table(table: pd.DataFrame, stem: str | Path) -> list[Path]:
-    """Atomically write ``stem.parquet`` and ``stem.csv``."""
+def write_table(table: pd.DataFrame, stem: str | Path, csv: bool = True) -> list[Path]:
+    """Atomically write ``stem.parquet`` and (unless ``csv=False``) ``stem.csv``."""
     stem = Path(stem)
-    return [
-        atomic_write(stem.with_suffix(".parquet"), lambda p: table.to_parquet(p, index=False)),
-        atomic_write(stem.with_suffix(".csv"), lambda p: table.to_csv(p, index=False)),
-    ]
+    paths = [atomic_write(stem.with_suffix(".parquet"), lambda p: table.to_parquet(p, index=False))]
+    if csv:
+        paths.append(atomic_write(stem.with_suffix(".csv"), lambda p: table.to_csv(p, index=False)))
+    return paths
 
 
 @functools.cache

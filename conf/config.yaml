@@ -8,6 +8,7 @@ defaults:
   - scenario: qu2025_step
   - disturbance: ballast
   - sensors: noisy
+  - override hydra/sweeper: depthbench  # the basic sweeper, composing each job once
   - _self_
 
 seeds: 10               # number of seed indices 0..seeds-1 (common random numbers)
