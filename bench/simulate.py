@@ -60,6 +60,9 @@ METRIC_SIGNALS = ("z", "z_ref", "theta", "theta_ref", "delta_s", "z_e_hat", "the
 LOG_PRESETS = {"all": None, "metrics": METRIC_SIGNALS, "none": ()}
 """Named signal selections for ``simulate(log=...)`` (``None`` = every signal)."""
 
+LOG_DTYPES = (np.dtype(np.float64), np.dtype(np.float32))
+"""The storage types ``simulate(log_dtype=...)`` accepts."""
+
 BLOCK_MIN_RUNS = 1024
 """Smallest block of runs simulated by its own thread (batches of at least twice this split).
 
@@ -302,7 +305,7 @@ def simulate(
         (status, message and failure times only); or a sequence of names from
         :data:`bench.trajectory.CORE_SIGNALS` and the ``guidance.<name>``-style
         internals.  The selection never changes the simulation itself.
-    log_dtype : numpy floating dtype, default float64
+    log_dtype : numpy.float64 or numpy.float32, default float64
         Storage type of the logs; ``float32`` halves their memory (values are
         computed in float64 and rounded when stored, a relative 6e-8).
 
@@ -329,9 +332,9 @@ def simulate(
     try:
         log_dtype = np.dtype(log_dtype)
     except TypeError:
-        raise ValueError(f"log_dtype must be a numpy floating-point type, got {log_dtype!r}") from None
-    if log_dtype.kind != "f":
-        raise ValueError(f"log_dtype must be a numpy floating-point type, got {log_dtype}")
+        raise ValueError(f"log_dtype must be float64 or float32, got {log_dtype!r}") from None
+    if log_dtype not in LOG_DTYPES:  # the compiled kernels write the logs in these two types
+        raise ValueError(f"log_dtype must be float64 or float32, got {log_dtype}")
     seeds = np.arange(seeds) if isinstance(seeds, (int, np.integer)) else np.asarray(list(seeds))
     if seeds.ndim != 1 or len(seeds) == 0:
         raise ValueError("seeds must be a positive count or a non-empty sequence of integers")

@@ -99,5 +99,6 @@ class Trajectory:
             "t": np.tile(self.t, b),
         }
         for key, value in self.signals.items():
-            data[key] = value.reshape(-1)
-        return pd.DataFrame(data)
+            flat = value.reshape(-1)  # run-major: a copy of the time-major logs, except for one run
+            data[key] = flat.copy() if np.shares_memory(flat, value) else flat
+        return pd.DataFrame(data, copy=False)  # the frame owns fresh arrays: no second copy

@@ -1,15 +1,19 @@
 """Compiled (numba) kernels: the RK4 plant step and the closed loop's fused helpers.
 
-The same :func:`plants.vertical.rhs` source is compiled for scalars and looped
-over runs, so the numba and numpy paths evaluate identical formulas; tests
-check that they agree to round-off.  Importing this module raises
+The model's equations have one source, :func:`plants.vertical.rhs_sc`, which
+the numpy path calls with numpy's sine and cosine and these kernels with
+:func:`_sincos` (within 2 ulp of numpy's), so both paths evaluate the same
+formulas; tests check that they agree to round-off.  Importing this module raises
 ``ImportError`` when numba is unavailable, and the plant falls back to numpy
 (and :func:`bench.simulate.simulate` to its pure-numpy loop).
 
-Every kernel treats each run (column) with the same scalar code, whatever the
-batch size, the position of the run or the thread that computes it; no
-fast-math flags are set.  A run's result therefore never depends on the rest
-of the batch (batch invariance holds bit for bit).
+Every kernel applies the same IEEE operations to each run (column), whatever
+the batch size, the position of the run or the thread that computes it: the
+RK4 loop is vectorised over runs, and a run in a SIMD lane gets exactly the
+arithmetic of one in the scalar remainder, since no fast-math flags are set
+(so no reassociation and no fused multiply-adds).  A run's result therefore
+never depends on the rest of the batch (batch invariance holds bit for bit;
+tested with batches that put runs in lanes and in the remainder).
 
 Besides :func:`rk4_advance`, the plant's public kernel, three helpers fuse the
 engine's per-step glue, which in numpy costs a dozen array calls each (see
@@ -19,11 +23,12 @@ engine's per-step glue, which in numpy costs a dozen array calls each (see
   channel's sample;
 * :func:`pitch_sample`: the pitch channel's sample once the guidance has run;
 * :func:`command_advance`: saturation and rate limit of the command, then RK4
-  over one control period for the runs still alive and the envelope test
-  (:func:`advance_checked` without the command part).
+  over one control period and the envelope test (:func:`advance_checked`
+  without the command part).
 
-They also write the engine's logged signals into a staging row, and release
-the GIL (``nogil``), so that blocks of runs can be simulated in threads.
+They also write the engine's logged signals into the current row of the log
+store, and release the GIL (``nogil``), so that blocks of runs can be
+simulated in threads.
 """
 
 from __future__ import annotations
@@ -70,10 +75,12 @@ _ballast = numba.njit(cache=True, inline="always")(vertical.ballast_mass)
 # they were most of its cost.  This pair is straight-line arithmetic: Cody-Waite reduction
 # by pi/2 (three-part constant: 33 + 33 + 53 bits, so j * PIO2_1 and j * PIO2_2 are exact
 # for |j| < 2**20, i.e. |x| < 1.6e6 rad), then Taylor polynomials to degree 17 (sine) and 18
-# (cosine) on |r| <= pi/4, whose truncation errors are below 1e-19.  Accuracy about one ulp
-# of numpy's (tested); the quadrant is chosen with selects, not branches.  NaN and inf give
-# NaN.  Beyond |x| ~ 1e6 accuracy degrades, but such a pitch angle has long failed the
-# envelope.  tests/test_plant.py derives the constants again from Machin's formula.
+# (cosine) on |r| <= pi/4, whose truncation errors are below 1e-19.  Within 2 ulp of numpy's
+# (tested); the quadrant is chosen with selects, not branches.  NaN, inf and |x| beyond
+# SINCOS_MAX (where the reduction stops being exact) give NaN, so a pitch angle that large
+# fails the envelope as non-finite instead of getting a wrong sine.  The sign of a zero is
+# not kept (sin(-0.0) = +0.0).  tests/test_plant.py derives the constants again from
+# Machin's formula.
 
 PIO2_1 = float.fromhex("0x1.921fb54400000p+0")
 """pi/2 rounded to 33 significant bits."""
@@ -83,13 +90,16 @@ PIO2_3 = float.fromhex("0x1.3198a2e037073p-69")
 """The rest of pi/2, to double precision."""
 TWO_OVER_PI = float.fromhex("0x1.45f306dc9c883p-1")
 """2/pi to double precision."""
+SINCOS_MAX = 2.0**20 * PIO2_1
+"""Largest |x| (rad) :func:`_sincos` reduces exactly (about 1.65e6); beyond it, NaN."""
 _SIN = tuple((-1) ** k / math.factorial(2 * k + 1) for k in range(1, 9))  # z^3 ... z^17
 _COS = tuple((-1) ** k / math.factorial(2 * k) for k in range(2, 10))  # z^4 ... z^18
 
 
 @numba.njit(cache=True, inline="always")
 def _sincos(x):
-    """``(sin(x), cos(x))`` to about one ulp, branch-free (see the notes above)."""
+    """``(sin(x), cos(x))`` within 2 ulp of numpy's, branch-free (see the notes above)."""
+    x = x if abs(x) <= SINCOS_MAX else np.nan
     j = np.floor(x * TWO_OVER_PI + 0.5)
     r = ((x - j * PIO2_1) - j * PIO2_2) - j * PIO2_3
     r2 = r * r
@@ -125,7 +135,7 @@ def _rhs(w, q, th, de, dm, p, d):
 
 @numba.njit(cache=True, inline="always")
 def _log(row, slot, b, value):
-    """Write ``value`` to the staging row ``slot`` of run ``b`` when the signal is logged (slot >= 0)."""
+    """Write ``value`` to row ``slot`` of the log row, run ``b``, when the signal is logged (slot >= 0)."""
     if slot >= 0:
         row[slot, b] = value
 
@@ -357,11 +367,13 @@ def command_advance(x, cmd, delta_prev, delta_max, rate_step, delta, row, slots,
 
 @numba.njit(cache=True, nogil=True)
 def advance_checked(x, delta, t0, h, n_sub, p, d, alive, z_ref, max_pitch, max_err, bad):
-    """RK4 over one control period for the live runs, then the envelope test.
+    """RK4 over one control period, then the envelope test.
 
-    Runs with ``alive[b]`` false are left untouched (the engine keeps them at
-    NaN).  ``bad[b]`` is set for a live run whose new state is non-finite,
-    pitched beyond ``max_pitch`` or off the reference ``z_ref`` by more than
-    ``max_err``; returns the number of such runs.
+    Every column is integrated (no branch per run, so the loop vectorises):
+    the engine keeps failed runs at NaN, which stays NaN, and ``alive[b]``
+    only decides whether run ``b`` can fail now.  ``bad[b]`` is set for a live
+    run whose new state is non-finite, pitched beyond ``max_pitch`` or off the
+    reference ``z_ref`` by more than ``max_err``; returns the number of such
+    runs.
     """
     return _advance_live(x, delta, t0, h, n_sub, p, d, alive, z_ref, max_pitch, max_err, bad)

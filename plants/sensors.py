@@ -83,6 +83,9 @@ class NoiseStream:
 
     Each run owns a generator, and chunks are drawn sequentially from it, so a
     run's noise does not depend on the chunk size or on the other runs.
+    :meth:`draw_run_major` is the primitive (the engine calls it); :meth:`draw`
+    returns the same draws in another layout, so a subclass that changes the
+    noise overrides :meth:`draw_run_major`.
     """
 
     def __init__(self, stds: np.ndarray, seed_base: int, seeds: np.ndarray) -> None:
@@ -104,6 +107,9 @@ class NoiseStream:
         ``out`` has shape ``(B, >= n_steps, 3)`` and is returned; each run's
         generator fills its own contiguous block, which is what the engine reads.
         """
+        if out.ndim != 3 or out.shape[0] != self.batch or out.shape[1] < n_steps or out.shape[2] != 3:
+            raise ValueError(f"noise buffer of shape {out.shape} does not hold {n_steps} steps of "
+                             f"{self.batch} runs x 3 channels")
         block = out[:, :n_steps]
         if not self.active:
             block[...] = 0.0

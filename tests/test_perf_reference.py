@@ -226,6 +226,7 @@ def test_log_selection_does_not_change_results(full_run):
     np.testing.assert_array_equal(f32["z"], full["z"].astype(np.float32))
     # (B, n) views of the time-major store the kernels write in place
     assert all(v.flags.f_contiguous and v.shape == (2, len(full.t)) for v in full.signals.values())
+    assert np.shares_memory(full["z"], full["guidance.alpha_hat"])  # one store
 
 
 def test_log_metrics_is_enough_for_the_metrics(full_run):
@@ -243,8 +244,9 @@ def test_bad_log_options():
         simulate(*args, log="everything")
     with pytest.raises(ValueError, match=r"cannot log unknown signals \['depth'\]"):
         simulate(*args, log=["z", "depth"])
-    with pytest.raises(ValueError, match="log_dtype must be a numpy floating-point type"):
-        simulate(*args, log_dtype=np.int32)
+    for dtype in (np.int32, np.float16, np.longdouble, "not a dtype"):
+        with pytest.raises(ValueError, match="log_dtype must be float64 or float32"):
+            simulate(*args, log_dtype=dtype)
 
 
 # --------------------------------------------------------------------------------------
@@ -293,11 +295,11 @@ def test_run_major_noise_equals_the_stream():
         def draw(self, n):
             return self.stream.draw(n)
 
-    seeds = np.array([4, 0, 9])
+    seeds = np.array([4, 0, 9, 2, 7])  # not 3 runs: the channel axis has 3
     sensors = plants.Sensors()
     independent = [np.random.default_rng(np.random.SeedSequence([2025, int(s)])) for s in seeds]
     fast, draws, other = sensors.stream(seeds), sensors.stream(seeds), DrawOnly(sensors.stream(seeds))
-    buf, buf2 = np.full((3, 40, 3), np.nan), np.full((3, 40, 3), np.nan)
+    buf, buf2 = np.full((5, 40, 3), np.nan), np.full((5, 40, 3), np.nan)
     for n in (40, 17):
         expected = np.stack([g.standard_normal((n, 3)) * sensors.stds for g in independent])
         np.testing.assert_array_equal(_draw_run_major(fast, n, buf)[:, :n], expected)

@@ -473,7 +473,7 @@ def test_sincos_reduction_constants_split_pi_over_2():
     assert kernels.TWO_OVER_PI == float(1 / half_pi)
 
 
-@pytest.mark.parametrize("span", [math.pi / 4, 4.0, 100.0, 1e5])
+@pytest.mark.parametrize("span", [math.pi / 4, 4.0, 100.0, 1e5, 1.6e6])
 def test_sincos_within_two_ulp_of_numpy(span):
     kernels = pytest.importorskip("plants.kernels")
     x = np.random.default_rng(7).uniform(-span, span, 200_000)
@@ -485,7 +485,11 @@ def test_sincos_within_two_ulp_of_numpy(span):
         assert np.max(np.abs(mine - ref)) <= 2.3e-16
 
 
-def test_sincos_non_finite_gives_nan():
+def test_sincos_non_finite_or_beyond_exact_reduction_gives_nan():
     kernels = pytest.importorskip("plants.kernels")
-    s, c = kernels.sincos(np.array([np.nan, np.inf, -np.inf]))
+    big = kernels.SINCOS_MAX
+    s, c = kernels.sincos(np.array([np.nan, np.inf, -np.inf, np.nextafter(big, np.inf), -2 * big, 1e300]))
     assert np.all(np.isnan(s)) and np.all(np.isnan(c))
+    s, c = kernels.sincos(np.array([big, -big]))
+    np.testing.assert_allclose(s, np.sin([big, -big]), rtol=0, atol=1e-9)
+    np.testing.assert_allclose(c, np.cos([big, -big]), rtol=0, atol=1e-9)

@@ -94,6 +94,24 @@ def test_sweeper_composes_each_job_once_and_runs_every_job(tmp_path, monkeypatch
 
 
 @pytest.mark.usefixtures("restore_logging")
+def test_sweeper_in_small_batches_composes_each_job_once(tmp_path, monkeypatch):
+    """With max_batch_size the sweep runs batch by batch; each batch is composed, then run."""
+    order = []
+    calls = count_compositions(monkeypatch)
+
+    def task(cfg):
+        order.append(("run", len(calls)))
+        return HydraConfig.get().job.override_dirname
+
+    returns = sweep_in_process(tmp_path, ["guidance=los,ilos,alos", "seeds=1",
+                                          "hydra.sweeper.max_batch_size=2"], task)
+    assert [r.return_value for r in returns] == ["guidance=los", "guidance=ilos", "guidance=alos"]
+    assert len(calls) == 3
+    # jobs of the first batch ran after its two compositions, the third after its own
+    assert order == [("run", 2), ("run", 2), ("run", 3)]
+
+
+@pytest.mark.usefixtures("restore_logging")
 def test_sweeper_rejects_a_bad_override_before_any_job(tmp_path):
     ran = []
     with pytest.raises(ConfigCompositionException, match="Could not find 'guidance/nope'") as err:
