@@ -226,7 +226,12 @@ def test_log_selection_does_not_change_results(full_run):
     np.testing.assert_array_equal(f32["z"], full["z"].astype(np.float32))
     # (B, n) views of the time-major store the kernels write in place
     assert all(v.flags.f_contiguous and v.shape == (2, len(full.t)) for v in full.signals.values())
-    assert np.shares_memory(full["z"], full["guidance.alpha_hat"])  # one store
+    def root(a):
+        while a.base is not None:
+            a = a.base
+        return a
+
+    assert root(full["z"]) is root(full["guidance.alpha_hat"])  # views of one store
 
 
 def test_log_metrics_is_enough_for_the_metrics(full_run):
