@@ -54,7 +54,8 @@ class Scenario:
                 raise ValueError(f"scenario {label} must be a positive number of seconds, got {value!r}")
         if final_window > duration:
             raise ValueError(
-                f"scenario final_window ({final_window} s) is longer than the duration ({duration} s)"
+                f"scenario final_window ({final_window} s) is longer than the duration ({duration} s); "
+                f"shorten it too, e.g. scenario.final_window={duration / 2:g}"
             )
         for label, value in (("z0", z0), ("amplitude", amplitude), ("offset", offset)):
             if not math.isfinite(value):

@@ -97,6 +97,12 @@ def test_bad_scenario(kwargs, param):
         Scenario(**kwargs)
 
 
+def test_final_window_longer_than_the_duration_says_what_to_set():
+    with pytest.raises(ValueError, match=r"final_window \(60.0 s\) is longer than the duration \(30.0 s\); "
+                                         r"shorten it too, e.g. scenario.final_window=15"):
+        Scenario(duration=30.0)
+
+
 def test_unknown_scenario_kind():
     with pytest.raises(ValueError, match=r"unknown scenario kind 'ramp'.*'step', 'staircase', 'sine'"):
         Scenario(kind="ramp")
