@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import os
+import subprocess
+import sys
 import warnings
 from pathlib import Path
 
@@ -26,3 +29,14 @@ def trimmed_plant(name: str = "remus100", **overrides) -> plants.VerticalPlane:
         warnings.simplefilter("ignore", UserWarning)
         plant.trim()
     return plant
+
+
+def cli(args, cwd, check=True) -> subprocess.CompletedProcess:
+    """Run ``python -m bench *args`` in ``cwd``; with ``check``, fail the test on a non-zero exit."""
+    env = dict(os.environ, HYDRA_FULL_ERROR="0")
+    proc = subprocess.run([sys.executable, "-m", "bench", *args], cwd=cwd, env=env,
+                          capture_output=True, text=True, timeout=300)
+    if check:
+        assert proc.returncode == 0, proc.stderr[-3000:]
+    return proc
+

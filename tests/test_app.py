@@ -3,12 +3,11 @@
 from __future__ import annotations
 
 import os
-import subprocess
-import sys
 from pathlib import Path
 
 import pandas as pd
 import pytest
+from _support import cli
 from hydra import compose, initialize_config_module
 from hydra.utils import instantiate
 
@@ -58,15 +57,6 @@ def test_run_api_names_classes_and_instances():
     assert (traj2["z"][0] == traj["z"][0]).all() and (traj3["z"][0] == traj["z"][0]).all()
     with pytest.raises(ValueError, match="valid ones are"):
         bench.run(guidance="nope")
-
-
-def cli(args, cwd, check=True):
-    env = dict(os.environ, HYDRA_FULL_ERROR="0")
-    proc = subprocess.run([sys.executable, "-m", "bench", *args], cwd=cwd, env=env,
-                          capture_output=True, text=True, timeout=300)
-    if check:
-        assert proc.returncode == 0, proc.stderr[-3000:]
-    return proc
 
 
 def test_cli_single_run_writes_results(tmp_path):

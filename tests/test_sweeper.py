@@ -3,14 +3,13 @@
 from __future__ import annotations
 
 import logging
-import os
 import pickle
-import subprocess
 import sys
 from pathlib import Path
 
 import pandas as pd
 import pytest
+from _support import cli
 from hydra._internal.config_loader_impl import ConfigLoaderImpl
 from hydra.core.hydra_config import HydraConfig
 from hydra.errors import ConfigCompositionException
@@ -165,15 +164,6 @@ def test_sweeper_fallback_only_without_the_plugin(monkeypatch, capsys):
     assert sweeper_fallback(["-m", "seeds=1,2"]) == ["hydra/sweeper=basic"]
     assert "basic sweeper" in capsys.readouterr().err
     assert sweeper_fallback(["-m", "hydra/sweeper=basic"]) == []
-
-
-def cli(args, cwd, check=True):
-    env = dict(os.environ, HYDRA_FULL_ERROR="0")
-    proc = subprocess.run([sys.executable, "-m", "bench", *args], cwd=cwd, env=env,
-                          capture_output=True, text=True, timeout=300)
-    if check:
-        assert proc.returncode == 0, proc.stderr[-3000:]
-    return proc
 
 
 def test_cli_sweep_runs_every_job_with_its_label(tmp_path):
