@@ -8,6 +8,7 @@ import sys
 import warnings
 from pathlib import Path
 
+import numpy as np
 from omegaconf import OmegaConf
 
 import plants
@@ -40,3 +41,12 @@ def cli(args, cwd, check=True) -> subprocess.CompletedProcess:
         assert proc.returncode == 0, proc.stderr[-3000:]
     return proc
 
+
+def assert_same_run(a, i, b, j):
+    """Run ``i`` of trajectory ``a`` is bit-identical to run ``j`` of ``b``."""
+    assert a.signals.keys() == b.signals.keys()
+    for key in a.signals:
+        np.testing.assert_array_equal(a[key][i], b[key][j], err_msg=key)
+    assert a.status[i] == b.status[j] and a.message[i] == b.message[j]
+    np.testing.assert_array_equal(a.t_fail[i], b.t_fail[j])
+    assert a.seeds[i] == b.seeds[j]

@@ -16,7 +16,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from _support import trimmed_plant
+from _support import assert_same_run, trimmed_plant
 
 import bench.simulate as engine
 import plants
@@ -52,14 +52,6 @@ def assert_close(a, b, keys=None, tol=TOL):
     assert list(a.status) == list(b.status)
     assert a.message == b.message
     np.testing.assert_array_equal(a.t_fail, b.t_fail)
-
-
-def assert_identical(a, i, b, j):
-    assert a.signals.keys() == b.signals.keys()
-    for key in a.signals:
-        np.testing.assert_array_equal(a[key][i], b[key][j], err_msg=key)
-    assert a.status[i] == b.status[j] and a.message[i] == b.message[j]
-    np.testing.assert_array_equal(a.t_fail[i], b.t_fail[j])
 
 
 # --------------------------------------------------------------------------------------
@@ -164,7 +156,7 @@ def test_batch_invariance_16():
             plants.Ballast(onset=5.0))
     batch = simulate(*args, seeds=16)
     for i in (0, 7, 15):
-        assert_identical(batch, i, simulate(*args, seeds=[i]), 0)
+        assert_same_run(batch, i, simulate(*args, seeds=[i]), 0)
 
 
 def test_blocks_of_runs_in_threads_change_nothing(monkeypatch):
@@ -181,7 +173,7 @@ def test_blocks_of_runs_in_threads_change_nothing(monkeypatch):
     whole = simulate(*args, seeds=n, envelope=env)
     assert 0 < np.sum(whole.status == "diverged") < n
     for i in range(n):
-        assert_identical(split, i, whole, i)
+        assert_same_run(split, i, whole, i)
 
 
 class FailingController(ProposedController):

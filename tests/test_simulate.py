@@ -9,7 +9,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from _support import trimmed_plant
+from _support import assert_same_run, trimmed_plant
 
 import plants
 from bench.scenario import Scenario
@@ -45,16 +45,6 @@ def run(plant, seeds, guidance=None, controller=None, estimator=None, **kwargs):
         h=H,
         **kwargs,
     )
-
-
-def assert_same_run(a, i, b, j):
-    """Run ``i`` of trajectory ``a`` is bit-identical to run ``j`` of ``b``."""
-    assert a.signals.keys() == b.signals.keys()
-    for key in a.signals:
-        np.testing.assert_array_equal(a[key][i], b[key][j], err_msg=key)
-    assert a.status[i] == b.status[j] and a.message[i] == b.message[j]
-    np.testing.assert_array_equal(a.t_fail[i], b.t_fail[j])
-    assert a.seeds[i] == b.seeds[j]
 
 
 # --------------------------------------------------------------------------------------
