@@ -7,11 +7,12 @@ reproduces them):
   between the plug-ins (:func:`plants.kernels.measure`,
   :func:`plants.kernels.pitch_sample`, :func:`plants.kernels.command_advance`):
   measurements, channel samples, saturation, logging of the engine's signals,
-  RK4 over the period for the live runs and the envelope test.  A plug-in
-  output that is not a float64 array of length ``B`` makes that step fall
-  back to numpy.  Other kernels (the numpy backend, or a plant subclass with
-  its own kernel) use the plain numpy loop.  Both paths compute the same
-  operations run by run, so results agree to round-off.
+  RK4 over the period and the envelope test.  Their numpy twins
+  (:class:`plants.steps.NumpySteps`, same arguments) serve the one loop for
+  other kernels (the numpy backend, or a plant subclass with its own kernel),
+  and take over a step whose plug-in output is not a float64 array of length
+  ``B``.  Both compute the same operations run by run, so results agree to
+  round-off.
 * Large batches (``B >= 2 * BLOCK_MIN_RUNS``) are split into blocks of runs,
   each with its own plug-in copies, simulated in threads: the compiled
   kernels release the GIL, so one block integrates while another runs its
@@ -45,7 +46,8 @@ from bench.scenario import Scenario
 from bench.trajectory import CORE_SIGNALS, STATUS_DIVERGED, STATUS_OK, Trajectory
 from plants.disturbances import Ballast, no_disturbance
 from plants.sensors import Sensors
-from plants.vertical import VerticalPlane, ballast_mass
+from plants.steps import COMMAND_LOG, MEASURE_LOG, PITCH_LOG, NumpySteps
+from plants.vertical import VerticalPlane
 
 NOISE_CHUNK = 64
 """Control steps of noise drawn at a time (does not change the realisation).
@@ -192,14 +194,6 @@ class _Logs:
     def finish(self, j_end: int) -> None:
         """Instants never reached (every run failed before them) become NaN."""
         self.store[:, j_end:, :] = np.nan
-
-
-def _log_values(row: np.ndarray, slot: dict, values: dict) -> None:
-    """numpy path: ``row[slot[name]] = value`` for the logged ones among ``values``."""
-    for name, value in values.items():
-        s = slot.get(name)
-        if s is not None:
-            row[s] = value() if callable(value) else value
 
 
 @dataclasses.dataclass
@@ -435,15 +429,16 @@ def _run_block(setup: _Setup, blk: _Block) -> None:
     """Simulate one block of runs to the end (or until all its runs failed)."""
     # errstate is per thread (context): set it in the thread that computes
     with np.errstate(invalid="ignore", over="ignore", divide="ignore"):
-        if setup.fused is not None:
-            _loop_fused(setup, blk)
-        else:
-            _loop_numpy(setup, blk)
+        _loop(setup, blk)
 
 
-def _loop_fused(setup: _Setup, blk: _Block) -> None:
-    """The loop with the compiled step helpers (see the module notes)."""
-    fused = setup.fused
+def _loop(setup: _Setup, blk: _Block) -> None:
+    """The closed loop of one block, with the compiled step helpers or their numpy twins.
+
+    ``steps`` is :mod:`plants.kernels` for the compiled RK4 kernel, else
+    :class:`plants.steps.NumpySteps`; a step whose plug-in outputs do not fit
+    the compiled signatures is done by the numpy twins (see the module notes).
+    """
     envelope, h, n_sub, n_steps, log_every = (setup.envelope, setup.h, setup.n_sub, setup.n_steps,
                                               setup.log_every)
     p, dvec = setup.p, setup.dvec
@@ -453,10 +448,10 @@ def _loop_fused(setup: _Setup, blk: _Block) -> None:
     logs, internal_plan, noise = blk.logs, blk.internal_plan, blk.noise
     status, t_fail, message = blk.status, blk.t_fail, blk.message
     batch = blk.hi - blk.lo
-    slot, logging = logs.slot, bool(logs.slot)
+    logging = bool(logs.slot)
 
     x = setup.initial_state(batch)
-    xw, xq, xz, xth = x  # views: every kernel advances x in place
+    xq, xth = x[1], x[3]  # views: every kernel advances x in place
     u, delta_max, rate_step, max_pitch, max_err, t_on, t_fill, water = setup.limits()
 
     alive = np.ones(batch, dtype=bool)
@@ -466,13 +461,13 @@ def _loop_fused(setup: _Setup, blk: _Block) -> None:
     theta_ref_prev = None
     j = -1
 
-    measure, pitch_sample = fused.measure, fused.pitch_sample
-    command_advance, advance = fused.command_advance, fused.advance_checked
-    m_slots, p_slots, c_slots = (logs.slots(fused.MEASURE_LOG), logs.slots(fused.PITCH_LOG),
-                                 logs.slots(fused.COMMAND_LOG))
+    twins = NumpySteps(setup.kernel)
+    steps = setup.fused or twins
+    measure, pitch_sample = steps.measure, steps.pitch_sample
+    command_advance, advance = steps.command_advance, steps.advance_checked
+    m_slots, p_slots, c_slots = logs.slots(MEASURE_LOG), logs.slots(PITCH_LOG), logs.slots(COMMAND_LOG)
     m_none, p_none, c_none = (np.full(len(s), -1, dtype=np.int64) for s in (m_slots, p_slots, c_slots))
     row0 = logs.spare
-    f64 = np.dtype(np.float64)
     noise_buf = np.zeros((batch, min(NOISE_CHUNK, n_steps), 3))
     chunk = noise_buf
     stop = setup.stop
@@ -503,17 +498,15 @@ def _loop_fused(setup: _Setup, blk: _Block) -> None:
         theta_ref = guidance.step(t, obs)
 
         first = theta_ref_prev is None
+        prev = theta_ref if first else theta_ref_prev
         try:
-            ok = pitch_sample(xth, xq, th_meas, q_meas, theta_ref, theta_ref if first else theta_ref_prev,
-                              h, first, m, row, sl_p, z_e, z_e_dot) == 0
+            ok = pitch_sample(xth, xq, th_meas, q_meas, theta_ref, prev, h, first, m, row, sl_p,
+                              z_e, z_e_dot) == 0
         except TypeError:  # a plug-in output that is not a float64 array
             ok = False
         if not ok:
-            theta_ref_dot = np.zeros(batch) if first else (theta_ref - theta_ref_prev) / h
-            s_y, s_true = th_meas - theta_ref, xth - theta_ref
-            s_rate, s_meas = xq - theta_ref_dot, q_meas - theta_ref_dot
-            if lg:
-                _log_values(row, slot, {"theta_ref": theta_ref, "z_e_hat": z_e, "z_e_dot_hat": z_e_dot})
+            twins.pitch_sample(xth, xq, th_meas, q_meas, theta_ref, prev, h, first, m, row, sl_p,
+                               z_e, z_e_dot)
         theta_ref_prev = theta_ref
         obs.theta_ref = theta_ref
         th_e, th_e_dot = obs.theta_e, obs.theta_e_dot = est_th.step(
@@ -525,14 +518,8 @@ def _loop_fused(setup: _Setup, blk: _Block) -> None:
                                     t, h, n_sub, p, dvec, alive, z_ref_k, max_pitch, max_err, bad)
         except TypeError:
             n_bad = -1
-        if n_bad < 0:  # numpy for this step's command, then the compiled advance
-            new = np.minimum(np.maximum(cmd, -delta_max), delta_max)  # = np.clip, NaN kept
-            if rate_step < math.inf:
-                new = delta + np.clip(new - delta, -rate_step, rate_step)
-            if lg:
-                _log_values(row, slot, {"delta_s": new, "delta_cmd": cmd, "theta_e_hat": th_e,
-                                        "theta_e_dot_hat": th_e_dot})
-            new = np.ascontiguousarray(np.broadcast_to(new, (batch,)), dtype=f64)
+        if n_bad < 0:  # numpy for this step's command, then the kernel's advance
+            twins.command(cmd, delta, delta_max, rate_step, new, row, sl_c, th_e, th_e_dot)
             n_bad = advance(x, new, t, h, n_sub, p, dvec, alive, z_ref_k, max_pitch, max_err, bad)
         delta = new
         if notify:
@@ -546,95 +533,6 @@ def _loop_fused(setup: _Setup, blk: _Block) -> None:
             if dead is not None:
                 row[:, dead] = np.nan
         if n_bad:
-            dead = _record_failures(x, bad, alive, status, t_fail, message, z_ref_k, t + h, envelope)
-            if not np.any(alive):
-                break
-    if logging:
-        logs.finish(j + 1)
-
-
-def _loop_numpy(setup: _Setup, blk: _Block) -> None:
-    """The plain numpy loop, for any plant kernel."""
-    kernel, envelope, h, n_sub, n_steps, log_every = (
-        setup.kernel, setup.envelope, setup.h, setup.n_sub, setup.n_steps, setup.log_every)
-    p, dvec = setup.p, setup.dvec
-    z_ref_list, z_ref_dot_list = setup.z_ref_list, setup.z_ref_dot_list
-    est_z, est_th, guidance, controller = blk.est_z, blk.est_th, blk.guidance, blk.controller
-    notify = type(controller).applied is not Controller.applied  # only call an overridden hook
-    logs, internal_plan, noise = blk.logs, blk.internal_plan, blk.noise
-    status, t_fail, message = blk.status, blk.t_fail, blk.message
-    batch = blk.hi - blk.lo
-    slot, logging = logs.slot, bool(logs.slot)
-
-    x = setup.initial_state(batch)
-    xw, xq, xz, xth = x  # views: every kernel advances x in place
-    u, delta_max, rate_step, max_pitch, max_err, t_on, t_fill, water = setup.limits()
-
-    alive = np.ones(batch, dtype=bool)
-    dead = None
-    delta = np.full(batch, setup.delta0)
-    theta_ref_prev = None
-    chunk = np.empty((3, 0, batch))
-    j = -1
-
-    for k in range(n_steps):
-        t = k * h
-        c = k % NOISE_CHUNK
-        if c == 0:
-            chunk = noise.draw(min(NOISE_CHUNK, n_steps - k))
-        z_ref_k = z_ref_list[k]
-        z_ref = np.full(batch, z_ref_k)
-        z_ref_dot = np.full(batch, z_ref_dot_list[k])
-        z_meas = xz + chunk[0, c]
-        th_meas = xth + chunk[1, c]
-        q_meas = xq + chunk[2, c]
-        obs = Observation(t, z_meas, th_meas, q_meas, z_ref, z_ref_dot)
-
-        z_dot = -u * np.sin(xth) + xw * np.cos(xth)
-        z_e, z_e_dot = obs.z_e, obs.z_e_dot = est_z.step(
-            t, ChannelSample(z_meas - z_ref, xz - z_ref, z_dot - z_ref_dot))
-        theta_ref = guidance.step(t, obs)
-        theta_ref_dot = (np.zeros(batch) if theta_ref_prev is None
-                         else (theta_ref - theta_ref_prev) / h)
-        theta_ref_prev = theta_ref
-        obs.theta_ref = theta_ref
-        th_e, th_e_dot = obs.theta_e, obs.theta_e_dot = est_th.step(
-            t, ChannelSample(th_meas - theta_ref, xth - theta_ref, xq - theta_ref_dot,
-                             q_meas - theta_ref_dot))
-        cmd = controller.step(t, obs)
-        target = np.minimum(np.maximum(cmd, -delta_max), delta_max)  # = np.clip, NaN kept
-        if rate_step < math.inf:
-            target = delta + np.clip(target - delta, -rate_step, rate_step)
-        delta = target
-        if notify:
-            controller.applied(delta)
-
-        if logging and k % log_every == 0:
-            j = k // log_every
-            row = logs.row(j)
-            _log_values(row, slot, {
-                "z": xz, "z_ref": z_ref, "theta": xth, "theta_ref": theta_ref,
-                "delta_s": delta, "delta_cmd": cmd, "w": xw, "q": xq,
-                "z_meas": z_meas, "theta_meas": th_meas, "q_meas": q_meas,
-                "z_e_hat": z_e, "z_e_dot_hat": z_e_dot,
-                "theta_e_hat": th_e, "theta_e_dot_hat": th_e_dot,
-                "alpha": lambda: np.arctan2(xw, u),
-                "ballast_mass": lambda t=t: ballast_mass(t, t_on, t_fill, water),
-            })
-            for layer, pairs in internal_plan:
-                state = layer.internals()
-                for s, name in pairs:
-                    row[s] = state[name]
-            if dead is not None:
-                row[:, dead] = np.nan
-
-        kernel(x, delta, t, h, n_sub, p, dvec)
-        bad = alive & ~(
-            np.isfinite(x).all(axis=0)
-            & (np.abs(xth) <= max_pitch)
-            & (np.abs(xz - z_ref_k) <= max_err)
-        )
-        if np.any(bad):
             dead = _record_failures(x, bad, alive, status, t_fail, message, z_ref_k, t + h, envelope)
             if not np.any(alive):
                 break

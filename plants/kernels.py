@@ -5,7 +5,8 @@ the numpy path calls with numpy's sine and cosine and these kernels with
 :func:`_sincos` (within 2 ulp of numpy's), so both paths evaluate the same
 formulas; tests check that they agree to round-off.  Importing this module raises
 ``ImportError`` when numba is unavailable, and the plant falls back to numpy
-(and :func:`bench.simulate.simulate` to its pure-numpy loop).
+(and :func:`bench.simulate.simulate` to the numpy twins of the step helpers,
+:class:`plants.steps.NumpySteps`).
 
 Every kernel applies the same IEEE operations to each run (column), whatever
 the batch size, the position of the run or the thread that computes it: the
@@ -40,19 +41,21 @@ from pathlib import Path
 import numba
 import numpy as np
 
-from plants import vertical
+from plants import steps, vertical
+from plants.steps import COMMAND_LOG, MEASURE_LOG, PITCH_LOG, PITCH_ROW
 
 
 def _drop_stale_cache() -> None:
-    """Delete numba's on-disk cache of this module when ``plants/vertical.py`` changed.
+    """Delete numba's on-disk cache of this module when ``plants/vertical.py`` or ``steps.py`` changed.
 
     numba keys its cache on this file only, so an edit of the inlined
-    :func:`plants.vertical.rhs` would otherwise keep running the old compiled
-    equations.  A stamp of ``vertical.py``'s text sits beside the cache.
+    :func:`plants.vertical.rhs_sc` (or of a constant taken from
+    :mod:`plants.steps`) would otherwise keep running the old compiled code.
+    A stamp of both files' text sits beside the cache.
     """
     cache = Path(__file__).with_name("__pycache__")
     stamp = cache / "kernels.vertical.sha256"
-    digest = hashlib.sha256(Path(vertical.__file__).read_bytes()).hexdigest()
+    digest = hashlib.sha256(b"".join(Path(m.__file__).read_bytes() for m in (vertical, steps))).hexdigest()
     try:
         if stamp.exists() and stamp.read_text() == digest:
             return
@@ -199,18 +202,12 @@ def rk4_advance(x, delta, t0, h, n_sub, p, d):
 # Arguments that come from plug-ins are typed float64 1-D of any layout, with fixed
 # signatures: an array of another dtype, read-only or not an array raises TypeError, and a
 # wrong length makes the kernel return -1 before writing anything; the engine then falls
-# back to numpy for that step.  A logging row ``row`` (float64 or float32, shape (n, B))
-# receives signal ``i`` of the kernel's list in row ``slots[i]`` when that is >= 0.
+# back to numpy for that step (plants.steps.NumpySteps, the numpy twins).  A logging row
+# ``row`` (float64 or float32, shape (n, B)) receives signal ``i`` of the kernel's list
+# (plants.steps.MEASURE_LOG, PITCH_LOG, COMMAND_LOG) in row ``slots[i]`` when that is >= 0.
 
-MEASURE_LOG = ("z", "z_ref", "theta", "w", "q", "z_meas", "theta_meas", "q_meas", "alpha",
-               "ballast_mass")
-"""Signals :func:`measure` can log, in the order of its ``slots``."""
-PITCH_LOG = ("theta_ref", "z_e_hat", "z_e_dot_hat")
-"""Signals :func:`pitch_sample` can log, in the order of its ``slots``."""
-COMMAND_LOG = ("delta_s", "delta_cmd", "theta_e_hat", "theta_e_dot_hat")
-"""Signals :func:`command_advance` can log, in the order of its ``slots``."""
-PITCH_ROW = 8
-"""First row of the step array where :func:`pitch_sample` writes (after :func:`measure`'s 8)."""
+__all__ = ["COMMAND_LOG", "MEASURE_LOG", "PITCH_LOG", "PITCH_ROW", "advance_checked", "command_advance",
+           "measure", "pitch_sample", "rk4_advance", "sincos"]
 
 _t = numba.types
 _F8 = _t.float64

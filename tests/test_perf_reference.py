@@ -127,7 +127,7 @@ def test_numba_and_numpy_kernels_agree():
 
 
 def test_engine_backends_agree():
-    """Whole closed loop, noisy: fused numba path against the plain numpy loop."""
+    """Whole closed loop, noisy: compiled step helpers against their numpy twins."""
     args = (*cascade(), Scenario(duration=30.0, final_window=10.0), plants.Sensors(), plants.Ballast(onset=5))
     a = simulate(make_plant("numba"), *args, seeds=3)
     b = simulate(make_plant("numpy"), *args, seeds=3)
@@ -271,7 +271,7 @@ class StridedController(ProposedController):
 ])
 def test_unusual_plugin_outputs(guidance, controller):
     """The fused loop accepts any float64 array and falls back to numpy for the rest:
-    it agrees with the plain numpy loop."""
+    it agrees with the numpy twins."""
     args = (guidance, controller, Differentiator(), Scenario(duration=10.0, final_window=5.0),
             plants.Sensors(), plants.Ballast(onset=2.0))
     a = simulate(make_plant("numba"), *args, seeds=2)

@@ -1,0 +1,102 @@
+"""The closed loop's step helpers in plain numpy: the twins of the compiled ones.
+
+:mod:`plants.kernels` compiles four helpers that fuse the engine's per-step
+glue (:func:`~plants.kernels.measure`, :func:`~plants.kernels.pitch_sample`,
+:func:`~plants.kernels.command_advance`, :func:`~plants.kernels.advance_checked`).
+:class:`NumpySteps` has the same four methods, with the same arguments and
+outputs, in numpy.  :func:`bench.simulate.simulate` runs one loop with either
+set: the numpy one for a plant whose kernel is not the compiled RK4 (the numpy
+backend, or a subclass with its own kernel), and, for one step, when a
+plug-in's output does not fit the compiled signatures (another dtype,
+read-only, or a shape that only broadcasts).  This module needs no numba.
+
+A log row ``row`` (shape ``(n, B)``) receives signal ``i`` of a helper's list
+in row ``slots[i]`` when that is >= 0.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from plants.vertical import ballast_mass
+
+MEASURE_LOG = ("z", "z_ref", "theta", "w", "q", "z_meas", "theta_meas", "q_meas", "alpha",
+               "ballast_mass")
+"""Signals ``measure`` can log, in the order of its ``slots``."""
+PITCH_LOG = ("theta_ref", "z_e_hat", "z_e_dot_hat")
+"""Signals ``pitch_sample`` can log, in the order of its ``slots``."""
+COMMAND_LOG = ("delta_s", "delta_cmd", "theta_e_hat", "theta_e_dot_hat")
+"""Signals ``command_advance`` can log, in the order of its ``slots``."""
+PITCH_ROW = 8
+"""First row of the step array where ``pitch_sample`` writes (after ``measure``'s 8)."""
+
+
+def _log(row: np.ndarray, slots: np.ndarray, values) -> None:
+    """``row[slots[i]] = values[i]`` for the logged ones (a callable value is computed only then)."""
+    for s, value in zip(slots, values):
+        if s >= 0:
+            row[s] = value() if callable(value) else value
+
+
+class NumpySteps:
+    """The step helpers in numpy, advancing the plant with ``kernel``.
+
+    ``kernel(x, delta, t0, h, n_sub, p, d)`` advances the states ``x`` (shape
+    ``(4, B)``) in place over one control period (a plant's
+    :meth:`~plants.vertical.VerticalPlane.kernel`).
+    """
+
+    def __init__(self, kernel) -> None:
+        self.kernel = kernel
+
+    @staticmethod
+    def measure(x, noise, c, z_ref, z_ref_dot, u, out, row, slots, t, t_on, t_fill, water) -> None:
+        """As :func:`plants.kernels.measure`: rows 0-7 of ``out``, logs :data:`MEASURE_LOG`."""
+        w, q, z, th = x
+        out[0] = z_ref
+        out[1] = z_ref_dot
+        out[2] = z + noise[:, c, 0]
+        out[3] = th + noise[:, c, 1]
+        out[4] = q + noise[:, c, 2]
+        out[5] = out[2] - z_ref
+        out[6] = z - z_ref
+        out[7] = (-u * np.sin(th) + w * np.cos(th)) - z_ref_dot
+        _log(row, slots, (z, z_ref, th, w, q, out[2], out[3], out[4], lambda: np.arctan2(w, u),
+                          lambda: ballast_mass(t, t_on, t_fill, water)))
+
+    @staticmethod
+    def pitch_sample(th, q, th_meas, q_meas, theta_ref, theta_ref_prev, h, first, out, row, slots,
+                     z_e, z_e_dot) -> int:
+        """As :func:`plants.kernels.pitch_sample` (any arrays that broadcast); returns 0."""
+        rate = 0.0 if first else (theta_ref - theta_ref_prev) / h
+        out[PITCH_ROW] = th_meas - theta_ref
+        out[PITCH_ROW + 1] = th - theta_ref
+        out[PITCH_ROW + 2] = q - rate
+        out[PITCH_ROW + 3] = q_meas - rate
+        _log(row, slots, (theta_ref, z_e, z_e_dot))
+        return 0
+
+    @staticmethod
+    def command(cmd, delta_prev, delta_max, rate_step, delta, row, slots, th_e, th_e_dot) -> None:
+        """The command part of :meth:`command_advance`: ``delta`` from ``cmd``, and the logs."""
+        new = np.minimum(np.maximum(cmd, -delta_max), delta_max)  # = np.clip, NaN kept
+        if rate_step < math.inf:
+            new = delta_prev + np.clip(new - delta_prev, -rate_step, rate_step)
+        delta[...] = new
+        _log(row, slots, (new, cmd, th_e, th_e_dot))
+
+    def command_advance(self, x, cmd, delta_prev, delta_max, rate_step, delta, row, slots, th_e,
+                        th_e_dot, t0, h, n_sub, p, d, alive, z_ref, max_pitch, max_err, bad) -> int:
+        """As :func:`plants.kernels.command_advance`: :meth:`command`, then :meth:`advance_checked`."""
+        self.command(cmd, delta_prev, delta_max, rate_step, delta, row, slots, th_e, th_e_dot)
+        return self.advance_checked(x, delta, t0, h, n_sub, p, d, alive, z_ref, max_pitch, max_err, bad)
+
+    def advance_checked(self, x, delta, t0, h, n_sub, p, d, alive, z_ref, max_pitch, max_err,
+                        bad) -> int:
+        """As :func:`plants.kernels.advance_checked`: ``kernel``, then the envelope test."""
+        self.kernel(x, delta, t0, h, n_sub, p, d)
+        bad[...] = alive & ~(np.isfinite(x).all(axis=0) & (np.abs(x[3]) <= max_pitch)
+                             & (np.abs(x[2] - z_ref) <= max_err))
+        return int(np.count_nonzero(bad))
