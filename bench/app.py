@@ -12,6 +12,7 @@ import logging
 import re
 import sys
 import traceback
+import warnings
 from pathlib import Path
 
 import hydra
@@ -28,7 +29,9 @@ from bench.results import write_table, write_text, write_versions
 log = logging.getLogger("depthbench")
 
 PREVIEW_SIGNALS = ("z", "z_ref", "theta", "theta_ref", "delta_s", "alpha",
-                   "guidance.alpha_hat", "controller.D_hat")
+                   "guidance.alpha_hat", "controller.D_hat", "z_meas", "z_e_hat", "z_e_dot_hat")
+BAND_SIGNALS = ("z", "z_ref", "theta", "theta_ref", "delta_s", "guidance.alpha_hat", "controller.D_hat")
+"""Signals whose per-instant spread over seeds a job stores (``bands.parquet``, for report figures)."""
 
 
 def job_label(hc) -> str:
@@ -53,6 +56,7 @@ def run_job(cfg: DictConfig, out: Path, label: str) -> tuple[pd.DataFrame, pd.Da
     preview = traj.run(0)
     preview.signals = {k: v for k, v in preview.signals.items() if k in PREVIEW_SIGNALS}
     write_table(preview.to_frame(), out / "preview", csv=False)
+    write_table(seed_bands(traj, BAND_SIGNALS), out / "bands", csv=False)
     if cfg.save_trajectory:
         write_table(traj.to_frame(), out / "trajectory")
     if cfg.plot:
@@ -64,6 +68,25 @@ def run_job(cfg: DictConfig, out: Path, label: str) -> tuple[pd.DataFrame, pd.Da
     if cfg.controller._target_ == "controllers.replay.Replay":
         report_replay(cfg, traj, parts["plant"], out)
     return table, summary
+
+
+def seed_bands(traj, signals: tuple[str, ...]) -> pd.DataFrame:
+    """Per-instant minimum, median and maximum over seeds of ``signals`` (those logged), SI units.
+
+    Columns ``t`` and ``<signal>:min``, ``<signal>:median``, ``<signal>:max``; a
+    run's values after it diverged are ``NaN`` and left out (an instant where
+    every run has diverged is ``NaN``).
+    """
+    cols: dict[str, np.ndarray] = {"t": traj.t}
+    for key in signals:
+        if key not in traj.signals:
+            continue
+        v = traj.signals[key]
+        with warnings.catch_warnings():  # all-NaN instants after every run diverged
+            warnings.simplefilter("ignore", RuntimeWarning)
+            lo, mid, hi = np.nanquantile(v, [0.0, 0.5, 1.0], axis=0)
+        cols[f"{key}:min"], cols[f"{key}:median"], cols[f"{key}:max"] = lo, mid, hi
+    return pd.DataFrame(cols)
 
 
 def report_replay(cfg: DictConfig, traj, plant, out: Path) -> None:

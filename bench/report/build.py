@@ -1,0 +1,56 @@
+"""Building a report folder from stored results (see :mod:`bench.report`)."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from pathlib import Path
+
+import pandas as pd
+
+from bench.report import figures, page, tables
+from bench.report.data import REPORT_DIR, keys_of, load_jobs, results_table
+from bench.results import write_table, write_text
+
+
+def render_tables(results: pd.DataFrame, caption: str = "") -> dict[str, str | pd.DataFrame]:
+    """The Markdown, LaTeX and CSV forms of a stored results table (``results.parquet``)."""
+    keys = keys_of(results)
+    table = tables.summary(results)
+    return {"md": tables.to_markdown(table, keys), "tex": tables.to_latex(table, keys, caption),
+            "csv": tables.to_csv_frame(table, keys)}
+
+
+def build_report(folder: str | Path | Sequence[str | Path], out: str | Path | None = None,
+                 plots: bool = True) -> Path:
+    """Write the report of one results folder (or several, combined) and return its folder.
+
+    Parameters
+    ----------
+    folder : path or sequence of paths
+        Run or sweep folders written by ``depthbench``; every job (a folder
+        holding ``metrics.parquet``) at or below them is read.
+    out : path, optional
+        Output folder; default ``<first folder>/report``.
+    plots : bool
+        Write the figures (off: tables and page only).
+
+    Raises
+    ------
+    bench.report.NoResults
+        When a folder holds no job results.
+    """
+    folders = [Path(folder)] if isinstance(folder, str | Path) else [Path(f) for f in folder]
+    out = Path(out) if out is not None else folders[0] / REPORT_DIR
+    jobs = load_jobs(folders)
+    results, keys = results_table(jobs)
+    write_table(results, out / "results", csv=False)
+    title = ", ".join(f.name for f in folders)
+    rendered = render_tables(results, caption=f"Results {title}.")
+    write_text(out / "table.md", rendered["md"])
+    write_text(out / "table.tex", rendered["tex"])
+    write_table(rendered["csv"], out / "table", csv=True)
+    (out / "table.parquet").unlink(missing_ok=True)
+    written = figures.all_figures(results, keys, [j.path for j in jobs], out) if plots else []
+    write_text(out / "report.md", page.render(f"Report: {title}", folders, jobs, rendered["md"],
+                                              written, out))
+    return out

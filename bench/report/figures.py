@@ -1,0 +1,274 @@
+"""Report figures (PNG and PDF), sized for one column of a paper (3.5 in wide).
+
+One colour per method (guidance + controller), fixed by the registry order, so
+a method keeps its colour in every figure of every report; rows of one method
+that differ in another column (``tf = 6, 10, 13``) share the colour and differ
+in line style.  Time series come from each job's ``bands.parquet`` (minimum,
+median and maximum over seeds per instant, written by ``bench/app.py``) and
+``preview.parquet`` (seed 0); index plots from the report's results table.
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Sequence
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pandas as pd  # noqa: E402
+from matplotlib.colors import LogNorm  # noqa: E402
+
+from bench.registry import CONTROLLERS, GUIDANCE  # noqa: E402
+from bench.report.tables import INDEX_COLUMNS, summary  # noqa: E402
+from bench.results import atomic_write  # noqa: E402
+
+COLUMN_WIDTH = 3.5
+"""Figure width (in): one column of a two-column paper."""
+FONT = {"font.size": 7, "axes.labelsize": 7, "axes.titlesize": 7, "legend.fontsize": 6,
+        "xtick.labelsize": 6, "ytick.labelsize": 6, "lines.linewidth": 1.0}
+STYLES = ("-", "--", ":", "-.")
+PALETTE = [*plt.get_cmap("tab10").colors, *plt.get_cmap("Dark2").colors, *plt.get_cmap("Set1").colors]
+"""27 saturated colours (tab10, Dark2, Set1): enough for every built-in guidance × controller pair."""
+
+
+def method_colour(guidance: str, controller: str) -> tuple[float, float, float]:
+    """The colour of a guidance + controller pair: its index in registry order, in :data:`PALETTE`."""
+    g, c = GUIDANCE.names(), CONTROLLERS.names()
+    if guidance in g and controller in c:
+        i = g.index(guidance) * len(c) + c.index(controller)
+    else:  # a pair outside the registries (e.g. an uninstalled plug-in): stable by name
+        i = sum(map(ord, f"{guidance}+{controller}"))
+    return PALETTE[i % len(PALETTE)]
+
+
+def save(fig: plt.Figure, stem: Path) -> list[Path]:
+    """Write ``stem.png`` (300 dpi) and ``stem.pdf`` atomically and close the figure."""
+    out = [atomic_write(stem.with_suffix(".png"), lambda p: fig.savefig(p, dpi=300, format="png")),
+           atomic_write(stem.with_suffix(".pdf"), lambda p: fig.savefig(p, format="pdf"))]
+    plt.close(fig)
+    return out
+
+
+class Row:
+    """One report row for plotting: its label, colour, line style and stored signals."""
+
+    def __init__(self, path: Path, values: dict[str, str], keys: Sequence[str], style: str) -> None:
+        self.path = path
+        self.values = values
+        extra = [f"{k.split('.')[-1]}={values[k]}" for k in keys if k not in ("guidance", "controller",
+                                                                            "plant")]
+        self.label = f"{values['guidance']} + {values['controller']}" + (
+            f" ({', '.join(extra)})" if extra else "")
+        self.colour = method_colour(values["guidance"], values["controller"])
+        self.style = style
+        self.plant = values.get("plant", "")
+        self.meta = json.loads((path / "meta.json").read_text()) if (path / "meta.json").exists() else {}
+
+    def bands(self) -> pd.DataFrame | None:
+        """The job's per-instant seed spread, or ``None`` when it has none (older or failed jobs)."""
+        f = self.path / "bands.parquet"
+        return pd.read_parquet(f) if f.exists() else None
+
+    def preview(self) -> pd.DataFrame | None:
+        """Seed 0's main signals, or ``None``."""
+        f = self.path / "preview.parquet"
+        return pd.read_parquet(f) if f.exists() else None
+
+
+def plot_rows(results: pd.DataFrame, keys: Sequence[str], paths: Sequence[Path]) -> list[Row]:
+    """A :class:`Row` per report row (``paths[i]`` holds row ``i``'s job files)."""
+    first = results.groupby("row", sort=True).first()
+    rows, seen = [], {}
+    for i, r in first.iterrows():
+        values = {k: str(r[f"key:{k}"]) for k in keys}
+        values.setdefault("plant", str(r["plant"]))
+        method = (values["guidance"], values["controller"], values["plant"])
+        n = seen[method] = seen.get(method, -1) + 1
+        rows.append(Row(Path(paths[int(i)]), values, keys, STYLES[n % len(STYLES)]))
+    return rows
+
+
+def _shade(ax: plt.Axes, meta: dict) -> None:
+    if not meta:
+        return
+    end = meta["duration"]
+    ax.axvspan(end - meta["final_window"], end, color="0.9", zorder=0, lw=0)
+    onset = meta.get("disturbance_onset")
+    if onset is not None and np.isfinite(onset):
+        fill = (meta.get("disturbance_vector") or [onset, 0.0])[1]
+        ax.axvspan(onset, onset + fill, color="tab:red", alpha=0.15, zorder=0, lw=0)
+        ax.axvline(onset, color="tab:red", lw=0.5, alpha=0.6)
+
+
+TIME_PANELS = (("depth (m)", "z", 1.0), ("pitch (deg)", "theta", np.degrees(1.0)),
+               ("elevator (deg)", "delta_s", np.degrees(1.0)))
+LAYER_PANELS = TIME_PANELS + (("alpha_hat (deg)", "guidance.alpha_hat", np.degrees(1.0)),
+                              ("D_hat (deg)", "controller.D_hat", np.degrees(1.0)))
+
+
+def time_figure(rows: Sequence[Row], panels: Sequence[tuple[str, str, float]], title: str,
+                stem: Path) -> list[Path]:
+    """Signals against time, one colour per method: median over seeds, min-max band shaded."""
+    rows = [r for r in rows if r.bands() is not None]
+    if not rows:
+        return []
+    with plt.rc_context(FONT):
+        fig, axes = plt.subplots(len(panels), 1, figsize=(COLUMN_WIDTH, 1.2 * len(panels) + 0.9),
+                                 sharex=True)
+        for r in rows:
+            b = r.bands()
+            for ax, (_, key, scale) in zip(axes, panels):
+                if f"{key}:median" not in b:
+                    continue
+                ax.fill_between(b["t"], b[f"{key}:min"] * scale, b[f"{key}:max"] * scale,
+                                color=r.colour, alpha=0.25, lw=0)
+                ax.plot(b["t"], b[f"{key}:median"] * scale, color=r.colour, ls=r.style,
+                        label=r.label if key == "z" else None)
+        first = rows[0].bands()
+        axes[0].plot(first["t"], first["z_ref:median"], "k--", lw=0.7, label="reference")
+        axes[0].invert_yaxis()
+        for ax, (ylabel, _, _) in zip(axes, panels):
+            ax.set_ylabel(ylabel)
+            _shade(ax, rows[0].meta)
+            ax.grid(alpha=0.3, lw=0.4)
+        axes[-1].set_xlabel("time (s)")
+        axes[0].set_title(title)
+        fig.legend(*axes[0].get_legend_handles_labels(), loc="lower center", ncol=2, frameon=False)
+        fig.tight_layout(rect=(0, 0.04 + 0.025 * ((len(rows) + 2) // 2), 1, 1))
+        return save(fig, stem)
+
+
+def differentiator_figure(row: Row, stem: Path) -> list[Path]:
+    """Seed 0: measured and estimated depth error against the truth, and the estimated rate."""
+    p = row.preview()
+    if p is None or not {"z_meas", "z_e_hat", "z_e_dot_hat"} <= set(p.columns):
+        return []
+    t = p["t"].to_numpy()
+    ze = (p["z"] - p["z_ref"]).to_numpy()
+    rate = np.gradient(ze, t)
+    with plt.rc_context(FONT):
+        fig, axes = plt.subplots(2, 1, figsize=(COLUMN_WIDTH, 3.2), sharex=True)
+        axes[0].plot(t, (p["z_meas"] - p["z"]) * 1000, color="0.6", lw=0.4, label="measured - true")
+        axes[0].plot(t, (p["z_e_hat"] - ze) * 1000, color=row.colour, label="estimated - true")
+        axes[0].set_ylabel("depth error (mm)")
+        axes[1].plot(t, rate, "k", lw=0.7, label="true (derivative of z_e)")
+        axes[1].plot(t, p["z_e_dot_hat"], color=row.colour, ls="--", label="estimated")
+        axes[1].set_ylabel("depth-error rate (m/s)")
+        axes[1].set_xlabel("time (s)")
+        axes[0].set_title(f"differentiator, {row.plant}, {row.label}, seed 0")
+        for ax in axes:
+            ax.legend(loc="upper right", frameon=False)
+            ax.grid(alpha=0.3, lw=0.4)
+            _shade(ax, row.meta)
+        fig.tight_layout()
+        return save(fig, stem)
+
+
+def heatmaps(table: pd.DataFrame, out: Path) -> list[Path]:
+    """The matrix experiment: one figure per index, guidance × controller, one panel per plant.
+
+    Cells show the mean over seeds (log colour scale); a cell whose seeds do
+    not all converge is hatched and labelled with a dagger.
+    """
+    sim = table[~table["source"].str.startswith("paper")]
+    plants = list(dict.fromkeys(sim["_plant"]))
+    guid = [g for g in GUIDANCE.names() if g in set(sim["guidance"])]
+    ctrl = [c for c in CONTROLLERS.names() if c in set(sim["controller"])]
+    guid += sorted(set(sim["guidance"]) - set(guid))
+    ctrl += sorted(set(sim["controller"]) - set(ctrl))
+    written: list[Path] = []
+    for name, unit in INDEX_COLUMNS:
+        with plt.rc_context(FONT):
+            fig, axes = plt.subplots(len(plants), 1, figsize=(COLUMN_WIDTH, 1.6 * len(plants) + 0.6),
+                                     squeeze=False)
+            values = sim[f"{name} mean"].to_numpy(float)
+            pos = values[np.isfinite(values) & (values > 0)]
+            norm = LogNorm(pos.min(), pos.max()) if pos.size and pos.min() < pos.max() else None
+            for ax, plant in zip(axes[:, 0], plants):
+                grid = np.full((len(guid), len(ctrl)), np.nan)
+                flag = np.zeros_like(grid, dtype=bool)
+                for _, r in sim[sim["_plant"] == plant].iterrows():
+                    i, j = guid.index(r["guidance"]), ctrl.index(r["controller"])
+                    grid[i, j], flag[i, j] = r[f"{name} mean"], r["flag"]
+                im = ax.imshow(np.ma.masked_invalid(grid), cmap="viridis", norm=norm, aspect="auto")
+                for i in range(len(guid)):
+                    for j in range(len(ctrl)):
+                        text = "div." if np.isnan(grid[i, j]) else f"{grid[i, j]:.3g}"
+                        if flag[i, j]:
+                            ax.add_patch(plt.Rectangle((j - 0.5, i - 0.5), 1, 1, fill=False, hatch="///",
+                                                       ec="w", lw=0))
+                            text += "†"
+                        ax.text(j, i, text, ha="center", va="center", fontsize=5.5, color="k",
+                                bbox={"boxstyle": "round,pad=0.1", "fc": "w", "alpha": 0.7, "lw": 0})
+                ax.set_xticks(range(len(ctrl)), ctrl)
+                ax.set_yticks(range(len(guid)), guid)
+                ax.set_ylabel(f"{plant}\nguidance")
+                fig.colorbar(im, ax=ax, label=f"{name} [{unit}]")
+            axes[-1, 0].set_xlabel("controller")
+            axes[0, 0].set_title(f"{name} [{unit}], mean over seeds († / hatched: not all converge)")
+            fig.tight_layout()
+            written += save(fig, out / f"heatmap_{name.replace(' ', '_')}")
+    return written
+
+
+def is_matrix(table: pd.DataFrame) -> bool:
+    """Whether the simulated rows hold every guidance × controller pair (at least 2 × 2) per plant."""
+    sim = table[table["source"] != "paper (experiment)"]
+    g, c = sim["guidance"].nunique(), sim["controller"].nunique()
+    pairs = sim.groupby("_plant")[["guidance", "controller"]].apply(lambda f: len(f.drop_duplicates()))
+    return g > 1 and c > 1 and bool((pairs == g * c).all())
+
+
+def seed_spread(results: pd.DataFrame, rows: Sequence[Row], stem: Path) -> list[Path]:
+    """Every seed's value of each Table 2 index, one strip per row (coloured by method)."""
+    from bench.metrics import HEADLINE
+
+    n = len(rows)
+    width = COLUMN_WIDTH if n <= 12 else 2 * COLUMN_WIDTH
+    with plt.rc_context(FONT):
+        fig, axes = plt.subplots(4, 2, figsize=(width, 6.5), sharex=True)
+        for ax, (signal, metric, unit) in zip(axes.flat, HEADLINE):
+            sel = results[(results["signal"] == signal) & (results["metric"] == metric)]
+            for i, r in enumerate(rows):
+                v = sel.loc[sel["row"] == i, "value"].to_numpy(float)
+                v = v[np.isfinite(v)]
+                jitter = (np.arange(v.size) / max(v.size - 1, 1) - 0.5) * 0.5
+                ax.scatter(i + jitter, v, s=4, color=r.colour, marker="o" if r.style == "-" else "^",
+                           lw=0)
+            ax.set_ylabel(f"{signal} {metric} [{unit}]")
+            ax.grid(alpha=0.3, lw=0.4)
+        for ax in axes[-1]:
+            ax.set_xticks(range(n), [f"{r.label}, {r.plant}" for r in rows], rotation=90, fontsize=5)
+        fig.suptitle("every seed's index (final window)", fontsize=7)
+        fig.tight_layout()
+        return save(fig, stem)
+
+
+def all_figures(results: pd.DataFrame, keys: Sequence[str], paths: Sequence[Path],
+                out: Path) -> list[Path]:
+    """Every figure the rows support: Fig. 4 and Fig. 3 styles, differentiator, heat maps, spread."""
+    rows = plot_rows(results, keys, paths)
+    written: list[Path] = []
+    plants = list(dict.fromkeys(r.plant for r in rows))
+    for plant in plants:
+        mine = [r for r in rows if r.plant == plant]
+        suffix = f"_{plant}" if len(plants) > 1 else ""
+        if len(mine) <= 8:
+            written += time_figure(mine, TIME_PANELS, f"{plant}: median over seeds, band: min-max",
+                                   out / f"fig4_time{suffix}")
+            layered = [r for r in mine if (b := r.bands()) is not None and "guidance.alpha_hat:median" in b]
+            if layered:
+                written += time_figure(layered, LAYER_PANELS, f"{plant}: layers (median, band min-max)",
+                                       out / f"fig3_layers{suffix}")
+        est = [r for r in mine if (p := r.preview()) is not None and "z_e_dot_hat" in p]
+        if est:
+            written += differentiator_figure(est[0], out / f"differentiator{suffix}")
+    table = summary(results)
+    if is_matrix(table):
+        written += heatmaps(table, out)
+    written += seed_spread(results, rows, out / "seed_spread")
+    return written

@@ -1,0 +1,81 @@
+"""The report's linear-analysis section: closed-loop poles at trim and loop margins per pair.
+
+Computed by ``bench.linear.analyse(plant, guidance, controller)`` from each
+job's stored configuration (the plug-ins' configured gains); nothing here
+re-derives the linear maths.  When the installed ``bench.linear`` has no
+``analyse``, the section says so and lists nothing.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import warnings
+from collections.abc import Callable, Sequence
+from typing import Any
+
+import numpy as np
+from hydra.utils import instantiate
+from omegaconf import OmegaConf
+
+from bench.report.data import Job
+
+
+def analyser() -> Callable[..., Any] | None:
+    """``bench.linear.analyse`` when this install has it, else ``None``."""
+    from bench import linear
+
+    return getattr(linear, "analyse", None)
+
+
+def analyse_job(job: Job, analyse: Callable[..., Any]) -> Any:
+    """Build the job's plant, guidance and controller from its stored configuration and analyse them."""
+    with warnings.catch_warnings():  # REMUS's trim warning is already in the run's log
+        warnings.simplefilter("ignore", UserWarning)
+        built = {k: instantiate(OmegaConf.create(job.config[k])) for k in ("plant", "guidance", "controller")}
+        return analyse(built["plant"], built["guidance"], built["controller"])
+
+
+def fmt_field(value: Any) -> str:
+    """One field of the analysis: poles as ``a ± bj`` lists, numbers to 3 figures, ``None`` as n/a."""
+    if value is None:
+        return "n/a (no linearisation)"
+    arr = np.asarray(value)
+    if arr.ndim == 1 and arr.size and np.iscomplexobj(arr):
+        shown = []
+        for p in sorted(arr, key=lambda z: (-z.real, -abs(z.imag))):
+            if p.imag < -1e-12:
+                continue
+            shown.append(f"{p.real:+.3g} ± {abs(p.imag):.3g}j" if abs(p.imag) > 1e-12 else f"{p.real:+.3g}")
+        return ", ".join(shown)
+    if arr.ndim == 0 and np.issubdtype(arr.dtype, np.number):
+        return f"{float(arr):.3g}"
+    return str(value)
+
+
+def linear_section(jobs: Sequence[Job], analyse: Callable[..., Any] | None = None) -> list[str]:
+    """Markdown lines: one table row per distinct (plant, guidance, controller) configuration."""
+    analyse = analyse or analyser()
+    lines = ["## Linear analysis at trim", ""]
+    if analyse is None:
+        return lines + ["Not available: this install's `bench.linear` has no `analyse()`.", ""]
+    results: dict[str, tuple[Job, Any]] = {}
+    for job in jobs:
+        if not all(k in job.config for k in ("plant", "guidance", "controller")):
+            continue
+        key = json.dumps({k: job.config[k] for k in ("plant", "guidance", "controller")}, sort_keys=True,
+                         default=str)
+        if key not in results:
+            results[key] = (job, analyse_job(job, analyse))
+    if not results:
+        return lines + ["No job has a stored configuration to analyse.", ""]
+    fields = [f.name for f in dataclasses.fields(next(iter(results.values()))[1])]
+    lines += ["Linearised at level trim with exact states, from each method's configured gains "
+              "(`bench.linear.analyse`); a pole with positive real part is an unstable loop.", "",
+              "| plant | guidance | controller | " + " | ".join(f.replace("_", " ") for f in fields) + " |",
+              "|" + "---|" * (3 + len(fields))]
+    for job, res in results.values():
+        label = [job.choices.get("plant", "?"), job.choices.get("guidance", "?"),
+                 job.choices.get("controller", "?")]
+        lines.append("| " + " | ".join(label + [fmt_field(getattr(res, f)) for f in fields]) + " |")
+    return lines + [""]

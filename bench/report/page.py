@@ -1,0 +1,141 @@
+"""The report page, ``report.md``: tables and figures with what produced them."""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Sequence
+from importlib import resources
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from bench.report.data import Job
+from bench.report.linear import linear_section
+
+SETUP_GROUPS = ("plant", "scenario", "disturbance", "sensors")
+METHOD_GROUPS = ("guidance", "controller", "estimator")
+
+
+def provenance(group: str, choice: str) -> list[str]:
+    """The comment lines of ``conf/<group>/<choice>.yaml`` (the documented gain provenance)."""
+    try:
+        text = resources.files("conf").joinpath(group, f"{choice}.yaml").read_text()
+    except (FileNotFoundError, OSError):
+        return []
+    notes = []
+    for line in text.splitlines():
+        code, hash_, comment = line.partition("#")
+        if not hash_ or code.strip().startswith("# @package"):
+            continue
+        if code.strip():  # an inline comment: name the key it belongs to
+            notes.append(f"{code.split(':')[0].strip()}: {comment.strip()}")
+        elif not comment.startswith(" @package"):
+            notes.append(comment[1:] if comment.startswith(" ") else comment)
+    return notes
+
+
+def tuned_provenance(job: Job) -> str:
+    """The ``provenance:`` of a tuned gain set the job used (``gains: tuned``), else ``""``."""
+    if str(job.config.get("gains", "paper")) != "tuned":
+        return ""
+    g, c, p = job.choices.get("guidance"), job.choices.get("controller"), job.choices.get("plant")
+    try:
+        text = resources.files("conf").joinpath("gains", "tuned", str(p), f"{g}-{c}.yaml").read_text()
+    except (FileNotFoundError, OSError):
+        return f"tuned set conf/gains/tuned/{p}/{g}-{c}.yaml (not found in this install)"
+    return str((yaml.safe_load(text) or {}).get("provenance", ""))
+
+
+def _params(node: dict[str, Any]) -> str:
+    return ", ".join(f"`{k} = {v}`" for k, v in node.items() if k != "_target_" and not isinstance(v, dict))
+
+
+def _unique(values: Sequence[str]) -> list[str]:
+    return list(dict.fromkeys(values))
+
+
+def setup_section(jobs: Sequence[Job]) -> list[str]:
+    """Plant, scenario, disturbance, sensors, seeds and control period of the jobs."""
+    lines = ["## Setup", ""]
+    for group in SETUP_GROUPS:
+        choices = _unique([j.choices.get(group, "?") for j in jobs])
+        lines.append(f"- **{group}**: {', '.join(f'`{c}`' for c in choices)}")
+        for choice in choices:
+            job = next(j for j in jobs if j.choices.get(group, "?") == choice)
+            node = job.config.get(group) or {}
+            if group == "plant":
+                node = {k: v for k, v in node.items() if k != "params"}
+            head = provenance(group, choice)[:2]
+            detail = _params(node)
+            if detail or head:
+                lines.append(f"  - `{choice}`: {' '.join(head)} {detail}".rstrip())
+    seeds = _unique([str(j.config.get("seeds", "?")) for j in jobs])
+    h = _unique([str(j.config.get("h", "?")) for j in jobs])
+    lines += [f"- **seeds**: {', '.join(seeds)} per job (seed indices 0..n-1, common random numbers)",
+              f"- **control period h**: {', '.join(h)} s", ""]
+    return lines
+
+
+def methods_section(jobs: Sequence[Job]) -> list[str]:
+    """Every method's configured gains (as run) and their documented provenance."""
+    lines = ["## Methods, gains and their provenance", ""]
+    done: set[tuple[str, str, str]] = set()
+    for group in METHOD_GROUPS:
+        for job in jobs:
+            choice = job.choices.get(group, "?")
+            node = job.config.get(group) or {}
+            key = (group, choice, json.dumps(node, sort_keys=True, default=str))
+            if key in done:
+                continue
+            done.add(key)
+            lines.append(f"### {group} `{choice}` ({node.get('_target_', '?')})")
+            lines.append("")
+            lines.append(f"As run: {_params(node)}.")
+            tuned = tuned_provenance(job) if group != "estimator" else ""
+            if tuned:
+                lines += ["", f"Tuned gain set; provenance: {tuned}"]
+            notes = provenance(group, choice)
+            if notes:
+                lines += ["", f"From `conf/{group}/{choice}.yaml`:", "", "```text", *notes, "```"]
+            lines.append("")
+    return lines
+
+
+def versions_section(jobs: Sequence[Job]) -> list[str]:
+    """Package versions and git commits recorded by the jobs."""
+    lines = ["## Versions", ""]
+    seen = _unique([json.dumps(j.versions, sort_keys=True) for j in jobs if j.versions])
+    for text in seen:
+        v = json.loads(text)
+        commit = v.get("git_commit") or "unknown"
+        dirty = " (uncommitted changes)" if v.get("git_dirty") else ""
+        lines.append(f"- git commit `{commit}`{dirty}; Python {v.get('python')}; " + ", ".join(
+            f"{k} {val}" for k, val in v.items() if k not in ("python", "platform", "git_commit",
+                                                              "git_dirty") and val))
+    if not seen:
+        lines.append("- no versions.json stored")
+    return lines + [""]
+
+
+def render(title: str, sources: Sequence[Path], jobs: Sequence[Job], table_md: str,
+           figures: Sequence[Path], out: Path, linear: bool = True) -> str:
+    """The whole ``report.md``."""
+    lines = [f"# {title}", "",
+             "Rebuilt from stored results by `depthbench-report "
+             + " ".join(str(s) for s in sources) + "` (nothing simulated again).", "",
+             f"Jobs: {len(jobs)}.", ""]
+    lines += setup_section(jobs)
+    lines += ["## Table 2 (final-window indices)", "",
+              "Files: [table.md](table.md), [table.tex](table.tex) (booktabs), [table.csv](table.csv).", "",
+              table_md, ""]
+    if linear:
+        lines += linear_section(jobs)
+    lines += ["## Figures", ""]
+    for fig in figures:
+        if fig.suffix == ".png":
+            rel = fig.relative_to(out)
+            lines += [f"![{fig.stem}]({rel}) ([PDF]({rel.with_suffix('.pdf')}))", ""]
+    lines += methods_section(jobs)
+    lines += versions_section(jobs)
+    return "\n".join(lines)
