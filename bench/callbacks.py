@@ -36,7 +36,13 @@ def load_preview(job_dir: Path) -> Trajectory | None:
 
 
 class AggregateSweep(Callback):
-    """At the end of a multirun, write ``sweep_metrics``, ``sweep_summary`` and ``sweep_figure.png``."""
+    """At the end of a multirun, write ``sweep_metrics``, ``sweep_summary``, ``sweep_figure.png`` and the report.
+
+    Runs in the main process whatever the launcher (Hydra calls
+    ``on_multirun_end`` there after every job has finished), and only reads the
+    files the jobs wrote, so it works the same with parallel launchers.  The
+    report (:func:`bench.report.build_report`) goes to ``<sweep>/report/``.
+    """
 
     def on_multirun_end(self, config: DictConfig, **kwargs: Any) -> None:
         sweep_dir = Path(config.hydra.sweep.dir)
@@ -60,7 +66,10 @@ class AggregateSweep(Callback):
 
                 plot_runs(previews, [t.meta["job"] for t in previews], sweep_dir / "sweep_figure.png",
                           title=f"sweep {sweep_dir.name}: seed 0 of each job")
-        print(f"\nsweep results written to {sweep_dir}")
+        from bench.report import build_report
+
+        report = build_report(sweep_dir, plots=bool(config.get("report_figures", True)))
+        print(f"\nsweep results written to {sweep_dir}; report: {report / 'report.md'}")
 
 
 def _job_key(job_dir: Path) -> tuple[int, str]:

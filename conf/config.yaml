@@ -17,6 +17,7 @@ log_every: 1            # log every n-th control instant
 log: all                # signals to keep: all | metrics (only what the indices need) | none
 save_trajectory: false  # also write trajectory.parquet (SI units, radians)
 plot: true              # write figure.png (Fig. 3 style)
+report_figures: true    # a sweep's report (bench.report, <sweep>/report/) draws its figures
 results_dir: results    # where runs and sweeps are written (relative to the working directory)
 envelope:
   _target_: bench.simulate.Envelope
@@ -33,7 +34,7 @@ hydra:
     chdir: false
     config:
       override_dirname:
-        exclude_keys: [experiment, seeds, plot, save_trajectory, results_dir]
+        exclude_keys: [experiment, seeds, plot, report_figures, save_trajectory, results_dir]
   callbacks:
     aggregate_sweep:
       _target_: bench.callbacks.AggregateSweep

@@ -25,7 +25,7 @@ METHOD_KEYS = ("guidance", "controller")
 """Row columns every report has."""
 GROUP_ORDER = ("plant", "estimator", "disturbance", "sensors", "scenario", "gains")
 """Config groups that become row columns when they vary, in this order, before swept parameters."""
-IGNORED_OVERRIDES = ("results_dir", "plot", "save_trajectory", "hydra.")
+IGNORED_OVERRIDES = ("results_dir", "plot", "report_figures", "save_trajectory", "hydra.")
 """Override keys that never identify a row."""
 REPORT_DIR = "report"
 """The default output folder's name, inside the (first) results folder; never read as results."""

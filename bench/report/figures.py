@@ -227,22 +227,26 @@ def seed_spread(results: pd.DataFrame, rows: Sequence[Row], stem: Path) -> list[
     """Every seed's value of each Table 2 index, one strip per row (coloured by method)."""
     from bench.metrics import HEADLINE
 
+    rank = {p: k for k, p in enumerate(dict.fromkeys(r.plant for r in rows))}
+    order = sorted(range(len(rows)), key=lambda i: (rank[rows[i].plant], i))
     n = len(rows)
     width = COLUMN_WIDTH if n <= 12 else 2 * COLUMN_WIDTH
     with plt.rc_context(FONT):
         fig, axes = plt.subplots(4, 2, figsize=(width, 6.5), sharex=True)
         for ax, (signal, metric, unit) in zip(axes.flat, HEADLINE):
             sel = results[(results["signal"] == signal) & (results["metric"] == metric)]
-            for i, r in enumerate(rows):
+            for x, i in enumerate(order):
+                r = rows[i]
                 v = sel.loc[sel["row"] == i, "value"].to_numpy(float)
                 v = v[np.isfinite(v)]
                 jitter = (np.arange(v.size) / max(v.size - 1, 1) - 0.5) * 0.5
-                ax.scatter(i + jitter, v, s=4, color=r.colour, marker="o" if r.style == "-" else "^",
+                ax.scatter(x + jitter, v, s=4, color=r.colour, marker="o" if r.style == "-" else "^",
                            lw=0)
             ax.set_ylabel(f"{signal} {metric} [{unit}]")
             ax.grid(alpha=0.3, lw=0.4)
         for ax in axes[-1]:
-            ax.set_xticks(range(n), [f"{r.label}, {r.plant}" for r in rows], rotation=90, fontsize=5)
+            ax.set_xticks(range(n), [f"{rows[i].label}, {rows[i].plant}" for i in order], rotation=90,
+                          fontsize=5)
         fig.suptitle("every seed's index (final window)", fontsize=7)
         fig.tight_layout()
         return save(fig, stem)

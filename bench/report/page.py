@@ -66,10 +66,11 @@ def setup_section(jobs: Sequence[Job]) -> list[str]:
             node = job.config.get(group) or {}
             if group == "plant":
                 node = {k: v for k, v in node.items() if k != "params"}
-            head = provenance(group, choice)[:2]
-            detail = _params(node)
-            if detail or head:
-                lines.append(f"  - `{choice}`: {' '.join(head)} {detail}".rstrip())
+            lines.append(f"  - `{choice}`: {_params(node)}")
+            notes = provenance(group, choice)
+            if notes:
+                lines += ["", f"    From `conf/{group}/{choice}.yaml`:", "", "    ```text",
+                          *[f"    {n}" for n in notes], "    ```", ""]
     seeds = _unique([str(j.config.get("seeds", "?")) for j in jobs])
     h = _unique([str(j.config.get("h", "?")) for j in jobs])
     lines += [f"- **seeds**: {', '.join(seeds)} per job (seed indices 0..n-1, common random numbers)",
