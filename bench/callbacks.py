@@ -36,7 +36,7 @@ def load_preview(job_dir: Path) -> Trajectory | None:
 
 
 class AggregateSweep(Callback):
-    """At the end of a multirun, write ``sweep_metrics``, ``sweep_summary``, ``sweep_figure.png`` and the report.
+    """At the end of a multirun, write the sweep tables, ``sweep_figure.png`` and the report.
 
     Runs in the main process whatever the launcher (Hydra calls
     ``on_multirun_end`` there after every job has finished), and only reads the

@@ -21,7 +21,7 @@ def render_tables(results: pd.DataFrame, caption: str = "") -> dict[str, str | p
 
 
 def build_report(folder: str | Path | Sequence[str | Path], out: str | Path | None = None,
-                 plots: bool = True) -> Path:
+                 plots: bool = True, command: str | None = None) -> Path:
     """Write the report of one results folder (or several, combined) and return its folder.
 
     Parameters
@@ -33,6 +33,8 @@ def build_report(folder: str | Path | Sequence[str | Path], out: str | Path | No
         Output folder; default ``<first folder>/report``.
     plots : bool
         Write the figures (off: tables and page only).
+    command : str, optional
+        What produced the results, for the page (default: the ``depthbench-report`` call).
 
     Raises
     ------
@@ -51,6 +53,7 @@ def build_report(folder: str | Path | Sequence[str | Path], out: str | Path | No
     write_table(rendered["csv"], out / "table", csv=True)
     (out / "table.parquet").unlink(missing_ok=True)
     written = figures.all_figures(results, keys, [j.path for j in jobs], out) if plots else []
-    write_text(out / "report.md", page.render(f"Report: {title}", folders, jobs, rendered["md"],
+    command = command or "depthbench-report " + " ".join(str(f) for f in folders)
+    write_text(out / "report.md", page.render(f"Report: {title}", command, jobs, rendered["md"],
                                               written, out))
     return out

@@ -119,12 +119,11 @@ def versions_section(jobs: Sequence[Job]) -> list[str]:
     return lines + [""]
 
 
-def render(title: str, sources: Sequence[Path], jobs: Sequence[Job], table_md: str,
+def render(title: str, command: str, jobs: Sequence[Job], table_md: str,
            figures: Sequence[Path], out: Path, linear: bool = True) -> str:
-    """The whole ``report.md``."""
+    """The whole ``report.md`` (``command``: what produced it, quoted on the page)."""
     lines = [f"# {title}", "",
-             "Rebuilt from stored results by `depthbench-report "
-             + " ".join(str(s) for s in sources) + "` (nothing simulated again).", "",
+             f"Built from stored results by `{command}`; the report step simulates nothing.", "",
              f"Jobs: {len(jobs)}.", ""]
     lines += setup_section(jobs)
     lines += ["## Table 2 (final-window indices)", "",

@@ -69,6 +69,11 @@ def summary(results: pd.DataFrame) -> pd.DataFrame:
         counts = runs["verdict"].value_counts()
         row["converged"] = int(counts.get("converges", 0))
         row["verdicts"] = ", ".join(f"{v} {counts[v]}/{n}" for v in VERDICTS if v in counts)
+        fails = runs["t_fail"].to_numpy(float)
+        fails = fails[np.isfinite(fails)]
+        if fails.size:
+            span = f"{fails.min():.1f}" + (f"–{fails.max():.1f}" if fails.max() > fails.min() else "")
+            row["verdicts"] += f" (at {span} s)"
         row["flag"] = row["converged"] < n
         row["_plant"] = plant
         for (name, _), (signal, metric, _) in zip(INDEX_COLUMNS, HEADLINE):
@@ -138,28 +143,37 @@ def _verdict_cell(r: pd.Series) -> str:
     return (f"{DAGGER} " if r["flag"] else "") + str(r["verdicts"])
 
 
-def display(table: pd.DataFrame, keys: list[str]) -> tuple[list[str], list[list[str]], pd.DataFrame]:
-    """Header, body cells (strings) and the best-value mask of the index columns."""
+def display(table: pd.DataFrame, keys: list[str], indices: list[str] | None = None
+            ) -> tuple[list[str], list[list[str]], pd.DataFrame]:
+    """Header, body cells (strings) and the best-value mask of the index columns.
+
+    ``indices``: the index names to show (default: all of :data:`INDEX_COLUMNS`).
+    """
+    chosen = [(n, u) for n, u in INDEX_COLUMNS if indices is None or n in indices]
     shown = [k for k in keys if k != "plant"]
-    header = ["source", *shown, "n", *[f"{n} [{u}]" for n, u in INDEX_COLUMNS], "verdicts"]
-    body_cells = cells(table)
+    header = ["source", *shown, "n", *[f"{n} [{u}]" for n, u in chosen], "verdicts"]
+    body_cells = cells(table)[[n for n, _ in chosen]]
     body = []
     for i, r in table.iterrows():
         body.append([r["source"], *[str(r[k]) for k in shown], _runs_cell(r),
                      *body_cells.loc[i].tolist(), _verdict_cell(r)])
-    best = best_mask(table)
-    best.columns = [f"{n} [{u}]" for n, u in INDEX_COLUMNS]
+    best = best_mask(table)[[n for n, _ in chosen]]
+    best.columns = [f"{n} [{u}]" for n, u in chosen]
     return header, body, best
 
 
-def to_markdown(table: pd.DataFrame, keys: list[str]) -> str:
-    """The table as GitHub Markdown (best values bold), with its footnote."""
-    header, body, best = display(table, keys)
+def to_markdown(table: pd.DataFrame, keys: list[str], indices: list[str] | None = None,
+                footnote: bool = True) -> str:
+    """The table as GitHub Markdown (best values bold), with its footnote.
+
+    ``indices`` limits the index columns (e.g. the README's compact tables).
+    """
+    header, body, best = display(table, keys, indices)
     lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
     for (i, _), cells_ in zip(table.iterrows(), body):
         out = [f"**{c}**" if h in best.columns and best.loc[i, h] else c for h, c in zip(header, cells_)]
         lines.append("| " + " | ".join(out) + " |")
-    return "\n".join(lines) + "\n\n" + FOOTNOTE + "\n"
+    return "\n".join(lines) + "\n" + ("\n" + FOOTNOTE + "\n" if footnote else "")
 
 
 _LATEX_ESCAPES = {"\\": r"\textbackslash{}", "&": r"\&", "%": r"\%", "$": r"\$", "#": r"\#",
@@ -207,3 +221,30 @@ def to_csv_frame(table: pd.DataFrame, keys: list[str]) -> pd.DataFrame:
                 out[f"{name} [{unit}] {stat}"] = col.astype("Int64") if stat == "n" else col
         out[f"{name} [{unit}] best"] = best[name]
     return out
+
+
+def plant_grid(table: pd.DataFrame, index: str = "depth AAE") -> str:
+    """Markdown: one row per method, per plant the mean of ``index`` and the verdicts (README matrix).
+
+    The lowest mean per plant is bold; rows are the simulated rows of ``table``
+    (paper rows are left out).
+    """
+    sim = table[table["source"] != PAPER_SOURCE]
+    plants = list(dict.fromkeys(sim["_plant"]))
+    unit = dict(INDEX_COLUMNS)[index]
+    best = best_mask(table)[index]
+    header = ["guidance", "controller"] + [c for p in plants for c in (f"{p}: {index} [{unit}]",
+                                                                       f"{p}: verdicts")]
+    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    shown = cells(table)[index]
+    for (g, c), rows in sim.groupby(["guidance", "controller"], sort=False):
+        out = [g, c]
+        for p in plants:
+            mine = rows[rows["_plant"] == p]
+            if mine.empty:
+                out += ["", ""]
+                continue
+            i = mine.index[0]
+            out += [f"**{shown[i]}**" if best[i] else shown[i], _verdict_cell(mine.loc[i])]
+        lines.append("| " + " | ".join(out) + " |")
+    return "\n".join(lines) + "\n"

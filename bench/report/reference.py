@@ -1,0 +1,117 @@
+"""The committed reference reports and the README tables generated from them.
+
+``python -m bench.report.reference`` runs every sweep of :data:`EXPERIMENTS`
+into a temporary folder, writes each report to ``results/reference/<name>/``
+and rewrites the README's blocks between ``<!-- report:<name> -->`` and
+``<!-- /report:<name> -->`` from the stored ``results.parquet``.
+``--readme-only`` skips the sweeps and only regenerates the README blocks
+from the committed files; ``tests/test_report_reference.py`` fails when the
+README and the committed results disagree.
+"""
+
+from __future__ import annotations
+
+import argparse
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+import pandas as pd
+
+from bench.report.build import build_report
+from bench.report.data import keys_of
+from bench.report.tables import plant_grid, summary, to_markdown
+from bench.results import write_text
+
+ROOT = Path(__file__).resolve().parents[2]
+REFERENCE = ROOT / "results" / "reference"
+README = ROOT / "README.md"
+
+EXPERIMENTS: dict[str, list[str]] = {
+    "table2": ["-m", "+experiment=table2", "plant=remus100,qu_prototype"],
+    "matrix": ["-m", "+experiment=matrix", "plant=remus100,qu_prototype"],
+    "tf_sweep": ["-m", "guidance.tf=6,10,13", "plant=remus100,qu_prototype", "plot=false"],
+}
+"""Reference sweeps: name -> ``depthbench`` arguments (every other setting is the default)."""
+
+
+def readme_block(name: str, results: pd.DataFrame) -> str:
+    """The README's generated Markdown for reference ``name`` from its ``results.parquet``."""
+    table = summary(results)
+    keys = keys_of(results)
+    if name == "matrix":
+        return plant_grid(table, "depth AAE")
+    if name == "tf_sweep":
+        return to_markdown(table, keys, indices=["depth AAE", "depth MAE", "pitch AAE"], footnote=False)
+    return to_markdown(table, keys, indices=["depth AAE", "depth SDE", "depth MAE", "pitch AAE"],
+                       footnote=False)
+
+
+def marker(name: str) -> re.Pattern[str]:
+    """The README block of ``name``: its start and end markers and what lies between."""
+    return re.compile(rf"(<!-- report:{name} -->\n)(.*?)(<!-- /report:{name} -->)", re.S)
+
+
+def sync_readme(text: str, reference: Path = REFERENCE) -> str:
+    """``text`` (the README) with every reference block regenerated from ``reference``."""
+    for name in EXPERIMENTS:
+        pattern = marker(name)
+        if not pattern.search(text):
+            raise ValueError(f"README has no block <!-- report:{name} --> ... <!-- /report:{name} -->")
+        block = readme_block(name, pd.read_parquet(reference / name / "results.parquet"))
+        text = pattern.sub(lambda m, b=block: m.group(1) + b + m.group(3), text)
+    return text
+
+
+def command(name: str) -> str:
+    """The ``depthbench`` command line of reference ``name``."""
+    return "depthbench " + " ".join(EXPERIMENTS[name])
+
+
+def regenerate(names: list[str], reference: Path = REFERENCE) -> None:
+    """Run the sweeps ``names`` into a temporary folder and write their reports under ``reference``."""
+    with tempfile.TemporaryDirectory(prefix="depthbench-reference-") as tmp:
+        for name in names:
+            sweep = Path(tmp) / name
+            args = [sys.executable, "-m", "bench", *EXPERIMENTS[name], f"results_dir={tmp}",
+                    f"hydra.sweep.dir={sweep}"]
+            print(f"running: {command(name)}", flush=True)
+            subprocess.run(args, check=True, cwd=ROOT, stdout=subprocess.DEVNULL)
+            out = reference / name
+            staging = Path(tmp) / f"{name}-report"
+            build_report(sweep, out=staging,
+                         command=f"python -m bench.report.reference {name} (runs: {command(name)})")
+            if out.exists():
+                shutil.rmtree(out)
+            shutil.copytree(staging, out)
+            print(f"wrote {out}", flush=True)
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Regenerate the reference reports (all, or those named) and the README blocks."""
+    parser = argparse.ArgumentParser(prog="python -m bench.report.reference",
+                                     description=__doc__.split("\n\n")[0])
+    parser.add_argument("names", nargs="*", help=f"references to rerun (default all: {list(EXPERIMENTS)})")
+    parser.add_argument("--readme-only", action="store_true",
+                        help="only regenerate the README blocks from the committed results")
+    args = parser.parse_args(argv)
+    unknown = [n for n in args.names if n not in EXPERIMENTS]
+    if unknown:
+        parser.error(f"unknown reference {unknown[0]!r}; valid ones are {list(EXPERIMENTS)}")
+    if not args.readme_only:
+        regenerate(args.names or list(EXPERIMENTS))
+    text = README.read_text()
+    new = sync_readme(text)
+    if new != text:
+        write_text(README, new)
+        print(f"updated {README}")
+    else:
+        print(f"{README} already agrees with {REFERENCE}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
