@@ -114,13 +114,17 @@ def load_jobs(folders: Sequence[str | Path]) -> list[Job]:
 
 
 def _value(job: Job, key: str) -> str:
-    """A row column's value for ``job``: a group choice, a swept parameter, or a label."""
+    """A row column's value for ``job``: a group choice, a method label, or a swept parameter.
+
+    The registered name (``proposed``) is preferred to the run's label
+    (``proposed[tf=6]``), whose parameters a swept column shows on its own.
+    """
+    if key in job.choices:
+        return job.choices[key]
     if key in METHOD_KEYS or key in ("plant", "estimator", "scenario"):
         labels = job.metrics[key].replace("", np.nan).dropna() if key in job.metrics else []
         if len(labels):
-            return str(labels.iloc[0])
-    if key in job.choices:
-        return job.choices[key]
+            return str(labels.iloc[0]).split("[")[0]
     if key in job.overrides:
         return job.overrides[key]
     value = job.param(key)
