@@ -15,13 +15,13 @@ import numpy as np
 import pandas as pd
 import pytest
 import yaml
+from _support import cli
 
 from bench.metrics import HEADLINE
 from bench.report import NoResults, build_report
 from bench.report.data import load_jobs, results_table, row_keys
 from bench.report.linear import linear_section
 from bench.report.tables import PAPER_SOURCE, summary, to_csv_frame, to_latex, to_markdown
-from _support import cli
 
 SEEDS = 4
 
@@ -30,7 +30,7 @@ def write_job(folder: Path, guidance: str, controller: str, base: float, *, dive
               verdict: str = "converges", overrides: tuple[str, ...] = (), tf: float = 10.0,
               disturbance: str = "ballast", plant: str = "remus100", extra_choices: dict | None = None
               ) -> None:
-    """A job folder as bench/app.py writes it, with synthetic index values ``base * (1 + index/10) + seed``."""
+    """A job folder as bench/app.py writes it; index ``k`` of seed ``s`` is ``base * (1 + k/10) + s``."""
     folder.mkdir(parents=True)
     rows = []
     for run in range(SEEDS):
@@ -54,7 +54,8 @@ def write_job(folder: Path, guidance: str, controller: str, base: float, *, dive
     choices = {"plant": plant, "guidance": guidance, "controller": controller, "estimator": "proposed",
                "disturbance": disturbance, "sensors": "noisy", "scenario": "qu2025_step",
                **(extra_choices or {})}
-    (folder / ".hydra" / "hydra.yaml").write_text(yaml.safe_dump({"hydra": {"runtime": {"choices": choices}}}))
+    hydra = {"hydra": {"runtime": {"choices": choices}}}
+    (folder / ".hydra" / "hydra.yaml").write_text(yaml.safe_dump(hydra))
     (folder / ".hydra" / "overrides.yaml").write_text(yaml.safe_dump([*overrides, "results_dir=/x"]))
     (folder / "versions.json").write_text(json.dumps({"python": "3.11", "git_commit": "abc123"}))
 
@@ -152,15 +153,16 @@ def test_swept_parameters_become_columns(tmp_path):
 def test_linear_section_renders_the_analysis(sweep):
     @dataclasses.dataclass
     class Fake:
+        plant: str
         pitch_poles: np.ndarray
         gain_margin: float
         cascade_poles: np.ndarray | None
 
     calls = []
 
-    def analyse(plant, guidance, controller):
+    def analyse(plant, guidance, controller, h):
         calls.append((plant, guidance, controller))
-        return Fake(np.array([0.23 + 0.5j, 0.23 - 0.5j, -1.0]), 2.5, None)
+        return Fake("remus100", np.array([0.23 + 0.5j, 0.23 - 0.5j, -1.0]), 2.5, None)
 
     jobs = load_jobs([sweep])
     for job in jobs:  # real, buildable plug-ins
@@ -191,8 +193,14 @@ def test_no_results_is_a_one_line_exit_2(tmp_path):
 
 
 def test_real_sweep_report(tmp_path):
-    """A tiny real sweep: the callback writes the report, and depthbench-report rebuilds it elsewhere."""
-    cli(["-m", "guidance.tf=6,10", "seeds=2", "scenario.duration=20", "scenario.final_window=10",
+    """A tiny real sweep: the callback writes the report, and depthbench-report rebuilds it elsewhere.
+
+    It runs on the joblib launcher (jobs in worker processes, the callback in
+    the main one); the other sweep tests run Hydra's basic launcher.
+    """
+    pytest.importorskip("hydra_plugins.hydra_joblib_launcher")
+    cli(["-m", "hydra/launcher=joblib", "hydra.launcher.n_jobs=2", "guidance.tf=6,10", "seeds=2",
+         "scenario.duration=20", "scenario.final_window=10",
          "disturbance=none", "plot=false", f"results_dir={tmp_path}", f"hydra.sweep.dir={tmp_path}/s"],
         cwd=tmp_path)
     assert (tmp_path / "s" / "report" / "report.md").exists()

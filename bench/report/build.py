@@ -21,7 +21,8 @@ def render_tables(results: pd.DataFrame, caption: str = "") -> dict[str, str | p
 
 
 def build_report(folder: str | Path | Sequence[str | Path], out: str | Path | None = None,
-                 plots: bool = True, command: str | None = None) -> Path:
+                 plots: bool = True, command: str | None = None,
+                 formats: Sequence[str] = figures.FORMATS) -> Path:
     """Write the report of one results folder (or several, combined) and return its folder.
 
     Parameters
@@ -33,6 +34,8 @@ def build_report(folder: str | Path | Sequence[str | Path], out: str | Path | No
         Output folder; default ``<first folder>/report``.
     plots : bool
         Write the figures (off: tables and page only).
+    formats : sequence of str
+        Figure formats (default PNG and PDF).
     command : str, optional
         What produced the results, for the page (default: the ``depthbench-report`` call).
 
@@ -52,7 +55,7 @@ def build_report(folder: str | Path | Sequence[str | Path], out: str | Path | No
     write_text(out / "table.tex", rendered["tex"])
     write_table(rendered["csv"], out / "table", csv=True)
     (out / "table.parquet").unlink(missing_ok=True)
-    written = figures.all_figures(results, keys, [j.path for j in jobs], out) if plots else []
+    written = figures.all_figures(results, keys, [j.path for j in jobs], out, formats) if plots else []
     command = command or "depthbench-report " + " ".join(str(f) for f in folders)
     write_text(out / "report.md", page.render(f"Report: {title}", command, jobs, rendered["md"],
                                               written, out))

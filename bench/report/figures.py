@@ -45,10 +45,14 @@ def method_colour(guidance: str, controller: str) -> tuple[float, float, float]:
     return PALETTE[i % len(PALETTE)]
 
 
-def save(fig: plt.Figure, stem: Path) -> list[Path]:
-    """Write ``stem.png`` (300 dpi) and ``stem.pdf`` atomically and close the figure."""
-    out = [atomic_write(stem.with_suffix(".png"), lambda p: fig.savefig(p, dpi=300, format="png")),
-           atomic_write(stem.with_suffix(".pdf"), lambda p: fig.savefig(p, format="pdf"))]
+FORMATS = ("png", "pdf")
+"""Figure formats written by default (PNG at 300 dpi; PDF with vector lines and rasterised bands)."""
+
+
+def save(fig: plt.Figure, stem: Path, formats: Sequence[str] = FORMATS) -> list[Path]:
+    """Write ``stem.<format>`` for each of ``formats`` atomically and close the figure."""
+    out = [atomic_write(stem.with_suffix(f".{fmt}"), lambda p, f=fmt: fig.savefig(p, dpi=300, format=f))
+           for fmt in formats]
     plt.close(fig)
     return out
 
@@ -111,7 +115,7 @@ LAYER_PANELS = TIME_PANELS + (("alpha_hat (deg)", "guidance.alpha_hat", np.degre
 
 
 def time_figure(rows: Sequence[Row], panels: Sequence[tuple[str, str, float]], title: str,
-                stem: Path) -> list[Path]:
+                stem: Path, formats: Sequence[str] = FORMATS) -> list[Path]:
     """Signals against time, one colour per method: median over seeds, min-max band shaded."""
     rows = [r for r in rows if r.bands() is not None]
     if not rows:
@@ -125,7 +129,7 @@ def time_figure(rows: Sequence[Row], panels: Sequence[tuple[str, str, float]], t
                 if f"{key}:median" not in b:
                     continue
                 ax.fill_between(b["t"], b[f"{key}:min"] * scale, b[f"{key}:max"] * scale,
-                                color=r.colour, alpha=0.25, lw=0)
+                                color=r.colour, alpha=0.25, lw=0, rasterized=True)
                 ax.plot(b["t"], b[f"{key}:median"] * scale, color=r.colour, ls=r.style,
                         label=r.label if key == "z" else None)
         first = rows[0].bands()
@@ -139,10 +143,10 @@ def time_figure(rows: Sequence[Row], panels: Sequence[tuple[str, str, float]], t
         axes[0].set_title(title)
         fig.legend(*axes[0].get_legend_handles_labels(), loc="lower center", ncol=2, frameon=False)
         fig.tight_layout(rect=(0, 0.04 + 0.025 * ((len(rows) + 2) // 2), 1, 1))
-        return save(fig, stem)
+        return save(fig, stem, formats)
 
 
-def differentiator_figure(row: Row, stem: Path) -> list[Path]:
+def differentiator_figure(row: Row, stem: Path, formats: Sequence[str] = FORMATS) -> list[Path]:
     """Seed 0: measured and estimated depth error against the truth, and the estimated rate."""
     p = row.preview()
     if p is None or not {"z_meas", "z_e_hat", "z_e_dot_hat"} <= set(p.columns):
@@ -165,10 +169,10 @@ def differentiator_figure(row: Row, stem: Path) -> list[Path]:
             ax.grid(alpha=0.3, lw=0.4)
             _shade(ax, row.meta)
         fig.tight_layout()
-        return save(fig, stem)
+        return save(fig, stem, formats)
 
 
-def heatmaps(table: pd.DataFrame, out: Path) -> list[Path]:
+def heatmaps(table: pd.DataFrame, out: Path, formats: Sequence[str] = FORMATS) -> list[Path]:
     """The matrix experiment: one figure per index, guidance × controller, one panel per plant.
 
     Cells show the mean over seeds (log colour scale); a cell whose seeds do
@@ -211,7 +215,7 @@ def heatmaps(table: pd.DataFrame, out: Path) -> list[Path]:
             axes[-1, 0].set_xlabel("controller")
             axes[0, 0].set_title(f"{name} [{unit}], mean over seeds († / hatched: not all converge)")
             fig.tight_layout()
-            written += save(fig, out / f"heatmap_{name.replace(' ', '_')}")
+            written += save(fig, out / f"heatmap_{name.replace(' ', '_')}", formats)
     return written
 
 
@@ -223,7 +227,8 @@ def is_matrix(table: pd.DataFrame) -> bool:
     return g > 1 and c > 1 and bool((pairs == g * c).all())
 
 
-def seed_spread(results: pd.DataFrame, rows: Sequence[Row], stem: Path) -> list[Path]:
+def seed_spread(results: pd.DataFrame, rows: Sequence[Row], stem: Path,
+                formats: Sequence[str] = FORMATS) -> list[Path]:
     """Every seed's value of each Table 2 index, one strip per row (coloured by method)."""
     from bench.metrics import HEADLINE
 
@@ -249,11 +254,11 @@ def seed_spread(results: pd.DataFrame, rows: Sequence[Row], stem: Path) -> list[
                           fontsize=5)
         fig.suptitle("every seed's index (final window)", fontsize=7)
         fig.tight_layout()
-        return save(fig, stem)
+        return save(fig, stem, formats)
 
 
 def all_figures(results: pd.DataFrame, keys: Sequence[str], paths: Sequence[Path],
-                out: Path) -> list[Path]:
+                out: Path, formats: Sequence[str] = FORMATS) -> list[Path]:
     """Every figure the rows support: Fig. 4 and Fig. 3 styles, differentiator, heat maps, spread."""
     rows = plot_rows(results, keys, paths)
     written: list[Path] = []
@@ -263,16 +268,16 @@ def all_figures(results: pd.DataFrame, keys: Sequence[str], paths: Sequence[Path
         suffix = f"_{plant}" if len(plants) > 1 else ""
         if len(mine) <= 8:
             written += time_figure(mine, TIME_PANELS, f"{plant}: median over seeds, band: min-max",
-                                   out / f"fig4_time{suffix}")
+                                   out / f"fig4_time{suffix}", formats)
             layered = [r for r in mine if (b := r.bands()) is not None and "guidance.alpha_hat:median" in b]
             if layered:
                 written += time_figure(layered, LAYER_PANELS, f"{plant}: layers (median, band min-max)",
-                                       out / f"fig3_layers{suffix}")
+                                       out / f"fig3_layers{suffix}", formats)
         est = [r for r in mine if (p := r.preview()) is not None and "z_e_dot_hat" in p]
         if est:
-            written += differentiator_figure(est[0], out / f"differentiator{suffix}")
+            written += differentiator_figure(est[0], out / f"differentiator{suffix}", formats)
     table = summary(results)
     if is_matrix(table):
-        written += heatmaps(table, out)
-    written += seed_spread(results, rows, out / "seed_spread")
+        written += heatmaps(table, out, formats)
+    written += seed_spread(results, rows, out / "seed_spread", formats)
     return written

@@ -20,6 +20,9 @@ from omegaconf import OmegaConf
 
 from bench.report.data import Job
 
+LABELS = ("plant", "guidance", "controller")
+"""Fields of the analysis that only name its parts (the table has its own columns for them)."""
+
 
 def analyser() -> Callable[..., Any] | None:
     """``bench.linear.analyse`` when this install has it, else ``None``."""
@@ -33,7 +36,8 @@ def analyse_job(job: Job, analyse: Callable[..., Any]) -> Any:
     with warnings.catch_warnings():  # REMUS's trim warning is already in the run's log
         warnings.simplefilter("ignore", UserWarning)
         built = {k: instantiate(OmegaConf.create(job.config[k])) for k in ("plant", "guidance", "controller")}
-        return analyse(built["plant"], built["guidance"], built["controller"])
+        h = float(job.config.get("h", 0.05))
+        return analyse(built["plant"], built["guidance"], built["controller"], h=h)
 
 
 def fmt_field(value: Any) -> str:
@@ -69,7 +73,7 @@ def linear_section(jobs: Sequence[Job], analyse: Callable[..., Any] | None = Non
             results[key] = (job, analyse_job(job, analyse))
     if not results:
         return lines + ["No job has a stored configuration to analyse.", ""]
-    fields = [f.name for f in dataclasses.fields(next(iter(results.values()))[1])]
+    fields = [f.name for f in dataclasses.fields(next(iter(results.values()))[1]) if f.name not in LABELS]
     lines += ["Linearised at level trim with exact states, from each method's configured gains "
               "(`bench.linear.analyse`); a pole with positive real part is an unstable loop.", "",
               "| plant | guidance | controller | " + " | ".join(f.replace("_", " ") for f in fields) + " |",

@@ -18,7 +18,11 @@ METHOD_GROUPS = ("guidance", "controller", "estimator")
 
 
 def provenance(group: str, choice: str) -> list[str]:
-    """The comment lines of ``conf/<group>/<choice>.yaml`` (the documented gain provenance)."""
+    """The comment lines of ``conf/<group>/<choice>.yaml`` (the documented gain provenance).
+
+    Whole-line comments without their ``#``; lines with an inline comment as
+    they are (the file's default value and its note).
+    """
     try:
         text = resources.files("conf").joinpath(group, f"{choice}.yaml").read_text()
     except (FileNotFoundError, OSError):
@@ -28,8 +32,8 @@ def provenance(group: str, choice: str) -> list[str]:
         code, hash_, comment = line.partition("#")
         if not hash_ or code.strip().startswith("# @package"):
             continue
-        if code.strip():  # an inline comment: name the key it belongs to
-            notes.append(f"{code.split(':')[0].strip()}: {comment.strip()}")
+        if code.strip():  # an inline comment: keep its line (the file's default with its note)
+            notes.append(line.strip())
         elif not comment.startswith(" @package"):
             notes.append(comment[1:] if comment.startswith(" ") else comment)
     return notes
@@ -135,7 +139,8 @@ def render(title: str, command: str, jobs: Sequence[Job], table_md: str,
     for fig in figures:
         if fig.suffix == ".png":
             rel = fig.relative_to(out)
-            lines += [f"![{fig.stem}]({rel}) ([PDF]({rel.with_suffix('.pdf')}))", ""]
+            pdf = f" ([PDF]({rel.with_suffix('.pdf')}))" if fig.with_suffix(".pdf") in figures else ""
+            lines += [f"![{fig.stem}]({rel}){pdf}", ""]
     lines += methods_section(jobs)
     lines += versions_section(jobs)
     return "\n".join(lines)

@@ -82,7 +82,7 @@ def regenerate(names: list[str], reference: Path = REFERENCE) -> None:
             subprocess.run(args, check=True, cwd=ROOT, stdout=subprocess.DEVNULL)
             out = reference / name
             staging = Path(tmp) / f"{name}-report"
-            build_report(sweep, out=staging,
+            build_report(sweep, out=staging, formats=("png",),
                          command=f"python -m bench.report.reference {name} (runs: {command(name)})")
             if out.exists():
                 shutil.rmtree(out)
