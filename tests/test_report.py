@@ -193,7 +193,7 @@ def test_no_results_is_a_one_line_exit_2(tmp_path):
 
 
 def test_real_sweep_report(tmp_path):
-    """A tiny real sweep: the callback writes the report, and depthbench-report rebuilds it elsewhere.
+    """A tiny real sweep: the callback writes the report's tables, and depthbench-report the whole report.
 
     It runs on the joblib launcher (jobs in worker processes, the callback in
     the main one); the other sweep tests run Hydra's basic launcher.
@@ -201,7 +201,8 @@ def test_real_sweep_report(tmp_path):
     pytest.importorskip("hydra_plugins.hydra_joblib_launcher")
     cli(["-m", "hydra/launcher=joblib", "hydra.launcher.n_jobs=2", "guidance.tf=6,10", "seeds=2",
          "scenario.duration=20", "scenario.final_window=10",
-         "disturbance=none", "plot=false", f"results_dir={tmp_path}", f"hydra.sweep.dir={tmp_path}/s"],
+         "disturbance=none", "plot=false", "report_figures=false", f"results_dir={tmp_path}",
+         f"hydra.sweep.dir={tmp_path}/s"],
         cwd=tmp_path)
     assert (tmp_path / "s" / "report" / "report.md").exists()
     assert (tmp_path / "s" / "0" / "bands.parquet").exists()

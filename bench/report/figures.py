@@ -71,16 +71,21 @@ class Row:
         self.style = style
         self.plant = values.get("plant", "")
         self.meta = json.loads((path / "meta.json").read_text()) if (path / "meta.json").exists() else {}
+        self._cache: dict[str, pd.DataFrame | None] = {}
 
     def bands(self) -> pd.DataFrame | None:
         """The job's per-instant seed spread, or ``None`` when it has none (older or failed jobs)."""
-        f = self.path / "bands.parquet"
-        return pd.read_parquet(f) if f.exists() else None
+        return self._read("bands.parquet")
 
     def preview(self) -> pd.DataFrame | None:
         """Seed 0's main signals, or ``None``."""
-        f = self.path / "preview.parquet"
-        return pd.read_parquet(f) if f.exists() else None
+        return self._read("preview.parquet")
+
+    def _read(self, name: str) -> pd.DataFrame | None:
+        if name not in self._cache:
+            f = self.path / name
+            self._cache[name] = pd.read_parquet(f) if f.exists() else None
+        return self._cache[name]
 
 
 def plot_rows(results: pd.DataFrame, keys: Sequence[str], paths: Sequence[Path]) -> list[Row]:
