@@ -222,3 +222,19 @@ def test_real_sweep_report(tmp_path):
                  "## Versions", "git commit", "![fig4_time](fig4_time.png)", "## Linear analysis"):
         assert part in page, part
     assert (tmp_path / "s" / "report" / "table.md").read_text() == md  # same code in the callback
+
+
+def test_matrix_report_draws_heat_maps_with_marked_cells(tmp_path):
+    d = tmp_path / "matrix"
+    pairs = [("proposed", "proposed", "oscillates", 0), ("proposed", "adrc", "diverged", SEEDS),
+             ("alos", "proposed", "oscillates", 0), ("alos", "adrc", "converges", 0)]
+    for i, (g, c, verdict, diverged) in enumerate(pairs):
+        write_job(d / str(i), g, c, 10.0 + i, verdict=verdict, diverged=diverged,
+                  overrides=(f"guidance={g}", f"controller={c}"))
+    out = build_report(d, formats=("png",))
+    heat = sorted(p.name for p in out.glob("heatmap_*.png"))
+    assert len(heat) == 8 and all((out / h).stat().st_size > 5000 for h in heat)
+    assert (out / "seed_spread.png").stat().st_size > 5000 and not list(out.glob("*.pdf"))
+    assert "fig4_time.png" not in heat  # synthetic jobs store no bands: no time series
+    md = (out / "table.md").read_text()
+    assert "† diverged 4/4 (at 50.0–53.0 s)" in md and "| proposed | adrc | 0/4 | n/a |" in md

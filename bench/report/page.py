@@ -30,7 +30,7 @@ def provenance(group: str, choice: str) -> list[str]:
     notes = []
     for line in text.splitlines():
         code, hash_, comment = line.partition("#")
-        if not hash_ or code.strip().startswith("# @package"):
+        if not hash_:
             continue
         if code.strip():  # an inline comment: keep its line (the file's default with its note)
             notes.append(line.strip())
@@ -40,15 +40,20 @@ def provenance(group: str, choice: str) -> list[str]:
 
 
 def tuned_provenance(job: Job) -> str:
-    """The ``provenance:`` of a tuned gain set the job used (``gains: tuned``), else ``""``."""
+    """The ``provenance:`` of the tuned gain set a job used (``gains=tuned``), else ``""``.
+
+    Read from this install's ``conf/gains/tuned/<plant>/<guidance>-<controller>.yaml``.
+    """
     if str(job.config.get("gains", "paper")) != "tuned":
         return ""
-    g, c, p = job.choices.get("guidance"), job.choices.get("controller"), job.choices.get("plant")
+    plant = job.param("plant.params.name") or job.choices.get("plant")
+    name = f"{job.choices.get('guidance')}-{job.choices.get('controller')}.yaml"
     try:
-        text = resources.files("conf").joinpath("gains", "tuned", str(p), f"{g}-{c}.yaml").read_text()
+        text = resources.files("conf").joinpath("gains", "tuned", str(plant), name).read_text()
     except (FileNotFoundError, OSError):
-        return f"tuned set conf/gains/tuned/{p}/{g}-{c}.yaml (not found in this install)"
-    return str((yaml.safe_load(text) or {}).get("provenance", ""))
+        return f"conf/gains/tuned/{plant}/{name} is not in this install"
+    value = (yaml.safe_load(text) or {}).get("provenance", "")
+    return value if isinstance(value, str) else yaml.safe_dump(value, sort_keys=False).strip()
 
 
 def _params(node: dict[str, Any]) -> str:
@@ -99,7 +104,7 @@ def methods_section(jobs: Sequence[Job]) -> list[str]:
             lines.append(f"As run: {_params(node)}.")
             tuned = tuned_provenance(job) if group != "estimator" else ""
             if tuned:
-                lines += ["", f"Tuned gain set; provenance: {tuned}"]
+                lines += ["", "Tuned gain set (`gains=tuned`); its provenance:", "", "```text", tuned, "```"]
             notes = provenance(group, choice)
             if notes:
                 lines += ["", f"From `conf/{group}/{choice}.yaml`:", "", "```text", *notes, "```"]
