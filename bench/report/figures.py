@@ -1,11 +1,12 @@
 """Report figures (PNG and PDF), sized for one column of a paper (3.5 in wide).
 
-One colour per method (guidance + controller), fixed by the registry order, so
-a method keeps its colour in every figure of every report; rows of one method
-that differ in another column (``tf = 6, 10, 13``) share the colour and differ
-in line style.  Time series come from each job's ``bands.parquet`` (minimum,
-median and maximum over seeds per instant, written by ``bench/app.py``) and
-``preview.parquet`` (seed 0); index plots from the report's results table.
+One colour per method (guidance + controller), fixed by the registry order
+(:func:`method_colour`), so a method keeps its colour in every figure of
+every report; rows of one method that differ in another column
+(``tf = 6, 10, 13``) share the colour and differ in line style.  Time series
+come from each job's ``bands.parquet`` (minimum, median and maximum over
+seeds per instant, written by ``bench/app.py``) and ``preview.parquet``
+(seed 0); index plots from the report's results table.
 """
 
 from __future__ import annotations
@@ -20,7 +21,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
-from matplotlib.colors import LogNorm  # noqa: E402
+from matplotlib.colors import LogNorm, to_rgb  # noqa: E402
 
 from bench.registry import CONTROLLERS, GUIDANCE  # noqa: E402
 from bench.report.tables import INDEX_COLUMNS, summary  # noqa: E402
@@ -31,18 +32,27 @@ COLUMN_WIDTH = 3.5
 FONT = {"font.size": 7, "axes.labelsize": 7, "axes.titlesize": 7, "legend.fontsize": 6,
         "xtick.labelsize": 6, "ytick.labelsize": 6, "lines.linewidth": 1.0}
 STYLES = ("-", "--", ":", "-.")
-PALETTE = [*plt.get_cmap("tab10").colors, *plt.get_cmap("Dark2").colors, *plt.get_cmap("Set1").colors]
-"""27 saturated colours (tab10, Dark2, Set1): enough for every built-in guidance × controller pair."""
+HUES = plt.get_cmap("tab10").colors
+"""One hue per controller (registry order)."""
+SHADE = 0.4
+"""How far the guidance laws' shades reach towards black (first law) and white (last law)."""
 
 
 def method_colour(guidance: str, controller: str) -> tuple[float, float, float]:
-    """The colour of a guidance + controller pair: its index in registry order, in :data:`PALETTE`."""
+    """The colour of a guidance + controller pair, fixed by the registry order.
+
+    The controller picks the hue (tab10, in :data:`CONTROLLERS` order), the
+    guidance law its shade, from darker (first registered law) to lighter
+    (last), so every built-in pair has its own colour and a controller's rows
+    look related.  Names outside the registries get a stable hue from the name.
+    """
     g, c = GUIDANCE.names(), CONTROLLERS.names()
-    if guidance in g and controller in c:
-        i = g.index(guidance) * len(c) + c.index(controller)
-    else:  # a pair outside the registries (e.g. an uninstalled plug-in): stable by name
-        i = sum(map(ord, f"{guidance}+{controller}"))
-    return PALETTE[i % len(PALETTE)]
+    hue = c.index(controller) if controller in c else sum(map(ord, controller))
+    base = np.array(to_rgb(HUES[hue % len(HUES)]))
+    s = g.index(guidance) / max(len(g) - 1, 1) if guidance in g else 0.5
+    if s < 0.5:
+        return tuple(base * (1 - SHADE * (1 - 2 * s)))
+    return tuple(base + (1 - base) * SHADE * (2 * s - 1))
 
 
 FORMATS = ("png", "pdf")
@@ -136,7 +146,7 @@ def time_figure(rows: Sequence[Row], panels: Sequence[tuple[str, str, float]], t
                 ax.fill_between(b["t"], b[f"{key}:min"] * scale, b[f"{key}:max"] * scale,
                                 color=r.colour, alpha=0.25, lw=0, rasterized=True)
                 ax.plot(b["t"], b[f"{key}:median"] * scale, color=r.colour, ls=r.style,
-                        label=r.label if key == "z" else None)
+                        lw=0.5 if key == "delta_s" else 1.0, label=r.label if key == "z" else None)
         first = rows[0].bands()
         axes[0].plot(first["t"], first["z_ref:median"], "k--", lw=0.7, label="reference")
         axes[0].invert_yaxis()
