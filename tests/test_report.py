@@ -74,7 +74,7 @@ def sweep(tmp_path) -> Path:
 
 def test_rows_and_statistics(sweep):
     results, keys = results_table(load_jobs([sweep]))
-    assert keys == ["guidance", "controller"]  # +table2 only restates the method: dropped
+    assert keys == ["guidance", "controller", "plant"]  # +table2 only restates the method: dropped
     t = summary(results)
     assert list(t["source"]) == ["this simulation (remus100)", PAPER_SOURCE,
                                  "this simulation (remus100)", PAPER_SOURCE, "this simulation (remus100)"]

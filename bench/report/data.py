@@ -198,6 +198,8 @@ def results_table(jobs: Sequence[Job]) -> tuple[pd.DataFrame, list[str]]:
     report stores as ``results.parquet``.
     """
     keys = row_keys(jobs)
+    if "plant" not in keys:  # always stored: the tables group by plant (shown only in `source`)
+        keys.insert(len(METHOD_KEYS), "plant")
     paper = load_paper_values()
     frames = []
     for i, job in enumerate(jobs):

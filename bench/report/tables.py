@@ -51,9 +51,7 @@ def summary(results: pd.DataFrame) -> pd.DataFrame:
     keys = keys_of(results)
     paper = {r["label"]: r for r in load_paper_values()["rows"]}
     rows: list[dict[str, Any]] = []
-    plant_of = results.groupby("row", sort=True)["plant"].agg(lambda s: next((p for p in s if p), ""))
-    if "key:plant" in results:
-        plant_of = results.groupby("row", sort=True)["key:plant"].first()
+    plant_of = results.groupby("row", sort=True)["key:plant"].first()
     rank = {p: i for i, p in enumerate(dict.fromkeys(plant_of))}
     order = sorted(plant_of.index, key=lambda r: (rank[plant_of[r]], r))
     groups = dict(tuple(results.groupby("row", sort=True)))
@@ -69,6 +67,8 @@ def summary(results: pd.DataFrame) -> pd.DataFrame:
         counts = runs["verdict"].value_counts()
         row["converged"] = int(counts.get("converges", 0))
         row["verdicts"] = ", ".join(f"{v} {counts[v]}/{n}" for v in VERDICTS if v in counts)
+        if "error" in counts:  # a job that failed before simulating: say why
+            row["verdicts"] += f": {str(runs['message'].iloc[0])[:100]}"
         fails = runs["t_fail"].to_numpy(float)
         fails = fails[np.isfinite(fails)]
         if fails.size:
