@@ -238,3 +238,11 @@ def test_matrix_report_draws_heat_maps_with_marked_cells(tmp_path):
     assert "fig4_time.png" not in heat  # synthetic jobs store no bands: no time series
     md = (out / "table.md").read_text()
     assert "† diverged 4/4 (at 50.0–53.0 s)" in md and "| proposed | adrc | 0/4 | n/a |" in md
+
+
+def test_linear_section_without_analyse_says_so(sweep, monkeypatch):
+    import bench.report.linear as lin
+
+    monkeypatch.setattr(lin, "analyser", lambda: None)
+    lines = lin.linear_section(load_jobs([sweep]))
+    assert lines[0] == "## Linear analysis at trim" and "has no `analyse()`" in "\n".join(lines)
