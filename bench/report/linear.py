@@ -40,10 +40,19 @@ def analyse_job(job: Job, analyse: Callable[..., Any]) -> Any:
         return analyse(built["plant"], built["guidance"], built["controller"], h=h)
 
 
+UNITS = {"open_loop_poles": "1/s", "pitch_poles": "1/s", "cascade_poles": "1/s", "phase_margin": "deg",
+         "phase_crossover": "rad/s", "gain_crossover": "rad/s"}
+"""Units of the analysis fields this section knows (others are shown without one)."""
+STABILITY = ("pitch_stable", "cascade_stable")
+"""Properties of the analysis that say whether a loop is stable (shown when present)."""
+
+
 def fmt_field(value: Any) -> str:
     """One field of the analysis: poles as ``a ± bj`` lists, numbers to 3 figures, ``None`` as n/a."""
     if value is None:
         return "n/a (no linearisation)"
+    if isinstance(value, bool | np.bool_):
+        return "yes" if value else "**no**"
     arr = np.asarray(value)
     if arr.ndim == 1 and arr.size and np.iscomplexobj(arr):
         shown = []
@@ -53,8 +62,14 @@ def fmt_field(value: Any) -> str:
             shown.append(f"{p.real:+.3g} ± {abs(p.imag):.3g}j" if abs(p.imag) > 1e-12 else f"{p.real:+.3g}")
         return ", ".join(shown)
     if arr.ndim == 0 and np.issubdtype(arr.dtype, np.number):
-        return f"{float(arr):.3g}"
+        v = float(arr)
+        return "none" if np.isnan(v) else "∞" if np.isinf(v) else f"{v:.3g}"
     return str(value)
+
+
+def _header(name: str) -> str:
+    unit = UNITS.get(name)
+    return name.replace("_", " ") + (f" [{unit}]" if unit else "")
 
 
 def linear_section(jobs: Sequence[Job], analyse: Callable[..., Any] | None = None) -> list[str]:
@@ -73,10 +88,14 @@ def linear_section(jobs: Sequence[Job], analyse: Callable[..., Any] | None = Non
             results[key] = (job, analyse_job(job, analyse))
     if not results:
         return lines + ["No job has a stored configuration to analyse.", ""]
-    fields = [f.name for f in dataclasses.fields(next(iter(results.values()))[1]) if f.name not in LABELS]
+    first = next(iter(results.values()))[1]
+    fields = [f.name for f in dataclasses.fields(first) if f.name not in LABELS]
+    fields = [f for f in STABILITY if hasattr(first, f)] + fields
     lines += ["Linearised at level trim with exact states, from each method's configured gains "
-              "(`bench.linear.analyse`); a pole with positive real part is an unstable loop.", "",
-              "| plant | guidance | controller | " + " | ".join(f.replace("_", " ") for f in fields) + " |",
+              "(`bench.linear.analyse`). A pole with a positive real part is an unstable loop; with an "
+              "open-loop unstable plant the margins alone do not decide stability, the poles do. "
+              "Margins are the pitch loop's (gain margin as a ratio; none: no crossing).", "",
+              "| plant | guidance | controller | " + " | ".join(map(_header, fields)) + " |",
               "|" + "---|" * (3 + len(fields))]
     for job, res in results.values():
         label = [job.choices.get("plant", "?"), job.choices.get("guidance", "?"),
