@@ -219,6 +219,7 @@ def test_real_sweep_report(tmp_path):
     assert "| guidance.tf |" in md and "| proposed | proposed | 6 | 2/2 |" in md
     page = (out / "report.md").read_text()
     for part in ("## Setup", "## Methods, gains and their provenance", "tf        = 10 s : the paper's value",
+                 "Derived in `reset()` on remus100", "`m_theta_ = ",
                  "## Versions", "git commit", "![fig4_time](fig4_time.png)", "## Linear analysis"):
         assert part in page, part
     assert (tmp_path / "s" / "report" / "table.md").read_text() == md  # same code in the callback

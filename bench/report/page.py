@@ -3,12 +3,16 @@
 from __future__ import annotations
 
 import json
+import warnings
 from collections.abc import Sequence
 from importlib import resources
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import yaml
+from hydra.utils import instantiate
+from omegaconf import OmegaConf
 
 from bench.report.data import Job
 from bench.report.linear import linear_section
@@ -102,6 +106,9 @@ def methods_section(jobs: Sequence[Job]) -> list[str]:
             lines.append(f"### {group} `{choice}` ({node.get('_target_', '?')})")
             lines.append("")
             lines.append(f"As run: {_params(node)}.")
+            for plant_name, plant_node in _unique_plants(jobs, group, node):
+                gains = derived_gains(plant_node, node, job)
+                lines.append(f"Derived in `reset()` on {plant_name} (SI units, angles in rad): {gains}.")
             tuned = tuned_provenance(job) if group != "estimator" else ""
             if tuned:
                 lines += ["", "Tuned gain set (`gains=tuned`); its provenance:", "", "```text", tuned, "```"]
@@ -110,6 +117,36 @@ def methods_section(jobs: Sequence[Job]) -> list[str]:
                 lines += ["", f"From `conf/{group}/{choice}.yaml`:", "", "```text", *notes, "```"]
             lines.append("")
     return lines
+
+
+def _unique_plants(jobs: Sequence[Job], group: str, node: dict[str, Any]) -> list[tuple[str, dict]]:
+    """The distinct plants the jobs ran the plug-in configured as ``node`` on."""
+    out: dict[str, dict] = {}
+    for job in jobs:
+        if job.config.get(group) == node and "plant" in job.config:
+            name = str(job.param("plant.params.name") or job.choices.get("plant"))
+            out.setdefault(name, job.config["plant"])
+    return list(out.items())
+
+
+def derived_gains(plant_node: dict[str, Any], node: dict[str, Any], job: Job) -> str:
+    """The scalar attributes a plug-in derives in ``reset`` (names ending in ``_``) on one plant.
+
+    These are the gains computed from the plant (``M_theta``, ``b0``, the
+    bandwidth rule's ``kp``); per-run states are arrays and are not listed.
+    """
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", UserWarning)
+            plant = instantiate(OmegaConf.create(plant_node))
+            plugin = instantiate(OmegaConf.create(node))
+            plugin.reset(plant, float(job.config.get("h", 0.05)), 1)
+    except Exception as exc:  # a report never fails on this: it says what went wrong
+        return f"not available ({type(exc).__name__}: {exc})"
+    items = [(k, v) for k, v in sorted(vars(plugin).items())
+             if k.endswith("_") and not k.startswith("_") and k not in ("batch_", "h_")
+             and isinstance(v, int | float | np.floating) and not isinstance(v, bool)]
+    return ", ".join(f"`{k} = {float(v):.4g}`" for k, v in items) or "nothing"
 
 
 def versions_section(jobs: Sequence[Job]) -> list[str]:
