@@ -47,12 +47,6 @@ class Job:
     meta: dict[str, Any]
     versions: dict[str, Any]
 
-    @property
-    def label(self) -> str:
-        """The job's override string (``default`` for a plain run)."""
-        jobs = self.metrics["job"].dropna().unique() if "job" in self.metrics else []
-        return str(jobs[0]) if len(jobs) else self.path.name
-
     def param(self, dotted: str) -> Any:
         """A value of the resolved configuration by dotted key (``None`` when absent)."""
         node: Any = self.config
