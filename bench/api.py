@@ -40,18 +40,17 @@ def build(cfg: DictConfig) -> dict[str, Any]:
 
 
 def execute(parts: dict[str, Any], seeds, h: float = 0.05, log_every: int = 1, log: str = "all"):
-    """Simulate built parts and score them: returns ``(trajectory, metrics table)``.
+    """Simulate built parts and score them: returns ``(trajectory, compute_metrics(trajectory))``.
 
     ``log="metrics"`` keeps only the signals the indices need (large batches).
+    The trajectory's ``meta`` holds everything the metrics read, so the table
+    is a function of the trajectory alone.
     """
     traj = simulate(
         parts["plant"], parts["guidance"], parts["controller"], parts["estimator"],
         parts["scenario"], sensors=parts["sensors"], disturbance=parts["disturbance"],
         seeds=seeds, h=h, log_every=log_every, envelope=parts["envelope"], log=log,
     )
-    dist = parts["disturbance"].pack(parts["plant"].params)
-    traj.meta["disturbance_vector"] = dist.tolist()
-    traj.meta["disturbance_onset"] = float(dist[0]) if dist[2] > 0 else None
     return traj, compute_metrics(traj)
 
 

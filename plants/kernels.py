@@ -6,7 +6,9 @@ the numpy path calls with numpy's sine and cosine and these kernels with
 formulas; tests check that they agree to round-off.  Importing this module raises
 ``ImportError`` when numba is unavailable, and the plant falls back to numpy
 (and :func:`bench.simulate.simulate` to the numpy twins of the step helpers,
-:class:`plants.steps.NumpySteps`).
+:class:`plants.steps.NumpySteps`).  Load it through
+:func:`plants.backend.compiled_kernels`, which first checks numba's on-disk
+cache against the inlined sources (importing this module deletes nothing).
 
 Every kernel applies the same IEEE operations to each run (column), whatever
 the batch size, the position of the run or the thread that computes it: the
@@ -34,40 +36,13 @@ simulated in threads.
 
 from __future__ import annotations
 
-import hashlib
 import math
-from pathlib import Path
 
 import numba
 import numpy as np
 
-from plants import steps, vertical
-from plants.steps import COMMAND_LOG, MEASURE_LOG, PITCH_LOG, PITCH_ROW
-
-
-def _drop_stale_cache() -> None:
-    """Delete numba's on-disk cache of this module when ``plants/vertical.py`` or ``steps.py`` changed.
-
-    numba keys its cache on this file only, so an edit of the inlined
-    :func:`plants.vertical.rhs_sc` (or of a constant taken from
-    :mod:`plants.steps`) would otherwise keep running the old compiled code.
-    A stamp of both files' text sits beside the cache.
-    """
-    cache = Path(__file__).with_name("__pycache__")
-    stamp = cache / "kernels.vertical.sha256"
-    digest = hashlib.sha256(b"".join(Path(m.__file__).read_bytes() for m in (vertical, steps))).hexdigest()
-    try:
-        if stamp.exists() and stamp.read_text() == digest:
-            return
-        for f in cache.glob("kernels.*.nb[ic]"):
-            f.unlink()
-        cache.mkdir(exist_ok=True)
-        stamp.write_text(digest)
-    except OSError:  # read-only install: numba then caches elsewhere or not at all
-        pass
-
-
-_drop_stale_cache()
+from plants import vertical
+from plants.steps import COMMAND_LOG, MEASURE_LOG, PITCH_LOG, PITCH_ROW, StepConstants
 
 _rhs_sc = numba.njit(cache=True, inline="always")(vertical.rhs_sc)
 _ballast = numba.njit(cache=True, inline="always")(vertical.ballast_mass)
@@ -197,24 +172,28 @@ def rk4_advance(x, delta, t0, h, n_sub, p, d):
     return x
 
 
-# -- fused helpers of the closed loop (bench.simulate) ------------------------------------
+# -- fused helpers of the closed loop (bench.loop) ----------------------------------------
 #
 # Arguments that come from plug-ins are typed float64 1-D of any layout, with fixed
 # signatures: an array of another dtype, read-only or not an array raises TypeError, and a
 # wrong length makes the kernel return -1 before writing anything; the engine then falls
-# back to numpy for that step (plants.steps.NumpySteps, the numpy twins).  A logging row
-# ``row`` (float64 or float32, shape (n, B)) receives signal ``i`` of the kernel's list
+# back to numpy for that step (plants.steps.NumpySteps, the numpy twins).  The simulation's
+# constants come as one plants.steps.StepConstants record ``k`` (a named tuple: numba reads
+# its fields by name, at no cost against separate arguments).  A logging row ``row``
+# (float64 or float32, shape (n, B)) receives signal ``i`` of the kernel's list
 # (plants.steps.MEASURE_LOG, PITCH_LOG, COMMAND_LOG) in row ``slots[i]`` when that is >= 0.
 
-__all__ = ["COMMAND_LOG", "MEASURE_LOG", "PITCH_LOG", "PITCH_ROW", "advance_checked", "command_advance",
-           "measure", "pitch_sample", "rk4_advance", "sincos"]
+__all__ = ["COMMAND_LOG", "MEASURE_LOG", "PITCH_LOG", "PITCH_ROW", "StepConstants", "advance_checked",
+           "command_advance", "measure", "pitch_sample", "rk4_advance", "sincos"]
 
 _t = numba.types
 _F8 = _t.float64
 _V = _F8[:]  # plug-in arrays: any layout
+_C = _F8[::1]  # engine-owned vectors: contiguous
 _M = _F8[:, ::1]
 _S = _t.int64[::1]
 _BOOL = _t.boolean[::1]
+_K = numba.typeof(StepConstants(0.0, 0.0, 0, 0.0, 0.0, 0.0, 0.0))
 _ROWS = (_F8[:, :], _t.float32[:, :])  # the log row: float64 or float32 logs, any layout
 
 
@@ -223,20 +202,20 @@ def _sigs(make):
     return [make(row) for row in _ROWS]
 
 
-@numba.njit(_sigs(lambda row: _t.void(_M, _F8[:, :, ::1], _t.int64, _F8, _F8, _F8, _M, row, _S, _F8,
-                                       _F8, _F8, _F8)),
+@numba.njit(_sigs(lambda row: _t.void(_M, _F8[:, :, ::1], _t.int64, _F8, _F8, _F8, _K, _C, _M, row, _S)),
             cache=True, nogil=True)
-def measure(x, noise, c, z_ref, z_ref_dot, u, out, row, slots, t, t_on, t_fill, water):
-    """Measurements and the depth channel's sample at one control instant.
+def measure(x, noise, c, t, z_ref, z_ref_dot, k, d, out, row, slots):
+    """Measurements and the depth channel's sample at control instant ``t``.
 
     ``x`` is ``(4, B)`` ``[w, q, z, theta]``; ``noise`` a run-major chunk
     ``(B, n, 3)`` (depth, pitch, gyro) of which step ``c`` is used; ``out``
     ``(8, B)`` receives ``z_ref, z_ref_dot, z_meas, theta_meas, q_meas`` and the
     depth-error sample ``z_meas - z_ref``, ``z - z_ref``, ``z_dot - z_ref_dot``.
-    Logs :data:`MEASURE_LOG` (``alpha = atan2(w, u)``; the ballast water at
-    time ``t`` from ``t_on, t_fill, water``).
+    Logs :data:`MEASURE_LOG` (``alpha = atan2(w, u)`` with ``u = k.u``; the
+    ballast water at time ``t`` from the packed disturbance ``d``).
     """
-    dm = _ballast(t, t_on, t_fill, water) if slots[9] >= 0 else 0.0
+    u = k.u
+    dm = _ballast(t, d[0], d[1], d[2]) if slots[9] >= 0 else 0.0
     for b in range(x.shape[1]):
         w = x[0, b]
         q = x[1, b]
@@ -268,16 +247,16 @@ def measure(x, noise, c, z_ref, z_ref_dot, u, out, row, slots, t, t_on, t_fill, 
         _log(row, slots[9], b, dm)
 
 
-@numba.njit(_sigs(lambda row: _t.int64(_V, _V, _V, _V, _V, _V, _F8, _t.boolean, _M, row, _S, _V, _V)),
+@numba.njit(_sigs(lambda row: _t.int64(_V, _V, _V, _V, _V, _V, _t.boolean, _K, _M, row, _S, _V, _V)),
             cache=True, nogil=True)
-def pitch_sample(th, q, th_meas, q_meas, theta_ref, theta_ref_prev, h, first, out, row, slots,
+def pitch_sample(th, q, th_meas, q_meas, theta_ref, theta_ref_prev, first, k, out, row, slots,
                  z_e, z_e_dot):
     """The pitch channel's sample once the guidance has given ``theta_ref``.
 
     Rows :data:`PITCH_ROW` to ``PITCH_ROW + 3`` of ``out`` ``(n, B)`` receive
     ``theta_meas - theta_ref``, ``theta - theta_ref``, ``q - theta_ref_dot`` and
     ``q_meas - theta_ref_dot``, with ``theta_ref_dot`` the backward difference
-    ``(theta_ref - theta_ref_prev) / h`` (zero when ``first``).  Logs
+    ``(theta_ref - theta_ref_prev) / k.h`` (zero when ``first``).  Logs
     :data:`PITCH_LOG`.  Returns 0, or -1 (nothing written) when a plug-in
     array does not have ``B`` elements.
     """
@@ -285,6 +264,7 @@ def pitch_sample(th, q, th_meas, q_meas, theta_ref, theta_ref_prev, h, first, ou
     if (theta_ref.shape[0] != nb or theta_ref_prev.shape[0] != nb or z_e.shape[0] != nb
             or z_e_dot.shape[0] != nb):
         return -1
+    h = k.h
     for b in range(nb):
         ref = theta_ref[b]
         rate = 0.0 if first else (ref - theta_ref_prev[b]) / h
@@ -311,14 +291,17 @@ def _clip(v, lo, hi):
 
 
 @numba.njit(cache=True)
-def _advance_live(x, delta, t0, h, n_sub, p, d, alive, z_ref, max_pitch, max_err, bad):
+def _advance_live(x, delta, t0, z_ref, k, p, d, alive, bad):
     """RK4 over one period, then the envelope test; returns the number of runs that just failed.
 
     Failed runs are NaN (set by the engine) and stay NaN, so every column is
     integrated: a branch per run would stop the vectorisation.
     """
     pt, dd = _consts(p, d)
-    _rk4_runs(x, delta, t0, h / n_sub, n_sub, pt, dd)
+    n_sub = k.n_sub
+    _rk4_runs(x, delta, t0, k.h / n_sub, n_sub, pt, dd)
+    max_pitch = k.max_pitch
+    max_err = k.max_err
     n_bad = 0
     for b in range(x.shape[1]):
         th = x[3, b]
@@ -330,25 +313,22 @@ def _advance_live(x, delta, t0, h, n_sub, p, d, alive, z_ref, max_pitch, max_err
     return n_bad
 
 
-def _command_signature(row):
-    c = _F8[::1]  # engine-owned vectors are contiguous (plug-in ones: any layout)
-    return _t.int64(_M, _V, c, _F8, _F8, c, row, _S, _V, _V, _F8, _F8, _t.int64, c, c, _BOOL,
-                    _F8, _F8, _F8, _BOOL)
-
-
-@numba.njit(_sigs(_command_signature), cache=True, nogil=True)
-def command_advance(x, cmd, delta_prev, delta_max, rate_step, delta, row, slots, th_e, th_e_dot,
-                    t0, h, n_sub, p, d, alive, z_ref, max_pitch, max_err, bad):
+@numba.njit(_sigs(lambda row: _t.int64(_M, _V, _C, _C, _V, _V, _F8, _F8, _K, _C, _C, _BOOL, _BOOL,
+                                        row, _S)),
+            cache=True, nogil=True)
+def command_advance(x, cmd, delta_prev, delta, th_e, th_e_dot, t0, z_ref, k, p, d, alive, bad, row, slots):
     """Elevator from the command, logging, RK4 over one period and the envelope test.
 
-    ``delta[b]`` = ``cmd[b]`` clipped to ``+-delta_max`` (and moved by at most
-    ``rate_step`` from ``delta_prev[b]`` when that is finite); logs
+    ``delta[b]`` = ``cmd[b]`` clipped to ``+-k.delta_max`` (and moved by at
+    most ``k.rate_step`` from ``delta_prev[b]`` when that is finite); logs
     :data:`COMMAND_LOG`; then as :func:`advance_checked`.  Returns the number
     of runs that just failed, or -1 (nothing written) on a length mismatch.
     """
     nb = x.shape[1]
     if cmd.shape[0] != nb or th_e.shape[0] != nb or th_e_dot.shape[0] != nb:
         return -1
+    delta_max = k.delta_max
+    rate_step = k.rate_step
     for b in range(nb):
         # saturation and rate limit, written out here: an inlined helper costs ~20 % speed
         v = _clip(cmd[b], -delta_max, delta_max)
@@ -359,18 +339,18 @@ def command_advance(x, cmd, delta_prev, delta_max, rate_step, delta, row, slots,
         _log(row, slots[1], b, cmd[b])
         _log(row, slots[2], b, th_e[b])
         _log(row, slots[3], b, th_e_dot[b])
-    return _advance_live(x, delta, t0, h, n_sub, p, d, alive, z_ref, max_pitch, max_err, bad)
+    return _advance_live(x, delta, t0, z_ref, k, p, d, alive, bad)
 
 
 @numba.njit(cache=True, nogil=True)
-def advance_checked(x, delta, t0, h, n_sub, p, d, alive, z_ref, max_pitch, max_err, bad):
+def advance_checked(x, delta, t0, z_ref, k, p, d, alive, bad):
     """RK4 over one control period, then the envelope test.
 
     Every column is integrated (no branch per run, so the loop vectorises):
     the engine keeps failed runs at NaN, which stays NaN, and ``alive[b]``
     only decides whether run ``b`` can fail now.  ``bad[b]`` is set for a live
-    run whose new state is non-finite, pitched beyond ``max_pitch`` or off the
-    reference ``z_ref`` by more than ``max_err``; returns the number of such
-    runs.
+    run whose new state is non-finite, pitched beyond ``k.max_pitch`` or off
+    the reference ``z_ref`` by more than ``k.max_err``; returns the number of
+    such runs.
     """
-    return _advance_live(x, delta, t0, h, n_sub, p, d, alive, z_ref, max_pitch, max_err, bad)
+    return _advance_live(x, delta, t0, z_ref, k, p, d, alive, bad)

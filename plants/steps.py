@@ -11,12 +11,15 @@ plug-in's output does not fit the compiled signatures (another dtype,
 read-only, or a shape that only broadcasts).  This module needs no numba.
 
 A log row ``row`` (shape ``(n, B)``) receives signal ``i`` of a helper's list
-in row ``slots[i]`` when that is >= 0.
+in row ``slots[i]`` when that is >= 0.  The constants of a simulation travel
+in one named record, :class:`StepConstants` (a ``NamedTuple``, which numba
+passes to the compiled helpers as a typed tuple: no per-field arguments).
 """
 
 from __future__ import annotations
 
 import math
+from typing import NamedTuple
 
 import numpy as np
 
@@ -33,6 +36,36 @@ PITCH_ROW = 8
 """First row of the step array where ``pitch_sample`` writes (after ``measure``'s 8)."""
 
 
+class StepConstants(NamedTuple):
+    """What the step helpers need that stays fixed over a simulation.
+
+    Attributes
+    ----------
+    u : float
+        Surge speed (m/s).
+    h : float
+        Control period (s).
+    n_sub : int
+        RK4 sub-steps per control period.
+    delta_max : float
+        Elevator limit (rad).
+    rate_step : float
+        Largest elevator change per control period (rad; ``inf`` without a rate limit).
+    max_pitch : float
+        Envelope bound on ``|theta|`` (rad).
+    max_err : float
+        Envelope bound on ``|z - z_ref|`` (m).
+    """
+
+    u: float
+    h: float
+    n_sub: int
+    delta_max: float
+    rate_step: float
+    max_pitch: float
+    max_err: float
+
+
 def _log(row: np.ndarray, slots: np.ndarray, values) -> None:
     """``row[slots[i]] = values[i]`` for the logged ones (a callable value is computed only then)."""
     for s, value in zip(slots, values):
@@ -45,14 +78,16 @@ class NumpySteps:
 
     ``kernel(x, delta, t0, h, n_sub, p, d)`` advances the states ``x`` (shape
     ``(4, B)``) in place over one control period (a plant's
-    :meth:`~plants.vertical.VerticalPlane.kernel`).
+    :meth:`~plants.vertical.VerticalPlane.kernel`).  ``k`` is a
+    :class:`StepConstants`, ``p`` the packed plant parameters and ``d`` the
+    packed disturbance ``[t_on, t_fill, mass, x, z]``.
     """
 
     def __init__(self, kernel) -> None:
         self.kernel = kernel
 
     @staticmethod
-    def measure(x, noise, c, z_ref, z_ref_dot, u, out, row, slots, t, t_on, t_fill, water) -> None:
+    def measure(x, noise, c, t, z_ref, z_ref_dot, k, d, out, row, slots) -> None:
         """As :func:`plants.kernels.measure`: rows 0-7 of ``out``, logs :data:`MEASURE_LOG`."""
         w, q, z, th = x
         out[0] = z_ref
@@ -62,15 +97,15 @@ class NumpySteps:
         out[4] = q + noise[:, c, 2]
         out[5] = out[2] - z_ref
         out[6] = z - z_ref
-        out[7] = (-u * np.sin(th) + w * np.cos(th)) - z_ref_dot
-        _log(row, slots, (z, z_ref, th, w, q, out[2], out[3], out[4], lambda: np.arctan2(w, u),
-                          lambda: ballast_mass(t, t_on, t_fill, water)))
+        out[7] = (-k.u * np.sin(th) + w * np.cos(th)) - z_ref_dot
+        _log(row, slots, (z, z_ref, th, w, q, out[2], out[3], out[4], lambda: np.arctan2(w, k.u),
+                          lambda: ballast_mass(t, d[0], d[1], d[2])))
 
     @staticmethod
-    def pitch_sample(th, q, th_meas, q_meas, theta_ref, theta_ref_prev, h, first, out, row, slots,
+    def pitch_sample(th, q, th_meas, q_meas, theta_ref, theta_ref_prev, first, k, out, row, slots,
                      z_e, z_e_dot) -> int:
         """As :func:`plants.kernels.pitch_sample` (any arrays that broadcast); returns 0."""
-        rate = 0.0 if first else (theta_ref - theta_ref_prev) / h
+        rate = 0.0 if first else (theta_ref - theta_ref_prev) / k.h
         out[PITCH_ROW] = th_meas - theta_ref
         out[PITCH_ROW + 1] = th - theta_ref
         out[PITCH_ROW + 2] = q - rate
@@ -79,24 +114,23 @@ class NumpySteps:
         return 0
 
     @staticmethod
-    def command(cmd, delta_prev, delta_max, rate_step, delta, row, slots, th_e, th_e_dot) -> None:
+    def command(cmd, delta_prev, delta, th_e, th_e_dot, k, row, slots) -> None:
         """The command part of :meth:`command_advance`: ``delta`` from ``cmd``, and the logs."""
-        new = np.minimum(np.maximum(cmd, -delta_max), delta_max)  # = np.clip, NaN kept
-        if rate_step < math.inf:
-            new = delta_prev + np.clip(new - delta_prev, -rate_step, rate_step)
+        new = np.minimum(np.maximum(cmd, -k.delta_max), k.delta_max)  # = np.clip, NaN kept
+        if k.rate_step < math.inf:
+            new = delta_prev + np.clip(new - delta_prev, -k.rate_step, k.rate_step)
         delta[...] = new
         _log(row, slots, (new, cmd, th_e, th_e_dot))
 
-    def command_advance(self, x, cmd, delta_prev, delta_max, rate_step, delta, row, slots, th_e,
-                        th_e_dot, t0, h, n_sub, p, d, alive, z_ref, max_pitch, max_err, bad) -> int:
+    def command_advance(self, x, cmd, delta_prev, delta, th_e, th_e_dot, t0, z_ref, k, p, d, alive, bad,
+                        row, slots) -> int:
         """As :func:`plants.kernels.command_advance`: :meth:`command`, then :meth:`advance_checked`."""
-        self.command(cmd, delta_prev, delta_max, rate_step, delta, row, slots, th_e, th_e_dot)
-        return self.advance_checked(x, delta, t0, h, n_sub, p, d, alive, z_ref, max_pitch, max_err, bad)
+        self.command(cmd, delta_prev, delta, th_e, th_e_dot, k, row, slots)
+        return self.advance_checked(x, delta, t0, z_ref, k, p, d, alive, bad)
 
-    def advance_checked(self, x, delta, t0, h, n_sub, p, d, alive, z_ref, max_pitch, max_err,
-                        bad) -> int:
+    def advance_checked(self, x, delta, t0, z_ref, k, p, d, alive, bad) -> int:
         """As :func:`plants.kernels.advance_checked`: ``kernel``, then the envelope test."""
-        self.kernel(x, delta, t0, h, n_sub, p, d)
-        bad[...] = alive & ~(np.isfinite(x).all(axis=0) & (np.abs(x[3]) <= max_pitch)
-                             & (np.abs(x[2] - z_ref) <= max_err))
+        self.kernel(x, delta, t0, k.h, k.n_sub, p, d)
+        bad[...] = alive & ~(np.isfinite(x).all(axis=0) & (np.abs(x[3]) <= k.max_pitch)
+                             & (np.abs(x[2] - z_ref) <= k.max_err))
         return int(np.count_nonzero(bad))

@@ -179,7 +179,9 @@ class VerticalPlane:
             raise ValueError(
                 f"elevator rate limit must be positive (deg/s) or None, got {rate_limit_deg!r}"
             )
-        if backend not in ("auto", "numba", "numpy"):
+        from plants.backend import BACKENDS
+
+        if backend not in BACKENDS:
             raise ValueError(f"unknown backend {backend!r}; valid ones are 'auto', 'numba', 'numpy'")
         self.params = params
         self.dt = float(dt)
@@ -215,16 +217,10 @@ class VerticalPlane:
         return n
 
     def kernel(self):
-        """The RK4 advance function chosen by ``backend``."""
-        if self.backend == "numpy":
-            return rk4_advance_numpy
-        try:
-            from plants.kernels import rk4_advance
-        except ImportError:
-            if self.backend == "numba":
-                raise
-            return rk4_advance_numpy
-        return rk4_advance
+        """The RK4 advance function chosen by ``backend`` (:func:`plants.backend.rk4_kernel`)."""
+        from plants.backend import rk4_kernel
+
+        return rk4_kernel(self.backend)
 
     def derivatives(self, x: np.ndarray, delta, t: float = 0.0, dist: np.ndarray | None = None):
         """Evaluate the model derivatives for states ``x`` of shape ``(4, ...)``."""

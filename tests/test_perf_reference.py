@@ -1,7 +1,7 @@
 """The optimised engine against the plain-Python reference, the saved pre-optimisation
 results, and itself (kernels, blocks of runs, logging options, fallbacks).
 
-The reference (:mod:`bench.perf_reference`) is an independent scalar implementation of
+The reference (:mod:`benchmarks.reference`) is an independent scalar implementation of
 the same closed loop; agreement to 1e-9 over a whole run checks the engine's glue
 (sensors, channel samples, saturation, ZOH, RK4 sub-steps, ballast, envelope) as well as
 the proposed plug-ins.  ``tests/data/engine_regression.npz`` holds z, theta, theta_ref and
@@ -20,9 +20,9 @@ from _support import assert_same_run, trimmed_plant
 
 import bench.simulate as engine
 import plants
-from bench.perf_reference import poly_fit_weights, simulate_reference
 from bench.scenario import Scenario
 from bench.simulate import Envelope, simulate
+from benchmarks.reference import poly_fit_weights, simulate_reference
 from controllers.proposed import ProposedController
 from estimators.differentiator import Differentiator, fit_weights
 from estimators.truth import Truth
@@ -283,7 +283,7 @@ def test_run_major_noise_equals_the_stream():
     """The engine's run-major draws are each run's own generator, drawn in sequence: the
     same numbers as an independent ``default_rng(SeedSequence([2025, seed]))``, and as
     ``draw`` (also for a stream that only has ``draw``)."""
-    from bench.simulate import _draw_run_major
+    from bench.loop import draw_run_major as _draw_run_major
 
     class DrawOnly:
         def __init__(self, stream):
@@ -310,7 +310,7 @@ def test_perf_quick(tmp_path, capsys):
     """``depthbench-perf --quick`` runs and writes its figures."""
     import json
 
-    from bench.perf import main
+    from benchmarks.perf import main
 
     out = tmp_path / "perf.json"
     assert main(["--quick", "--batches", "1,4", "--duration", "2", "--json", str(out)]) == 0
@@ -322,22 +322,3 @@ def test_perf_quick(tmp_path, capsys):
     assert figures["reference"]["1"]["runs_per_s"] > 0
     assert math.isfinite(figures["time_linearity"]) and math.isfinite(figures["time_fixed_s"])
     assert "ms fixed +" in text
-
-
-def test_numba_cache_is_dropped_when_the_model_source_changes(tmp_path, monkeypatch):
-    """A changed plants/vertical.py must invalidate the compiled kernels' disk cache."""
-    from plants import kernels
-
-    cache = tmp_path / "__pycache__"
-    cache.mkdir()
-    (cache / "kernels.rk4_advance-1.py311.nbi").write_text("index")
-    (cache / "kernels.rk4_advance-1.py311.1.nbc").write_text("code")
-    (cache / "kernels.vertical.sha256").write_text("an old digest")
-    monkeypatch.setattr(kernels, "__file__", str(tmp_path / "kernels.py"))
-    kernels._drop_stale_cache()
-    assert not list(cache.glob("*.nb[ic]"))
-    digest = (cache / "kernels.vertical.sha256").read_text()
-    (cache / "kernels.keep-1.py311.nbi").write_text("index")
-    kernels._drop_stale_cache()  # same source: the cache is kept
-    assert (cache / "kernels.keep-1.py311.nbi").exists()
-    assert (cache / "kernels.vertical.sha256").read_text() == digest

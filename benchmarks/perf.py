@@ -1,6 +1,6 @@
 """Measure the engine's speed and memory against the plain-Python reference.
 
-``depthbench-perf`` (or ``python -m bench.perf``) prints, in one run on one
+``depthbench-perf`` (or ``python -m benchmarks.perf``) prints, in one run on one
 machine, for the proposed cascade on the remus100 plant, the default scenario
 (``Scenario()``, 120 s) and the default noisy sensors:
 
@@ -11,7 +11,7 @@ machine, for the proposed cascade on the remus100 plant, the default scenario
 * the wall time of a single 120 s run;
 * the peak resident memory of each configuration, each measured in its own
   subprocess (``getrusage`` maximum RSS), so that peaks do not mix;
-* the same for :mod:`bench.perf_reference` (a scalar-Python loop, whose cost
+* the same for :mod:`benchmarks.reference` (a scalar-Python loop, whose cost
   per run does not depend on ``B``: it is measured up to ``B = 100`` and
   extrapolated beyond, marked ``*``), and the engine / reference ratios;
 * a check that the cost is linear in simulated time.
@@ -76,9 +76,9 @@ def _build(spec: dict):
 
 def _worker(spec: dict) -> dict:
     """Time one configuration: ``spec`` has engine, batch, duration, log, log_dtype, repeats."""
-    from bench.perf_reference import simulate_reference
     from bench.scenario import Scenario
     from bench.simulate import simulate
+    from benchmarks.reference import simulate_reference
     from controllers.proposed import ProposedController
     from estimators.differentiator import Differentiator
     from guidance.proposed import ProposedGuidance
@@ -125,7 +125,7 @@ def _worker(spec: dict) -> dict:
 
 def _measure(spec: dict) -> dict:
     """Run :func:`_worker` in a fresh interpreter and return its figures."""
-    cmd = [sys.executable, "-m", "bench.perf", "--worker", json.dumps(spec)]
+    cmd = [sys.executable, "-m", "benchmarks.perf", "--worker", json.dumps(spec)]
     proc = subprocess.run(cmd, capture_output=True, text=True, check=False)
     if proc.returncode != 0:
         raise RuntimeError(f"perf worker failed for {spec}:\n{proc.stderr[-4000:]}")
@@ -159,14 +159,14 @@ def _machine() -> dict:
     import numba
     import numpy
 
-    from bench.simulate import BLOCK_MIN_RUNS, _available_threads
+    from bench.simulate import BLOCK_MIN_RUNS, available_threads
 
     return {
         "python": platform.python_version(),
         "numpy": numpy.__version__,
         "numba": numba.__version__,
         "cpus": os.cpu_count(),
-        "engine_threads": _available_threads(),
+        "engine_threads": available_threads(),
         "block_min_runs": BLOCK_MIN_RUNS,
         "processor": platform.processor() or platform.machine(),
         "openblas_coretype": os.environ.get("OPENBLAS_CORETYPE"),

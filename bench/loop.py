@@ -1,0 +1,213 @@
+"""The per-step closed loop of one block of runs.
+
+Each control period the loop measures (with seeded noise), estimates the
+depth error and its rate, asks the guidance for the pitch reference,
+estimates the pitch error and its rate, asks the controller for an elevator
+command, saturates and rate-limits it, logs, and advances the plant over the
+period with the elevator held; runs that leave the envelope are recorded
+(:mod:`bench.envelope`).
+
+With the numba plant kernel the glue between the plug-ins runs in three
+compiled calls (:func:`plants.kernels.measure`, :func:`plants.kernels.pitch_sample`,
+:func:`plants.kernels.command_advance`).  Their numpy twins
+(:class:`plants.steps.NumpySteps`, same arguments) serve the same loop for
+other kernels, and take over a step whose plug-in output is not a float64
+array of length ``B``.  Both compute the same operations run by run.
+:func:`bench.simulate.simulate` builds the :class:`Setup` and the blocks.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import threading
+from typing import Any
+
+import numpy as np
+
+from bench.envelope import Envelope, record_failures
+from bench.logs import Logs
+from bench.plugin import ChannelSample, Controller, Estimator, Guidance, Observation
+from plants.steps import COMMAND_LOG, MEASURE_LOG, PITCH_LOG, NumpySteps, StepConstants
+
+__all__ = ["NOISE_CHUNK", "Block", "Setup", "draw_run_major", "run_block"]
+
+NOISE_CHUNK = 64
+"""Control steps of noise drawn at a time (does not change the realisation).
+
+The chunk is run-major, so each step reads one row per run from a different
+place: 64 steps keep a chunk of 1000 runs in 1.5 MB (few TLB misses) at a
+small cost in generator calls; 256 made the measurement kernel 1.5-3x slower."""
+
+
+@dataclasses.dataclass
+class Setup:
+    """What every block of runs shares (read only).
+
+    ``kernel`` is the plant's RK4 advance, ``fused`` the compiled step helpers
+    (:mod:`plants.kernels`) or ``None``; ``constants`` the step helpers'
+    :class:`~plants.steps.StepConstants`; ``p`` and ``dvec`` the packed plant
+    parameters and disturbance; ``x0`` and ``delta0`` the trimmed start.
+    """
+
+    kernel: Any
+    fused: Any
+    envelope: Envelope
+    constants: StepConstants
+    n_steps: int
+    log_every: int
+    p: np.ndarray
+    dvec: np.ndarray
+    x0: np.ndarray
+    delta0: float
+    z_ref_list: list
+    z_ref_dot_list: list
+    stop: threading.Event = dataclasses.field(default_factory=threading.Event)
+
+    def initial_state(self, batch: int) -> np.ndarray:
+        """The trimmed start for ``batch`` runs, C-contiguous ``(4, batch)``."""
+        return np.ascontiguousarray(np.repeat(self.x0[:, None], batch, axis=1), dtype=np.float64)
+
+
+@dataclasses.dataclass
+class Block:
+    """Runs ``lo .. hi - 1``: their plug-ins, noise, outcome and log rows.
+
+    ``internal_plan`` lists ``(plug-in, [(log row, internal name), ...])`` for
+    the plug-in internals that are logged; ``status``, ``t_fail`` and
+    ``message`` are this block's slices of the batch's outcome, written in place.
+    """
+
+    lo: int
+    hi: int
+    est_z: Estimator
+    est_th: Estimator
+    guidance: Guidance
+    controller: Controller
+    noise: Any
+    logs: Logs
+    internal_plan: list
+    status: np.ndarray
+    t_fail: np.ndarray
+    message: list
+
+
+def run_block(setup: Setup, blk: Block) -> None:
+    """Simulate one block of runs to the end (or until all its runs failed)."""
+    # errstate is per thread (context): set it in the thread that computes
+    with np.errstate(invalid="ignore", over="ignore", divide="ignore"):
+        _loop(setup, blk)
+
+
+def _loop(setup: Setup, blk: Block) -> None:
+    """The closed loop of one block, with the compiled step helpers or their numpy twins."""
+    k = setup.constants
+    h, n_steps, log_every = k.h, setup.n_steps, setup.log_every
+    p, dvec = setup.p, setup.dvec
+    z_ref_list, z_ref_dot_list = setup.z_ref_list, setup.z_ref_dot_list
+    est_z, est_th, guidance, controller = blk.est_z, blk.est_th, blk.guidance, blk.controller
+    notify = type(controller).applied is not Controller.applied  # only call an overridden hook
+    logs, internal_plan, noise = blk.logs, blk.internal_plan, blk.noise
+    batch = blk.hi - blk.lo
+    logging = bool(logs.slot)
+
+    x = setup.initial_state(batch)
+    xq, xth = x[1], x[3]  # views: every kernel advances x in place
+
+    alive = np.ones(batch, dtype=bool)
+    dead = None  # mask of the failed runs, once there are any
+    bad = np.zeros(batch, dtype=bool)
+    delta = np.full(batch, setup.delta0)
+    theta_ref_prev = None
+    j = -1
+
+    twins = NumpySteps(setup.kernel)
+    steps = setup.fused or twins
+    measure, pitch_sample = steps.measure, steps.pitch_sample
+    command_advance, advance = steps.command_advance, steps.advance_checked
+    m_slots, p_slots, c_slots = logs.slots(MEASURE_LOG), logs.slots(PITCH_LOG), logs.slots(COMMAND_LOG)
+    m_none, p_none, c_none = (np.full(len(s), -1, dtype=np.int64) for s in (m_slots, p_slots, c_slots))
+    row0 = logs.spare
+    noise_buf = np.zeros((batch, min(NOISE_CHUNK, n_steps), 3))
+    chunk = noise_buf
+    stop = setup.stop
+
+    for step in range(n_steps):
+        t = step * h
+        c = step % NOISE_CHUNK
+        if c == 0:
+            if stop.is_set():  # another block failed: give up
+                return
+            chunk = draw_run_major(noise, min(NOISE_CHUNK, n_steps - step), noise_buf)
+        z_ref_k = z_ref_list[step]
+        lg = logging and step % log_every == 0
+        if lg:
+            j = step // log_every
+            row = logs.row(j)
+            sl_m, sl_p, sl_c = m_slots, p_slots, c_slots
+        else:
+            row, sl_m, sl_p, sl_c = row0, m_none, p_none, c_none
+
+        # one fresh array per step for every engine-made signal a plug-in sees (views of it)
+        m = np.empty((13, batch))
+        measure(x, chunk, c, t, z_ref_k, z_ref_dot_list[step], k, dvec, m, row, sl_m)
+        (z_ref, z_ref_dot, z_meas, th_meas, q_meas, y_z, y_z_true, ydot_z_true,
+         s_y, s_true, s_rate, s_meas, new) = m
+        obs = Observation(t, z_meas, th_meas, q_meas, z_ref, z_ref_dot)
+        z_e, z_e_dot = obs.z_e, obs.z_e_dot = est_z.step(t, ChannelSample(y_z, y_z_true, ydot_z_true))
+        theta_ref = guidance.step(t, obs)
+
+        first = theta_ref_prev is None
+        prev = theta_ref if first else theta_ref_prev
+        try:
+            ok = pitch_sample(xth, xq, th_meas, q_meas, theta_ref, prev, first, k, m, row, sl_p,
+                              z_e, z_e_dot) == 0
+        except TypeError:  # a plug-in output that is not a float64 array
+            ok = False
+        if not ok:
+            twins.pitch_sample(xth, xq, th_meas, q_meas, theta_ref, prev, first, k, m, row, sl_p,
+                               z_e, z_e_dot)
+        theta_ref_prev = theta_ref
+        obs.theta_ref = theta_ref
+        th_e, th_e_dot = obs.theta_e, obs.theta_e_dot = est_th.step(
+            t, ChannelSample(s_y, s_true, s_rate, s_meas))
+        cmd = controller.step(t, obs)
+
+        try:
+            n_bad = command_advance(x, cmd, delta, new, th_e, th_e_dot, t, z_ref_k, k, p, dvec, alive, bad,
+                                    row, sl_c)
+        except TypeError:
+            n_bad = -1
+        if n_bad < 0:  # numpy for this step's command, then the kernel's advance
+            twins.command(cmd, delta, new, th_e, th_e_dot, k, row, sl_c)
+            n_bad = advance(x, new, t, z_ref_k, k, p, dvec, alive, bad)
+        delta = new
+        if notify:
+            controller.applied(delta)
+
+        if lg:
+            for layer, pairs in internal_plan:
+                state = layer.internals()
+                for s, name in pairs:
+                    row[s] = state[name]
+            if dead is not None:
+                row[:, dead] = np.nan
+        if n_bad:
+            dead = record_failures(x, bad, alive, blk.status, blk.t_fail, blk.message, z_ref_k, t + h,
+                                   setup.envelope)
+            if not np.any(alive):
+                break
+    if logging:
+        logs.finish(j + 1)
+
+
+def draw_run_major(noise, n: int, out: np.ndarray) -> np.ndarray:
+    """The next ``n`` steps of noise in run-major layout: ``out[b, i, channel]``.
+
+    A stream with ``draw_run_major`` (:class:`plants.sensors.NoiseStream`)
+    fills ``out`` itself, one contiguous block per run; any other stream is
+    drawn with its ``draw`` and transposed.
+    """
+    if hasattr(noise, "draw_run_major"):
+        return noise.draw_run_major(n, out)
+    out[:, :n] = np.transpose(noise.draw(n), (2, 1, 0))
+    return out
