@@ -87,3 +87,15 @@ class PD(Controller):
     def step(self, t: float, obs: Observation) -> np.ndarray:
         raw = self.bias_ + self.kp_ * obs.theta_e + self.kd_ * obs.theta_e_dot
         return np.clip(raw, -self.delta_max_, self.delta_max_)
+
+    def linearise(self):
+        """The law about its bias, unsaturated (after :meth:`reset`): ``delta = kp theta_e + kd theta_e_dot``.
+
+        Returns
+        -------
+        control.StateSpace
+            No state; inputs ``theta_e, theta_e_dot``; output ``delta`` (see :mod:`bench.linear`).
+        """
+        from bench.linear import error_controller_system
+
+        return error_controller_system(None, None, None, [[self.kp_, self.kd_]], [])

@@ -114,3 +114,19 @@ class PID(Controller):
 
     def internals(self) -> dict[str, np.ndarray]:
         return {"integral": self.integral_}
+
+    def linearise(self):
+        """The law about trim, unsaturated (no tracking term) (after :meth:`reset`), continuous time.
+
+        ``delta = kp theta_e + integral + kd theta_e_dot``, ``d integral / dt = ki theta_e``.
+
+        Returns
+        -------
+        control.StateSpace
+            State ``integral``; inputs ``theta_e, theta_e_dot``; output ``delta``
+            (see :mod:`bench.linear`).
+        """
+        from bench.linear import error_controller_system
+
+        return error_controller_system([[0.0]], [[self.ki_, 0.0]], [[1.0]], [[self.kp_, self.kd_]],
+                                       ["integral"])

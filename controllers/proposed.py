@@ -95,6 +95,24 @@ class ProposedController(Controller):
     def internals(self) -> dict[str, np.ndarray]:
         return {"D_hat": self.d_hat_, "theta_dd_des": self.acc_}
 
+    def linearise(self):
+        """The law about trim, unsaturated (after :meth:`reset`), continuous time.
+
+        ``delta = M_theta acc + D_hat`` and ``d D_hat / dt = sigma M_theta acc`` with
+        ``acc = -6 theta_e / t_c^2 - 4 theta_e_dot / t_c``; ``delta`` and ``D_hat``
+        are deviations from the trim elevator.
+
+        Returns
+        -------
+        control.StateSpace
+            State ``D_hat``; inputs ``theta_e, theta_e_dot``; output ``delta`` (see :mod:`bench.linear`).
+        """
+        from bench.linear import error_controller_system
+
+        acc = np.array([[-self.c6_, -self.c4_]])
+        return error_controller_system([[0.0]], float(self.sigma_) * self.m_theta_ * acc, [[1.0]],
+                                       self.m_theta_ * acc, ["D_hat"])
+
 
 def initial_elevator(plant, d0: str | float) -> float:
     """Resolve an initial integrator value: ``"trim"`` or a number (rad)."""

@@ -99,3 +99,18 @@ class ALOS(Guidance):
 
     def internals(self) -> dict[str, np.ndarray]:
         return {"alpha_hat": self.alpha_hat_}
+
+    def linearise(self):
+        """The law at ``z_e = 0`` inside the projection bound (after :meth:`reset`), continuous time.
+
+        ``theta_G = alpha_hat + z_e / Delta`` and ``d alpha_hat / dt = gamma z_e``.
+
+        Returns
+        -------
+        control.StateSpace
+            State ``alpha_hat``; inputs ``z_e, z_e_dot``; output ``theta_G`` (see :mod:`bench.linear`).
+        """
+        from bench.linear import guidance_system
+
+        return guidance_system([[0.0]], [[float(self.gamma), 0.0]], [[1.0]], 1.0 / self.lookahead,
+                               ["alpha_hat"])

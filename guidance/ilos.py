@@ -85,3 +85,18 @@ class ILOS(Guidance):
 
     def internals(self) -> dict[str, np.ndarray]:
         return {"z_int": self.z_int_}
+
+    def linearise(self):
+        """The law at ``z_e = z_int = 0`` (after :meth:`reset`), continuous time.
+
+        ``theta_G = (z_e + kappa z_int) / Delta`` and ``d z_int / dt = z_e / Delta``.
+
+        Returns
+        -------
+        control.StateSpace
+            State ``z_int``; inputs ``z_e, z_e_dot``; output ``theta_G`` (see :mod:`bench.linear`).
+        """
+        from bench.linear import guidance_system
+
+        d = self.lookahead
+        return guidance_system([[0.0]], [[1.0 / d, 0.0]], [[self.kappa_ / d]], 1.0 / d, ["z_int"])

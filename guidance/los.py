@@ -54,3 +54,15 @@ class LOS(Guidance):
     def step(self, t: float, obs: Observation) -> np.ndarray:
         theta_g = np.arctan(obs.z_e / self.lookahead)
         return np.clip(theta_g, -self.theta_max_, self.theta_max_)
+
+    def linearise(self):
+        """The law at ``z_e = 0`` (after :meth:`reset`): the static gain ``theta_G = z_e / Delta``.
+
+        Returns
+        -------
+        control.StateSpace
+            No state; inputs ``z_e, z_e_dot``; output ``theta_G`` (see :mod:`bench.linear`).
+        """
+        from bench.linear import guidance_system
+
+        return guidance_system(None, None, None, 1.0 / self.lookahead, [])

@@ -90,3 +90,20 @@ class ProposedGuidance(Guidance):
 
     def internals(self) -> dict[str, np.ndarray]:
         return {"alpha_hat": self.alpha_hat_}
+
+    def linearise(self):
+        """The law at ``z_e = 0`` (after :meth:`reset`), continuous time: see :mod:`bench.linear`.
+
+        ``theta_G = z_e / L + alpha_hat`` and ``d alpha_hat / dt = (6 z_e / t_f^2
+        + 4 z_e_dot / t_f) / U`` (``atan`` and ``M_z = -1 / U`` at zero error;
+        no clipping).
+
+        Returns
+        -------
+        control.StateSpace
+            State ``alpha_hat``; inputs ``z_e, z_e_dot``; output ``theta_G``.
+        """
+        from bench.linear import guidance_system
+
+        return guidance_system([[0.0]], [[self.c6_ / self.speed_, self.c4_ / self.speed_]], [[1.0]],
+                               1.0 / self.lookahead, ["alpha_hat"])
