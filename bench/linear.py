@@ -45,7 +45,6 @@ __all__ = ["LinearAnalysis", "analyse", "cascade_matrix", "error_controller_syst
            "max_real_pole", "pitch_loop_matrix", "state_space"]
 
 W, Q, Z, TH = range(4)
-PLANT_STATES = ("w", "q", "z", "theta")
 GUIDANCE_INPUTS = ("z_e", "z_e_dot")
 ERROR_INPUTS = ("theta_e", "theta_e_dot")
 

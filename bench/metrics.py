@@ -36,9 +36,6 @@ EST_TOL_DEPTH = 0.01
 EST_TOL_PITCH_DEG = 1.0
 """Estimator convergence tolerance on the pitch error (deg), twice the IMU noise."""
 
-ERROR_INDICES = ("AAE", "SDE", "MAE")
-INPUT_INDICES = ("IACI", "SDCI")
-
 
 def error_indices(e: np.ndarray) -> dict[str, np.ndarray]:
     """AAE, SDE and MAE of errors ``e`` of shape ``(B, n)`` along the last axis."""

@@ -111,7 +111,6 @@ class ADRC(Controller):
         e = linalg.expm(aug)
         self.phi_ = e[:3, :3].copy()
         self.gamma_ = e[:3, 3:].copy()
-        self.h_ = float(h)
         self.delta_max_ = plant.delta_max
         d0 = initial_elevator(plant, self.d0)
         self.y_ = np.zeros(batch)

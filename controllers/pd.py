@@ -74,7 +74,6 @@ class PD(Controller):
         check_positive("pd controller", h=h)
         b = plant.params.pitch_input_gain()
         omega = rule_frequency("pd", self.bandwidth_tc, self.bandwidth_sigma)
-        self.omega_ = omega
         self.kp_ = -omega**2 / b if self.kp is None else float(self.kp)
         self.kd_ = -2.0 * omega / b if self.kd is None else float(self.kd)
         check_positive("pd controller", kp=self.kp_)
@@ -82,7 +81,6 @@ class PD(Controller):
             raise ValueError(f"pd controller: kd must be a finite number >= 0, got {self.kd!r}")
         self.bias_ = initial_elevator(plant, self.bias)
         self.delta_max_ = plant.delta_max
-        self.batch_ = batch
 
     def step(self, t: float, obs: Observation) -> np.ndarray:
         raw = self.bias_ + self.kp_ * obs.theta_e + self.kd_ * obs.theta_e_dot

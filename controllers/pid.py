@@ -85,7 +85,6 @@ class PID(Controller):
         check_positive("pid controller", h=h)
         b = plant.params.pitch_input_gain()
         omega = rule_frequency("pid", self.bandwidth_tc, self.bandwidth_sigma)
-        self.omega_ = omega
         self.kp_ = -3.0 * omega**2 / b if self.kp is None else float(self.kp)
         self.ki_ = -(omega**3) / b if self.ki is None else float(self.ki)
         self.kd_ = -3.0 * omega / b if self.kd is None else float(self.kd)

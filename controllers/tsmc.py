@@ -110,7 +110,6 @@ class TSMC(Controller):
             raise ValueError(f"tsmc controller: plant pitch input gain must be nonzero, got {b!r}")
         self.b_ = b
         omega = rule_frequency("pd", self.bandwidth_tc, self.bandwidth_sigma)
-        self.omega_ = omega
         self.bias_ = initial_elevator(plant, self.bias)
         self.k_ = abs(b) * (plant.delta_max + abs(self.bias_)) if self.k is None else float(self.k)
         self.phi_ = self.k_ / omega**2 if self.phi is None else float(self.phi)

@@ -97,9 +97,8 @@ class Differentiator(Estimator):
         #               T = [[1, 0, 0], [h^2 / 2, 1, h], [h, 0, 1]].
         # The state block X = [a_f; y_hat; y_hat_dot] (3, width) feeds steps 1-2 and 4.
         g_a, g_v = 6.0 / td**2, 4.0 / td
-        self.h_ = h
         self.batch_ = batch
-        self.k_, self.n_ = k, n
+        self.k_ = k
         # Time-major doubled ring buffers (rows are instants, columns runs): a sample is
         # written at rows i and i + k, so the window ending at i is the contiguous block of
         # rows [i + 1, i + k + 1).  Every sum runs along rows in the same order for every

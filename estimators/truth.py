@@ -28,7 +28,7 @@ class Truth(Estimator):
         pass
 
     def reset(self, plant, h: float, batch: int) -> None:
-        self.batch_ = batch
+        """Nothing to derive or allocate: the truth has no state."""
 
     def step(self, t: float, sample: ChannelSample) -> tuple[np.ndarray, np.ndarray]:
         return sample.y_true, sample.ydot_true

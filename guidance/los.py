@@ -49,7 +49,6 @@ class LOS(Guidance):
     def reset(self, plant, h: float, batch: int) -> None:
         check_positive("los guidance", lookahead=self.lookahead, h=h)
         self.theta_max_ = pitch_limit("los guidance", self.theta_max_deg)
-        self.batch_ = batch
 
     def step(self, t: float, obs: Observation) -> np.ndarray:
         theta_g = np.arctan(obs.z_e / self.lookahead)

@@ -64,7 +64,7 @@ class Sensors:
 
     @property
     def stds(self) -> np.ndarray:
-        """Noise standard deviations in SI units and radians, shape ``(3,)``."""
+        """Noise standard deviations (SI units, radians), shape ``(3,)``, in the order of :data:`CHANNELS`."""
         if self.ideal:
             return np.zeros(3)
         return np.array([

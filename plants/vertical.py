@@ -31,9 +31,7 @@ import warnings
 import numpy as np
 from scipy import optimize
 
-from plants.params import FIELDS, G, PlantParams
-
-IDX = {name: i for i, name in enumerate(FIELDS)}
+from plants.params import G, PlantParams
 
 _WARNED_TRIM: set = set()
 
