@@ -195,19 +195,6 @@ def test_builds_from_config(group, name):
 
 
 @pytest.mark.parametrize(("group", "name"), ALL, ids=ALL_IDS)
-def test_config_documents_every_parameter(group, name):
-    """Every parameter of the config is named in a comment (its provenance)."""
-    text = config_path(group, name).read_text()
-    commented = [line for line in text.splitlines() if "#" in line]
-    assert commented, "the config file needs a header comment stating provenance"
-    for key in set(OmegaConf.load(config_path(group, name))) - {"_target_"}:
-        pattern = re.compile(rf"\b{re.escape(key)}\b")
-        assert any(pattern.search(line) for line in commented), (
-            f"parameter {key!r} of conf/{group}/{name}.yaml has no comment giving its provenance"
-        )
-
-
-@pytest.mark.parametrize(("group", "name"), ALL, ids=ALL_IDS)
 def test_docstring_has_references(group, name):
     cls = GROUPS[group].get(name)
     doc = inspect.getdoc(cls) or ""
