@@ -2,7 +2,7 @@
 
 For an open-loop (``replay``) run the elevator is known in advance, so the
 same equations can be integrated independently: the right-hand side here is
-written afresh from REFERENCES.md section 2 (mass matrix solved with
+written afresh from ``docs/references.md`` (the model; mass matrix solved with
 ``numpy.linalg.solve``), integrated by SciPy's DOP853 at tight tolerances,
 piecewise between control instants and ballast-ramp kinks so that every
 discontinuity falls on an integration boundary.

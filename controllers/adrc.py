@@ -58,7 +58,7 @@ class ADRC(Controller):
         Controller bandwidth (rad/s); ``None``: rule.
     wo_ratio : float, default 5.0
         ``omega_o / omega_c``; 5 lies in the 3-10 range of the ADRC
-        literature (REFERENCES.md section 4), ASSUMED.
+        literature (Gao 2003; ``docs/references.md``), ASSUMED.
     d0 : {"trim"} or float, default "trim"
         Elevator (rad) whose disturbance ``-b0 d0`` initialises ``z_3``.
     bandwidth_tc, bandwidth_sigma : float, float or None

@@ -1,6 +1,6 @@
 """The shared gain rule for the baseline pitch controllers: equal nominal bandwidth.
 
-Fairness rule (REFERENCES.md section 4, "one shared rule"): every baseline
+Fairness rule (``rule:bandwidth`` in ``docs/references.md``): every baseline
 controller whose gains are not cited is tuned to the same nominal closed-loop
 bandwidth as the paper's controller with its default windows, derived on the
 same model the paper's law is derived on, the double integrator

@@ -19,7 +19,8 @@ class ILOS(Guidance):
         \\theta_G = \\arctan\\frac{z_e + \\kappa z_{int}}{\\Delta}, \\qquad
         \\dot z_{int} = \\frac{\\Delta z_e}{\\Delta^2 + (z_e + \\kappa z_{int})^2}
 
-    (REFERENCES.md section 4, by analogy with Fossen's MSS ``ILOSpsi``).
+    (by analogy with the horizontal law of Fossen 2021 and the MSS toolbox's ``ILOSpsi``,
+    Fossen & Perez 2004; ``docs/references.md``).
     Sign decision: with ``z_e = z - z_ref`` the formula is used as written; a
     persistent ``z_e > 0`` (too deep) grows ``z_int`` and so raises
     ``theta_G`` (more nose-up), the direction that removes the error, and at

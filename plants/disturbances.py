@@ -16,7 +16,7 @@ class Ballast:
     ``mass_fraction * m`` at ``onset + fill_time``.  At the tank position
     ``(x_t, z_t)`` from the CB it adds the heave force ``dm g cos(theta)`` and the
     pitch moment ``-dm g (z_t sin(theta) + x_t cos(theta))``, so a forward tank
-    pitches the nose down (Prestero 2001 hydrostatics; REFERENCES.md section 5).
+    pitches the nose down (Prestero 2001 hydrostatics; ``docs/references.md``).
 
     Parameters
     ----------

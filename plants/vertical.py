@@ -11,7 +11,7 @@ the centre of buoyancy and the surge speed ``u`` held constant:
     \\begin{bmatrix} Z \\\\ M \\end{bmatrix},
     \\quad \\dot z = -u \\sin\\theta + w \\cos\\theta, \\quad \\dot\\theta = q
 
-with ``Z`` and ``M`` as in ``REFERENCES.md`` section 2 (including the small
+with ``Z`` and ``M`` as in ``docs/references.md`` (the model; including the small
 ``m zg q^2`` and ``-m zg w q`` terms that Qu et al. 2025, Eqs. 5-6, omit).
 Decision on the hydrostatic FLAG: everything is derived about the CB, so the
 restoring moment is ``-(zg W - zb B) sin(theta) - (xg W - xb B) cos(theta)``.

@@ -108,7 +108,7 @@ def test_atomic_write_gives_normal_permissions_and_cleans_up(tmp_path):
         p.write_text("half")
         raise RuntimeError("crash while writing")
 
-    with pytest.raises(RuntimeError):
+    with pytest.raises(RuntimeError, match="crash while writing"):
         atomic_write(tmp_path / "b.txt", broken)
     assert not (tmp_path / "b.txt").exists() and not list(tmp_path.glob(".*.tmp"))
 

@@ -210,7 +210,8 @@ def test_bad_parameters_are_rejected(plant):
                              ("controller", "tsmc", {"p": 4}),
                              ("controller", "pd", {"kp": -1.0}),
                              ("estimator", "plain", {"tau": 0.0})]:
-        with pytest.raises(ValueError, match=next(iter(bad))):
+        param = next(iter(bad))  # the message names it as the subject: "kp must be", "p and q must be"
+        with pytest.raises(ValueError, match=rf"\b{param}\b (?:and \w+ )?must be"):
             build(group, name, **bad).reset(plant, H, 1)
 
 

@@ -1,4 +1,4 @@
-"""The vertical-plane plant against an independent integration of REFERENCES.md section 2.
+"""The vertical-plane plant against an independent integration of the model in docs/references.md.
 
 The right-hand side below is written afresh from the reference equations (named
 coefficients, an explicit 2 x 2 mass matrix solved with ``numpy.linalg.solve``, the
@@ -28,7 +28,7 @@ from plants import vertical
 from plants.params import PlantParams
 
 CONF = Path(__file__).resolve().parents[1] / "conf" / "plant"
-G = 9.81  # m/s^2, REFERENCES section 5 (dm g)
+G = 9.81  # m/s^2, the ballast weight dm g (docs/references.md)
 H = 0.05  # control period (s)
 T_END = 30.0
 
@@ -53,10 +53,10 @@ def quiet_trim(plant: plants.VerticalPlane):
 
 
 # --------------------------------------------------------------------------------------
-# independent model (REFERENCES.md sections 2 and 5)
+# independent model (docs/references.md: the model, the ballast disturbance)
 # --------------------------------------------------------------------------------------
 class IndependentModel:
-    """Heave-pitch equations of REFERENCES section 2 with the ballast of section 5."""
+    """Heave-pitch equations of docs/references.md (Prestero 2001) with the ballast water."""
 
     def __init__(self, p: PlantParams, ballast: plants.Ballast | None = None) -> None:
         self.p = p
@@ -325,7 +325,7 @@ def test_trim_residuals_and_limits(name):
 
 
 def test_trim_is_not_trivial():
-    """Positively buoyant vehicles need a nonzero trim (REFERENCES 2.1: 7 N for REMUS)."""
+    """Positively buoyant vehicles need a nonzero trim (Prestero 2001: 7 N for REMUS)."""
     plant = make_plant("remus100")
     vertical._WARNED_TRIM.clear()  # the warning is issued once per parameter set and process
     with pytest.warns(UserWarning, match="half the elevator range"):

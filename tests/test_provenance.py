@@ -22,6 +22,7 @@ DOCS = ROOT / "docs" / "references.md"
 GROUPS = ("guidance", "controller", "estimator", "disturbance", "sensors", "plant")
 EXEMPT = {"_target_", "name", "backend", "ideal", "seed_base", "file", "relative_to_trim"}
 """Keys that choose what runs rather than carry a value with a source (docs/references.md)."""
+CODE = ("bench", "plants", "guidance", "controllers", "estimators", "benchmarks", "hydra_plugins")
 
 CITATION = re.compile(r"\b[A-Z][A-Za-z-]+(?:'s)?(?: et al\.)?,? \(?(?:19|20)\d\d\b")
 DOCS_LINK = re.compile(r"\bdocs/[\w-]+\.md\b")
@@ -154,8 +155,7 @@ def slug(heading: str) -> str:
 
 def test_docs_links_in_configs_and_code_resolve():
     """Every ``docs/<page>.md#anchor`` cited in conf/ or the code names an existing page and heading."""
-    code = ("bench", "plants", "guidance", "controllers", "estimators", "benchmarks")
-    sources = [*CONF.rglob("*.yaml"), *(p for d in code for p in (ROOT / d).rglob("*.py"))]
+    sources = [*CONF.rglob("*.yaml"), *(p for d in CODE for p in (ROOT / d).rglob("*.py"))]
     links = {m for path in sources for m in re.findall(r"docs/([\w-]+\.md)(?:#([\w-]+))?", path.read_text())}
     assert links
     for page, anchor in links:
@@ -164,3 +164,13 @@ def test_docs_links_in_configs_and_code_resolve():
         if anchor:
             headings = {slug(h) for h in re.findall(r"^#+ (.+)$", doc.read_text(), flags=re.MULTILINE)}
             assert anchor in headings, f"docs/{page}#{anchor}: no such heading"
+
+
+def test_nothing_cites_files_outside_the_repository():
+    """Docs, configs and code cite papers and docs/ pages, never notes kept beside the repository."""
+    outside = re.compile(r"REFERENCES(?:\.md| section| \d)|\.\./shared|/work/shared")
+    files = [ROOT / "README.md", *(ROOT / "docs").rglob("*.md"), *CONF.rglob("*.yaml"),
+             *(p for d in (*CODE, "tests") for p in (ROOT / d).rglob("*.py") if p != Path(__file__))]
+    hits = [f"{p.relative_to(ROOT)}:{i}" for p in files
+            for i, line in enumerate(p.read_text().splitlines(), 1) if outside.search(line)]
+    assert hits == []
