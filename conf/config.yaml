@@ -19,7 +19,7 @@ save_trajectory: false  # also write trajectory.parquet (SI units, radians)
 plot: true              # write figure.png (Fig. 3 style)
 results_dir: results    # where runs and sweeps are written (relative to the working directory)
 envelope:
-  _target_: bench.simulate.Envelope
+  _target_: bench.envelope.Envelope
   max_pitch_deg: 80.0
   max_depth_error: 50.0
 
