@@ -110,8 +110,7 @@ def _loop(setup: Setup, blk: Block) -> None:
     batch = blk.hi - blk.lo
     logging = bool(logs.slot)
 
-    x = setup.initial_state(batch)
-    xq, xth = x[1], x[3]  # views: every kernel advances x in place
+    x = setup.initial_state(batch)  # every kernel advances x in place
 
     alive = np.ones(batch, dtype=bool)
     dead = None  # mask of the failed runs, once there are any
@@ -159,13 +158,11 @@ def _loop(setup: Setup, blk: Block) -> None:
         first = theta_ref_prev is None
         prev = theta_ref if first else theta_ref_prev
         try:
-            ok = pitch_sample(xth, xq, th_meas, q_meas, theta_ref, prev, first, k, m, row, sl_p,
-                              z_e, z_e_dot) == 0
+            ok = pitch_sample(x, theta_ref, prev, first, k, m, row, sl_p, z_e, z_e_dot) == 0
         except TypeError:  # a plug-in output that is not a float64 array
             ok = False
         if not ok:
-            twins.pitch_sample(xth, xq, th_meas, q_meas, theta_ref, prev, first, k, m, row, sl_p,
-                               z_e, z_e_dot)
+            twins.pitch_sample(x, theta_ref, prev, first, k, m, row, sl_p, z_e, z_e_dot)
         theta_ref_prev = theta_ref
         obs.theta_ref = theta_ref
         th_e, th_e_dot = obs.theta_e, obs.theta_e_dot = est_th.step(

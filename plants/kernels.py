@@ -247,13 +247,14 @@ def measure(x, noise, c, t, z_ref, z_ref_dot, k, d, out, row, slots):
         _log(row, slots[9], b, dm)
 
 
-@numba.njit(_sigs(lambda row: _t.int64(_V, _V, _V, _V, _V, _V, _t.boolean, _K, _M, row, _S, _V, _V)),
+@numba.njit(_sigs(lambda row: _t.int64(_M, _V, _V, _t.boolean, _K, _M, row, _S, _V, _V)),
             cache=True, nogil=True)
-def pitch_sample(th, q, th_meas, q_meas, theta_ref, theta_ref_prev, first, k, out, row, slots,
-                 z_e, z_e_dot):
+def pitch_sample(x, theta_ref, theta_ref_prev, first, k, out, row, slots, z_e, z_e_dot):
     """The pitch channel's sample once the guidance has given ``theta_ref``.
 
-    Rows :data:`PITCH_ROW` to ``PITCH_ROW + 3`` of ``out`` ``(n, B)`` receive
+    ``x`` is the state ``(4, B)``; ``out`` ``(n, B)`` holds :func:`measure`'s
+    rows (the measured pitch and gyro rate in rows 3 and 4).  Rows
+    :data:`PITCH_ROW` to ``PITCH_ROW + 3`` of ``out`` receive
     ``theta_meas - theta_ref``, ``theta - theta_ref``, ``q - theta_ref_dot`` and
     ``q_meas - theta_ref_dot``, with ``theta_ref_dot`` the backward difference
     ``(theta_ref - theta_ref_prev) / k.h`` (zero when ``first``).  Logs
@@ -268,10 +269,10 @@ def pitch_sample(th, q, th_meas, q_meas, theta_ref, theta_ref_prev, first, k, ou
     for b in range(nb):
         ref = theta_ref[b]
         rate = 0.0 if first else (ref - theta_ref_prev[b]) / h
-        out[PITCH_ROW, b] = th_meas[b] - ref
-        out[PITCH_ROW + 1, b] = th[b] - ref
-        out[PITCH_ROW + 2, b] = q[b] - rate
-        out[PITCH_ROW + 3, b] = q_meas[b] - rate
+        out[PITCH_ROW, b] = out[3, b] - ref
+        out[PITCH_ROW + 1, b] = x[3, b] - ref
+        out[PITCH_ROW + 2, b] = x[1, b] - rate
+        out[PITCH_ROW + 3, b] = out[4, b] - rate
         _log(row, slots[0], b, ref)
         _log(row, slots[1], b, z_e[b])
         _log(row, slots[2], b, z_e_dot[b])

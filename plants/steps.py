@@ -102,14 +102,13 @@ class NumpySteps:
                           lambda: ballast_mass(t, d[0], d[1], d[2])))
 
     @staticmethod
-    def pitch_sample(th, q, th_meas, q_meas, theta_ref, theta_ref_prev, first, k, out, row, slots,
-                     z_e, z_e_dot) -> int:
+    def pitch_sample(x, theta_ref, theta_ref_prev, first, k, out, row, slots, z_e, z_e_dot) -> int:
         """As :func:`plants.kernels.pitch_sample` (any arrays that broadcast); returns 0."""
         rate = 0.0 if first else (theta_ref - theta_ref_prev) / k.h
-        out[PITCH_ROW] = th_meas - theta_ref
-        out[PITCH_ROW + 1] = th - theta_ref
-        out[PITCH_ROW + 2] = q - rate
-        out[PITCH_ROW + 3] = q_meas - rate
+        out[PITCH_ROW] = out[3] - theta_ref
+        out[PITCH_ROW + 1] = x[3] - theta_ref
+        out[PITCH_ROW + 2] = x[1] - rate
+        out[PITCH_ROW + 3] = out[4] - rate
         _log(row, slots, (theta_ref, z_e, z_e_dot))
         return 0
 
