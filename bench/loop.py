@@ -45,8 +45,7 @@ class Setup:
 
     ``kernel`` is the plant's RK4 advance, ``fused`` the compiled step helpers
     (:mod:`plants.kernels`) or ``None``; ``constants`` the step helpers'
-    :class:`~plants.steps.StepConstants`; ``p`` and ``dvec`` the packed plant
-    parameters and disturbance; ``x0`` and ``delta0`` the trimmed start.
+    :class:`~plants.steps.StepConstants`; ``x0`` and ``delta0`` the trimmed start.
     """
 
     kernel: Any
@@ -55,8 +54,6 @@ class Setup:
     constants: StepConstants
     n_steps: int
     log_every: int
-    p: np.ndarray
-    dvec: np.ndarray
     x0: np.ndarray
     delta0: float
     z_ref_list: list
@@ -102,7 +99,6 @@ def _loop(setup: Setup, blk: Block) -> None:
     """The closed loop of one block, with the compiled step helpers or their numpy twins."""
     k = setup.constants
     h, n_steps, log_every = k.h, setup.n_steps, setup.log_every
-    p, dvec = setup.p, setup.dvec
     z_ref_list, z_ref_dot_list = setup.z_ref_list, setup.z_ref_dot_list
     est_z, est_th, guidance, controller = blk.est_z, blk.est_th, blk.guidance, blk.controller
     notify = type(controller).applied is not Controller.applied  # only call an overridden hook
@@ -148,7 +144,7 @@ def _loop(setup: Setup, blk: Block) -> None:
 
         # one fresh array per step for every engine-made signal a plug-in sees (views of it)
         m = np.empty((13, batch))
-        measure(x, chunk, c, t, z_ref_k, z_ref_dot_list[step], k, dvec, m, row, sl_m)
+        measure(x, chunk, c, t, z_ref_k, z_ref_dot_list[step], k, m, row, sl_m)
         (z_ref, z_ref_dot, z_meas, th_meas, q_meas, y_z, y_z_true, ydot_z_true,
          s_y, s_true, s_rate, s_meas, new) = m
         obs = Observation(t, z_meas, th_meas, q_meas, z_ref, z_ref_dot)
@@ -170,13 +166,12 @@ def _loop(setup: Setup, blk: Block) -> None:
         cmd = controller.step(t, obs)
 
         try:
-            n_bad = command_advance(x, cmd, delta, new, th_e, th_e_dot, t, z_ref_k, k, p, dvec, alive, bad,
-                                    row, sl_c)
+            n_bad = command_advance(x, cmd, delta, new, th_e, th_e_dot, t, z_ref_k, k, alive, bad, row, sl_c)
         except TypeError:
             n_bad = -1
         if n_bad < 0:  # numpy for this step's command, then the kernel's advance
             twins.command(cmd, delta, new, th_e, th_e_dot, k, row, sl_c)
-            n_bad = advance(x, new, t, z_ref_k, k, p, dvec, alive, bad)
+            n_bad = advance(x, new, t, z_ref_k, k, alive, bad)
         delta = new
         if notify:
             controller.applied(delta)

@@ -225,9 +225,10 @@ def simulate(
     constants = StepConstants(
         u=float(plant.u), h=float(h), n_sub=int(n_sub), delta_max=float(plant.delta_max),
         rate_step=math.inf if rate is None else math.radians(rate) * h,
-        max_pitch=envelope.max_pitch, max_err=float(envelope.max_depth_error))
-    setup = Setup(kernel, fused, envelope, constants, n_steps, log_every, plant.p, dvec, x0, delta0,
-                  z_ref_all.tolist(), z_ref_dot_all.tolist())
+        max_pitch=envelope.max_pitch, max_err=float(envelope.max_depth_error),
+        p=np.ascontiguousarray(plant.p, dtype=np.float64), d=np.ascontiguousarray(dvec, dtype=np.float64))
+    setup = Setup(kernel, fused, envelope, constants, n_steps, log_every, x0, delta0, z_ref_all.tolist(),
+                  z_ref_dot_all.tolist())
 
     n_log = (n_steps + log_every - 1) // log_every
     est_z, est_th, guid, ctrl = layers[0]

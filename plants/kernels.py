@@ -178,10 +178,11 @@ def rk4_advance(x, delta, t0, h, n_sub, p, d):
 # signatures: an array of another dtype, read-only or not an array raises TypeError, and a
 # wrong length makes the kernel return -1 before writing anything; the engine then falls
 # back to numpy for that step (plants.steps.NumpySteps, the numpy twins).  The simulation's
-# constants come as one plants.steps.StepConstants record ``k`` (a named tuple: numba reads
-# its fields by name, at no cost against separate arguments).  A logging row ``row``
-# (float64 or float32, shape (n, B)) receives signal ``i`` of the kernel's list
-# (plants.steps.MEASURE_LOG, PITCH_LOG, COMMAND_LOG) in row ``slots[i]`` when that is >= 0.
+# constants (limits, period, envelope, packed plant parameters and disturbance) come as one
+# plants.steps.StepConstants record ``k``: a named tuple, whose fields numba reads by name.
+# A logging row ``row`` (float64 or float32, shape (n, B)) receives signal ``i`` of the
+# kernel's list (plants.steps.MEASURE_LOG, PITCH_LOG, COMMAND_LOG) in row ``slots[i]`` when
+# that is >= 0.
 
 __all__ = ["COMMAND_LOG", "MEASURE_LOG", "PITCH_LOG", "PITCH_ROW", "StepConstants", "advance_checked",
            "command_advance", "measure", "pitch_sample", "rk4_advance", "sincos"]
@@ -193,7 +194,7 @@ _C = _F8[::1]  # engine-owned vectors: contiguous
 _M = _F8[:, ::1]
 _S = _t.int64[::1]
 _BOOL = _t.boolean[::1]
-_K = numba.typeof(StepConstants(0.0, 0.0, 0, 0.0, 0.0, 0.0, 0.0))
+_K = numba.typeof(StepConstants(0.0, 0.0, 0, 0.0, 0.0, 0.0, 0.0, np.zeros(1), np.zeros(1)))
 _ROWS = (_F8[:, :], _t.float32[:, :])  # the log row: float64 or float32 logs, any layout
 
 
@@ -202,9 +203,9 @@ def _sigs(make):
     return [make(row) for row in _ROWS]
 
 
-@numba.njit(_sigs(lambda row: _t.void(_M, _F8[:, :, ::1], _t.int64, _F8, _F8, _F8, _K, _C, _M, row, _S)),
+@numba.njit(_sigs(lambda row: _t.void(_M, _F8[:, :, ::1], _t.int64, _F8, _F8, _F8, _K, _M, row, _S)),
             cache=True, nogil=True)
-def measure(x, noise, c, t, z_ref, z_ref_dot, k, d, out, row, slots):
+def measure(x, noise, c, t, z_ref, z_ref_dot, k, out, row, slots):
     """Measurements and the depth channel's sample at control instant ``t``.
 
     ``x`` is ``(4, B)`` ``[w, q, z, theta]``; ``noise`` a run-major chunk
@@ -212,9 +213,10 @@ def measure(x, noise, c, t, z_ref, z_ref_dot, k, d, out, row, slots):
     ``(8, B)`` receives ``z_ref, z_ref_dot, z_meas, theta_meas, q_meas`` and the
     depth-error sample ``z_meas - z_ref``, ``z - z_ref``, ``z_dot - z_ref_dot``.
     Logs :data:`MEASURE_LOG` (``alpha = atan2(w, u)`` with ``u = k.u``; the
-    ballast water at time ``t`` from the packed disturbance ``d``).
+    ballast water at time ``t`` from the packed disturbance ``k.d``).
     """
     u = k.u
+    d = k.d
     dm = _ballast(t, d[0], d[1], d[2]) if slots[9] >= 0 else 0.0
     for b in range(x.shape[1]):
         w = x[0, b]
@@ -292,13 +294,13 @@ def _clip(v, lo, hi):
 
 
 @numba.njit(cache=True)
-def _advance_live(x, delta, t0, z_ref, k, p, d, alive, bad):
+def _advance_live(x, delta, t0, z_ref, k, alive, bad):
     """RK4 over one period, then the envelope test; returns the number of runs that just failed.
 
     Failed runs are NaN (set by the engine) and stay NaN, so every column is
     integrated: a branch per run would stop the vectorisation.
     """
-    pt, dd = _consts(p, d)
+    pt, dd = _consts(k.p, k.d)
     n_sub = k.n_sub
     _rk4_runs(x, delta, t0, k.h / n_sub, n_sub, pt, dd)
     max_pitch = k.max_pitch
@@ -314,10 +316,9 @@ def _advance_live(x, delta, t0, z_ref, k, p, d, alive, bad):
     return n_bad
 
 
-@numba.njit(_sigs(lambda row: _t.int64(_M, _V, _C, _C, _V, _V, _F8, _F8, _K, _C, _C, _BOOL, _BOOL,
-                                        row, _S)),
+@numba.njit(_sigs(lambda row: _t.int64(_M, _V, _C, _C, _V, _V, _F8, _F8, _K, _BOOL, _BOOL, row, _S)),
             cache=True, nogil=True)
-def command_advance(x, cmd, delta_prev, delta, th_e, th_e_dot, t0, z_ref, k, p, d, alive, bad, row, slots):
+def command_advance(x, cmd, delta_prev, delta, th_e, th_e_dot, t0, z_ref, k, alive, bad, row, slots):
     """Elevator from the command, logging, RK4 over one period and the envelope test.
 
     ``delta[b]`` = ``cmd[b]`` clipped to ``+-k.delta_max`` (and moved by at
@@ -340,11 +341,11 @@ def command_advance(x, cmd, delta_prev, delta, th_e, th_e_dot, t0, z_ref, k, p, 
         _log(row, slots[1], b, cmd[b])
         _log(row, slots[2], b, th_e[b])
         _log(row, slots[3], b, th_e_dot[b])
-    return _advance_live(x, delta, t0, z_ref, k, p, d, alive, bad)
+    return _advance_live(x, delta, t0, z_ref, k, alive, bad)
 
 
 @numba.njit(cache=True, nogil=True)
-def advance_checked(x, delta, t0, z_ref, k, p, d, alive, bad):
+def advance_checked(x, delta, t0, z_ref, k, alive, bad):
     """RK4 over one control period, then the envelope test.
 
     Every column is integrated (no branch per run, so the loop vectorises):
@@ -354,4 +355,4 @@ def advance_checked(x, delta, t0, z_ref, k, p, d, alive, bad):
     the reference ``z_ref`` by more than ``k.max_err``; returns the number of
     such runs.
     """
-    return _advance_live(x, delta, t0, z_ref, k, p, d, alive, bad)
+    return _advance_live(x, delta, t0, z_ref, k, alive, bad)

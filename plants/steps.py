@@ -55,6 +55,10 @@ class StepConstants(NamedTuple):
         Envelope bound on ``|theta|`` (rad).
     max_err : float
         Envelope bound on ``|z - z_ref|`` (m).
+    p : ndarray
+        Packed plant parameters, in the order of :data:`plants.params.FIELDS` (C-contiguous float64).
+    d : ndarray
+        Packed disturbance ``[t_on, t_fill, mass, x, z]`` (C-contiguous float64).
     """
 
     u: float
@@ -64,6 +68,8 @@ class StepConstants(NamedTuple):
     rate_step: float
     max_pitch: float
     max_err: float
+    p: np.ndarray
+    d: np.ndarray
 
 
 def _log(row: np.ndarray, slots: np.ndarray, values) -> None:
@@ -79,15 +85,14 @@ class NumpySteps:
     ``kernel(x, delta, t0, h, n_sub, p, d)`` advances the states ``x`` (shape
     ``(4, B)``) in place over one control period (a plant's
     :meth:`~plants.vertical.VerticalPlane.kernel`).  ``k`` is a
-    :class:`StepConstants`, ``p`` the packed plant parameters and ``d`` the
-    packed disturbance ``[t_on, t_fill, mass, x, z]``.
+    :class:`StepConstants`.
     """
 
     def __init__(self, kernel) -> None:
         self.kernel = kernel
 
     @staticmethod
-    def measure(x, noise, c, t, z_ref, z_ref_dot, k, d, out, row, slots) -> None:
+    def measure(x, noise, c, t, z_ref, z_ref_dot, k, out, row, slots) -> None:
         """As :func:`plants.kernels.measure`: rows 0-7 of ``out``, logs :data:`MEASURE_LOG`."""
         w, q, z, th = x
         out[0] = z_ref
@@ -99,7 +104,7 @@ class NumpySteps:
         out[6] = z - z_ref
         out[7] = (-k.u * np.sin(th) + w * np.cos(th)) - z_ref_dot
         _log(row, slots, (z, z_ref, th, w, q, out[2], out[3], out[4], lambda: np.arctan2(w, k.u),
-                          lambda: ballast_mass(t, d[0], d[1], d[2])))
+                          lambda: ballast_mass(t, k.d[0], k.d[1], k.d[2])))
 
     @staticmethod
     def pitch_sample(x, theta_ref, theta_ref_prev, first, k, out, row, slots, z_e, z_e_dot) -> int:
@@ -121,15 +126,15 @@ class NumpySteps:
         delta[...] = new
         _log(row, slots, (new, cmd, th_e, th_e_dot))
 
-    def command_advance(self, x, cmd, delta_prev, delta, th_e, th_e_dot, t0, z_ref, k, p, d, alive, bad,
-                        row, slots) -> int:
+    def command_advance(self, x, cmd, delta_prev, delta, th_e, th_e_dot, t0, z_ref, k, alive, bad, row,
+                        slots) -> int:
         """As :func:`plants.kernels.command_advance`: :meth:`command`, then :meth:`advance_checked`."""
         self.command(cmd, delta_prev, delta, th_e, th_e_dot, k, row, slots)
-        return self.advance_checked(x, delta, t0, z_ref, k, p, d, alive, bad)
+        return self.advance_checked(x, delta, t0, z_ref, k, alive, bad)
 
-    def advance_checked(self, x, delta, t0, z_ref, k, p, d, alive, bad) -> int:
+    def advance_checked(self, x, delta, t0, z_ref, k, alive, bad) -> int:
         """As :func:`plants.kernels.advance_checked`: ``kernel``, then the envelope test."""
-        self.kernel(x, delta, t0, k.h, k.n_sub, p, d)
+        self.kernel(x, delta, t0, k.h, k.n_sub, k.p, k.d)
         bad[...] = alive & ~(np.isfinite(x).all(axis=0) & (np.abs(x[3]) <= k.max_pitch)
                              & (np.abs(x[2] - z_ref) <= k.max_err))
         return int(np.count_nonzero(bad))
