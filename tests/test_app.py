@@ -74,8 +74,8 @@ def test_cli_single_run_writes_results(tmp_path):
     assert not list(run_dir.glob(".*.tmp"))  # atomic writes leave no temporaries
 
 
-@pytest.mark.slow
 def test_cli_sweep_combined_table_and_failed_job(tmp_path):
+    """A sweep job with an impossible parameter records an ``error`` row; the others still run (8 s)."""
     proc = cli(["-m", "guidance.tf=6,-1,10", "seeds=1", *SHORT, f"results_dir={tmp_path}"], tmp_path)
     sweep = next((tmp_path / "multirun").iterdir())
     table = pd.read_csv(sweep / "sweep_table.csv")
