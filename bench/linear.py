@@ -53,14 +53,26 @@ ERROR_INPUTS = ("theta_e", "theta_e_dot")
 
 def state_space(a, b, c, d, states: Sequence[str], inputs: Sequence[str],
                 outputs: Sequence[str]) -> control.StateSpace:
-    """A continuous-time :class:`control.StateSpace` with named signals (``a = None``: a static gain)."""
-    d = np.atleast_2d(np.asarray(d, dtype=float))
-    n = len(states)
-    a = np.zeros((n, n)) if a is None else np.asarray(a, dtype=float).reshape(n, n)
-    b = np.zeros((n, d.shape[1])) if b is None else np.asarray(b, dtype=float).reshape(n, d.shape[1])
-    c = np.zeros((d.shape[0], n)) if c is None else np.asarray(c, dtype=float).reshape(d.shape[0], n)
-    return control.ss(a, b, c, d, dt=0, states=list(states) or None, inputs=list(inputs),
-                      outputs=list(outputs))
+    """A continuous-time :class:`control.StateSpace` with named signals (``a = None``: a static gain).
+
+    Raises
+    ------
+    ValueError
+        When a matrix does not have the shape the signal names give, as when a
+        gain is one value per run (shape ``(B,)``): a linearisation needs one
+        value per gain.
+    """
+    n, m, k = len(states), len(inputs), len(outputs)
+    mats = []
+    for name, value, shape in (("A", a, (n, n)), ("B", b, (n, m)), ("C", c, (k, n)), ("D", d, (k, m))):
+        value = np.zeros(shape) if value is None else np.asarray(value, dtype=float)
+        if value.shape != shape or not np.all(np.isfinite(value)):
+            raise ValueError(f"linearisation {name} must be a finite {shape} matrix for states "
+                             f"{list(states)}, inputs {list(inputs)} and outputs {list(outputs)}, got "
+                             f"shape {value.shape} (per-run gains cannot be linearised: give one value "
+                             "per gain)")
+        mats.append(value)
+    return control.ss(*mats, dt=0, states=list(states) or None, inputs=list(inputs), outputs=list(outputs))
 
 
 def guidance_system(a, b, c, gain_z_e: float, states: Sequence[str]) -> control.StateSpace:

@@ -109,9 +109,9 @@ class ProposedController(Controller):
         """
         from bench.linear import error_controller_system
 
-        acc = np.array([[-self.c6_, -self.c4_]])
-        return error_controller_system([[0.0]], float(self.sigma_) * self.m_theta_ * acc, [[1.0]],
-                                       self.m_theta_ * acc, ["D_hat"])
+        acc = (-self.c6_, -self.c4_)  # gains per run (arrays) give a 3-D matrix: a clear error
+        return error_controller_system([[0.0]], [[self.sigma_ * self.m_theta_ * g for g in acc]], [[1.0]],
+                                       [[self.m_theta_ * g for g in acc]], ["D_hat"])
 
 
 def initial_elevator(plant, d0: str | float) -> float:

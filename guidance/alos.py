@@ -112,5 +112,5 @@ class ALOS(Guidance):
         """
         from bench.linear import guidance_system
 
-        return guidance_system([[0.0]], [[float(self.gamma), 0.0]], [[1.0]], 1.0 / self.lookahead,
+        return guidance_system([[0.0]], [[self.gamma, 0.0]], [[1.0]], 1.0 / self.lookahead,
                                ["alpha_hat"])

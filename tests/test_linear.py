@@ -149,3 +149,10 @@ def test_plugins_without_linearisation_give_none(remus):
     adrc = analyse(remus, ProposedGuidance(), ADRC())
     assert adrc.pitch_poles is not None and adrc.cascade_poles is not None
     assert np.all(np.isfinite(adrc.cascade_poles))
+
+
+def test_per_run_gains_cannot_be_linearised(remus):
+    from bench.linear import analyse
+
+    with pytest.raises(ValueError, match=r"linearisation B must be a finite \(1, 2\) matrix.*per-run gains"):
+        analyse(remus, ProposedGuidance(), ProposedController(sigma=np.array([0.1, 0.2])))
