@@ -87,12 +87,19 @@ def transient_horizon(traj: Trajectory) -> np.ndarray:
     return traj.t < onset
 
 
+TABLE_COLUMNS = ("run", "seed", "status", "message", "t_fail", "signal", "metric", "unit", "value", "plant",
+                 "guidance", "controller", "estimator", "scenario", "verdict")
+"""The columns :func:`compute_metrics` always writes (extra labels follow)."""
+
+
 def compute_metrics(traj: Trajectory) -> pd.DataFrame:
     """The tidy long table of indices: one row per run, signal and metric.
 
     Columns: ``run, seed, status, message, t_fail, signal, metric, unit, value``
     plus the labels in ``traj.meta`` (plant, guidance, controller, estimator,
-    scenario).  Diverged runs keep their rows with ``NaN`` values.
+    scenario), ``verdict``, and one column per extra label the simulation
+    recorded (``simulate(labels=...)``, ``meta["labels"]``).  Diverged runs keep
+    their rows with ``NaN`` values.
     """
     win = final_window(traj)
     dt_log = traj.meta["h"] * traj.meta["log_every"]
@@ -125,6 +132,8 @@ def compute_metrics(traj: Trajectory) -> pd.DataFrame:
     for key in ("plant", "guidance", "controller", "estimator", "scenario"):
         columns[key] = traj.meta.get(key, "")
     columns["verdict"] = np.tile(verdicts(traj), k)
+    for key, label in traj.meta.get("labels", {}).items():
+        columns[key] = label
     return pd.DataFrame(columns)
 
 

@@ -30,7 +30,7 @@ import copy
 import math
 import os
 import warnings
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
@@ -38,6 +38,7 @@ import numpy as np
 from bench.envelope import Envelope
 from bench.logs import LOG_DTYPES, LOG_PRESETS, METRIC_SIGNALS, Logs, select_signals
 from bench.loop import NOISE_CHUNK, Block, Setup, run_block
+from bench.metrics import TABLE_COLUMNS
 from bench.plugin import Controller, Estimator, Guidance
 from bench.scenario import Scenario
 from bench.trajectory import CORE_SIGNALS, STATUS_OK, Trajectory
@@ -115,6 +116,7 @@ def simulate(
     envelope: Envelope | None = None,
     log: str | Iterable[str] | None = None,
     log_dtype=np.float64,
+    labels: Mapping[str, str] | None = None,
 ) -> Trajectory:
     """Simulate ``B`` closed-loop runs at once, one per seed index.
 
@@ -156,6 +158,11 @@ def simulate(
     log_dtype : numpy.float64 or numpy.float32, default float64
         Storage type of the logs; ``float32`` halves their memory (values are
         computed in float64 and rounded when stored, a relative 6e-8).
+    labels : mapping of str to str, optional
+        Extra row labels of this run (for example ``{"gains": "tuned"}``),
+        recorded in ``meta["labels"]``; :func:`bench.metrics.compute_metrics`
+        adds one column per label.  A name may not be one of
+        :data:`bench.metrics.TABLE_COLUMNS`.
 
     Returns
     -------
@@ -183,6 +190,11 @@ def simulate(
         raise ValueError(f"log_dtype must be float64 or float32, got {log_dtype!r}") from None
     if log_dtype not in LOG_DTYPES:  # the compiled kernels write the logs in these two types
         raise ValueError(f"log_dtype must be float64 or float32, got {log_dtype}")
+    labels = {} if labels is None else {str(k): str(v) for k, v in dict(labels).items()}
+    clash = sorted(set(labels) & set(TABLE_COLUMNS))
+    if clash:
+        raise ValueError(f"labels {clash} would overwrite metrics table columns; the table already has "
+                         f"{list(TABLE_COLUMNS)}")
     seeds = np.arange(seeds) if isinstance(seeds, (int, np.integer)) else np.asarray(list(seeds))
     if seeds.ndim != 1 or len(seeds) == 0:
         raise ValueError("seeds must be a positive count or a non-empty sequence of integers")
@@ -282,6 +294,7 @@ def simulate(
         "u": plant.u,
         "disturbance_vector": dvec.tolist(),
         "disturbance_onset": float(dvec[0]) if dvec[2] > 0 else None,  # no water: no onset
+        "labels": labels,
     }
     t_log = t_grid[::log_every]
     return Trajectory(t_log, signals, seeds, status.astype(str), message, t_fail, meta)

@@ -8,6 +8,7 @@ adds only the ``job`` column): no field is patched in after the simulation.
 from __future__ import annotations
 
 import pandas as pd
+import pytest
 from _support import cli
 from pandas.testing import assert_frame_equal
 
@@ -48,3 +49,23 @@ def test_onset_is_none_without_water():
                                                                 "scenario.final_window=6"])
     assert traj.meta["disturbance_onset"] is None
     assert traj.meta["disturbance_vector"][2] == 0.0
+
+
+def test_labels_recorded_by_simulate_become_columns():
+    """A label of the run (e.g. the gain set) goes through simulate's meta, not a patch of the table."""
+    from bench.scenario import Scenario
+    from controllers.proposed import ProposedController
+    from estimators.truth import Truth
+    from guidance.proposed import ProposedGuidance
+    from plants import Sensors
+
+    cfg = compose_config()
+    parts = build(cfg)
+    args = (parts["plant"], ProposedGuidance(), ProposedController(), Truth(),
+            Scenario(duration=4.0, final_window=2.0))
+    traj = simulate(*args, sensors=Sensors(ideal=True), seeds=2, labels={"gains": "tuned"})
+    table = compute_metrics(traj)
+    assert traj.meta["labels"] == {"gains": "tuned"} and set(table["gains"]) == {"tuned"}
+    assert list(table.columns)[-1] == "gains"
+    with pytest.raises(ValueError, match=r"labels \['plant'\] would overwrite metrics table columns"):
+        simulate(*args, seeds=1, labels={"plant": "x"})
