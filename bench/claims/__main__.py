@@ -1,0 +1,5 @@
+"""``python -m bench.claims``: same as ``depthbench-claims``."""
+
+from bench.claims.cli import cli
+
+cli()

@@ -1,0 +1,77 @@
+"""``depthbench-claims [FILE ...] [--fast] [--out DIR]``: check claims files against the simulation.
+
+Exit status: 0 when every verdict equals its recorded expectation, 1 when any
+differs (each one is named), 2 on a malformed file or bad usage.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from pathlib import Path
+
+from bench.claims.run import CaseResult, check_file
+from bench.claims.schema import CONF_DIR, ClaimsFileError
+from bench.claims.table import verdict_json, verdict_markdown, verdict_table
+from bench.results import write_text
+
+DEFAULT_FILE = CONF_DIR / "claims" / "qu2025.yaml"
+PRINTED = ["claim", "plant", "gains", "source says", "effect [interval]", "adjusted p", "verdict", "expected"]
+
+
+def _parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="depthbench-claims", description=__doc__.splitlines()[0])
+    p.add_argument("files", nargs="*", type=Path, help=f"claims files (default: {DEFAULT_FILE.name})")
+    p.add_argument("--fast", action="store_true", help="only claims marked 'fast: true', fewer seeds and plants")
+    p.add_argument("--out", type=Path, default=Path("results/claims"),
+                   help="folder for claims.md, claims.json, diagrams and the run cache (default: results/claims)")
+    return p
+
+
+def mismatches(results: list[CaseResult]) -> list[str]:
+    """One readable line per case whose verdict differs from its expectation."""
+    return [f"{r.claim.id} on {r.plant}/gains={r.gains}: expected {r.expected}, got {r.verdict}"
+            f" ({r.reason})" for r in results if not r.matches]
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Console entry point; returns the exit status."""
+    args = _parser().parse_args(argv)
+    files = args.files or [DEFAULT_FILE]
+    start = time.perf_counter()
+    results: list[CaseResult] = []
+    for path in files:
+        print(f"checking {path}{' (fast tier)' if args.fast else ''}", file=sys.stderr)
+        try:
+            results += check_file(path, fast=args.fast, out=args.out,
+                                  log=lambda msg: print(msg, file=sys.stderr))
+        except ClaimsFileError as exc:
+            print(f"depthbench-claims: error: {exc}", file=sys.stderr)
+            return 2
+    table = verdict_table(results)
+    with_pd = table[PRINTED].to_string(index=False, max_colwidth=48)
+    print(with_pd)
+    name = "claims_fast" if args.fast else "claims"
+    title = f"Claims ({'fast tier' if args.fast else 'full tier'}): {', '.join(str(f) for f in files)}"
+    write_text(args.out / f"{name}.md", verdict_markdown(results, title))
+    write_text(args.out / f"{name}.json", verdict_json(results))
+    wrong = mismatches(results)
+    print(f"{len(results)} cases, {len(results) - len(wrong)} as expected, "
+          f"{sum(r.verdict == 'skipped' for r in results)} skipped; {time.perf_counter() - start:.1f} s; "
+          f"wrote {args.out / name}.md and .json")
+    if wrong:
+        print(f"{len(wrong)} verdict(s) differ from the expectation:", file=sys.stderr)
+        for line in wrong:
+            print(f"  {line}", file=sys.stderr)
+        return 1
+    return 0
+
+
+def cli() -> None:
+    """``depthbench-claims`` console script."""
+    sys.exit(main())
+
+
+if __name__ == "__main__":
+    cli()

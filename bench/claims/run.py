@@ -1,0 +1,244 @@
+"""Run the simulations a claims file needs and judge every claim.
+
+Each arm × scenario × plant × gain set is one configuration, composed with
+:func:`bench.api.compose_config` and run with all its seeds in one batched
+:func:`bench.api.execute` call (``log="metrics"``).  Its tidy metrics table is
+cached in ``<out>/cache/<key>.parquet``, where the key hashes the resolved
+configuration, the seeds and the source code of the engine and plug-ins, so a
+stored result is reused only for the same experiment on the same code.
+
+Per-run values (see :data:`bench.claims.schema.METRICS`): a convergence time
+that is never reached is censored at the end of its horizon (the disturbance
+onset, or the end of the run without one), the same value for every method,
+so two runs that never converge tie.  A diverged run counts as the worst
+possible value (``+inf`` when lower is better).
+"""
+
+from __future__ import annotations
+
+import functools
+import hashlib
+import math
+import warnings
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pandas as pd  # noqa: E402
+import scikit_posthocs as sp  # noqa: E402
+from omegaconf import OmegaConf  # noqa: E402
+
+from bench.api import build, compose_config, execute  # noqa: E402
+from bench.claims import stats  # noqa: E402
+from bench.claims.schema import FLAG, TIME, VERDICT, Arm, Claim, ClaimsFileError, Entry, load_claims  # noqa: E402
+from bench.results import atomic_write, write_table  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[2]
+CODE_PACKAGES = ("bench", "plants", "guidance", "controllers", "estimators")
+
+
+@functools.cache
+def code_digest() -> str:
+    """Hash of the simulation's source code (the claims package excluded), for the cache key."""
+    h = hashlib.sha256()
+    for pkg in CODE_PACKAGES:
+        for path in sorted((ROOT / pkg).rglob("*.py")):
+            if "claims" not in path.relative_to(ROOT).parts:
+                h.update(path.relative_to(ROOT).as_posix().encode())
+                h.update(path.read_bytes())
+    return h.hexdigest()[:16]
+
+
+@functools.cache
+def gains_available() -> bool:
+    """Whether this checkout has gain sets (a top-level ``gains`` key in ``conf/config.yaml``)."""
+    return "gains" in compose_config()
+
+
+class Unavailable(Exception):
+    """An experiment that cannot run here (e.g. a gain set that is not available)."""
+
+
+def arm_overrides(claim: Claim, plant: str, gains: str, arm: Arm, entry: Entry) -> list[str]:
+    """The Hydra overrides of one configuration of a claim."""
+    out = [f"plant={plant}", *arm.overrides(), f"scenario={entry.scenario}",
+           f"disturbance={entry.disturbance}", f"sensors={claim.sensors}"]
+    if gains_available():
+        out.append(f"gains={gains}")
+    elif gains != "paper":
+        raise Unavailable(f"gain set {gains!r} is not available in this checkout "
+                          "(conf/config.yaml has no 'gains' key; see the tuning work)")
+    return [*out, *claim.overrides]
+
+
+def run_config(overrides: list[str], seeds: int, cache: Path | None) -> pd.DataFrame:
+    """The tidy metrics table of one configuration over seeds ``0..seeds-1``, with its ``horizon``."""
+    try:
+        cfg = compose_config(overrides)
+    except Exception as exc:  # Hydra/OmegaConf raise many types; the message says what is missing
+        raise Unavailable(f"cannot compose {' '.join(overrides)}: {str(exc).splitlines()[0]}") from None
+    text = OmegaConf.to_yaml(cfg, resolve=True)
+    key = hashlib.sha256(f"{text}\nseeds={seeds}\ncode={code_digest()}".encode()).hexdigest()[:20]
+    path = cache / f"{key}.parquet" if cache is not None else None
+    if path is not None and path.is_file():
+        return pd.read_parquet(path)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", UserWarning)  # trim and td < tc < tf notes: the claims are the point
+        try:
+            parts = build(cfg)
+        except Exception as exc:  # plug-ins reject impossible parameters with ValueError and others
+            raise Unavailable(f"cannot build {' '.join(overrides)}: {exc}") from None
+        traj, table = execute(parts, seeds=range(seeds), h=cfg.h, log_every=cfg.log_every, log="metrics")
+    onset = traj.meta.get("disturbance_onset")
+    table["horizon"] = onset if onset is not None and math.isfinite(onset) else traj.meta["duration"]
+    if path is not None:
+        write_table(table, path.with_suffix(""), csv=False)
+    return table
+
+
+def per_run(table: pd.DataFrame, claim: Claim) -> np.ndarray:
+    """The claim's metric per run, ordered by seed (see the module docstring for censoring)."""
+    runs = table.drop_duplicates("run").sort_values("seed")
+    ok = (runs["status"] == "ok").to_numpy()
+    if claim.kind == VERDICT:
+        return (runs["verdict"] == claim.index).to_numpy()
+
+    def metric(signal: str, index: str) -> np.ndarray:
+        rows = table[(table["signal"] == signal) & (table["metric"] == index)].sort_values("seed")
+        return rows["value"].to_numpy(float)
+
+    if claim.kind == FLAG:
+        if claim.index == "estimator_first":
+            t_est, t_ctrl = metric("convergence", "estimator"), metric("convergence", "controller")
+            return ok & np.isfinite(t_est) & (np.isnan(t_ctrl) | (t_est < t_ctrl))
+        return ok & (metric(claim.signal, claim.index) == 1.0)
+    v = metric(claim.signal, claim.index)
+    if claim.kind == TIME:
+        v = np.where(np.isnan(v) & ok, runs["horizon"].to_numpy(float), v)
+    worst = np.inf if claim.direction == "lower" else -np.inf
+    return np.where(ok, v, worst)
+
+
+@dataclass
+class CaseResult:
+    """The judgement of one claim on one plant and gain set."""
+
+    claim: Claim
+    plant: str
+    gains: str
+    expected: str
+    cells: list[stats.Cell] = field(default_factory=list)
+    p: float | None = None
+    p_adjusted: float | None = None
+    verdict: str = "skipped"
+    reason: str = ""
+    figure: str | None = None
+    configs: int = 0
+
+    @property
+    def matches(self) -> bool:
+        """The verdict equals the recorded expectation (a skipped case matches only ``pending``)."""
+        return self.verdict == self.expected or (self.verdict == "skipped" and self.expected == "pending")
+
+    @property
+    def shown(self) -> stats.Cell | None:
+        """The cell that decides the verdict: the first refuting one, else the weakest."""
+        if not self.cells:
+            return None
+        refuted = [c for c in self.cells if c.refuted]
+        if refuted:
+            return refuted[0]
+        if self.p is not None:
+            return max(self.cells, key=lambda c: (c.p if c.p is not None else 0.0, -c.effect))
+        return min(self.cells, key=lambda c: c.effect)
+
+
+def _cd_diagram(ranking: stats.Ranking, title: str, path: Path) -> None:
+    fig, ax = plt.subplots(figsize=(7, 2.2))
+    sp.critical_difference_diagram(ranking.mean_ranks, ranking.posthoc, ax=ax)
+    ax.set_title(title, fontsize=9)
+    fig.tight_layout()
+    atomic_write(path, lambda p: fig.savefig(p, format="png", dpi=110))
+    plt.close(fig)
+
+
+def evaluate_case(claim: Claim, plant: str, gains: str, seeds: int, out: Path | None) -> CaseResult:
+    """Run one case's configurations and judge its cells (before Holm correction)."""
+    res = CaseResult(claim, plant, gains, claim.expected[(plant, gains)])
+    n = 1 if claim.deterministic else seeds
+    cache = out / "cache" if out is not None else None
+    data: dict[tuple[str, str], np.ndarray] = {}
+    try:
+        for arm in claim.arms:
+            for entry in claim.entries:
+                table = run_config(arm_overrides(claim, plant, gains, arm, entry), n, cache)
+                data[(arm.label, entry.label)] = per_run(table, claim)
+                res.configs += 1
+    except Unavailable as exc:
+        res.reason = str(exc)
+        return res
+    a, m = claim.alpha, claim.min_effect
+    if claim.test in ("wilcoxon", "sign", "inequality"):
+        res.cells = [stats.paired_cell(f"{b.label} > {w.label} on {e.label}", data[(b.label, e.label)],
+                                       data[(w.label, e.label)], claim.direction, claim.test, a, m)
+                     for b, w in claim.pairs() for e in claim.entries]
+    elif claim.test == "share":
+        res.cells = [stats.share_cell(f"{arm.label} on {e.label}", data[(arm.label, e.label)],
+                                      claim.direction, claim.threshold, a, m)
+                     for arm in claim.arms for e in claim.entries]
+    elif claim.test == "within":
+        res.cells = [stats.within_cell(f"{arm.label} on {e.label}", data[(arm.label, e.label)],
+                                       claim.target, m, a)
+                     for arm in claim.arms for e in claim.entries]
+    else:
+        frame = pd.DataFrame({arm.label: np.concatenate([data[(arm.label, e.label)] for e in claim.entries])
+                              for arm in claim.arms})
+        ranking = stats.friedman(frame, claim.direction, claim.posthoc)
+        pairs = [(b.label, w.label) for b, w in claim.pairs()]
+        res.cells = stats.ranking_cells(ranking, frame, pairs, claim.direction, a, m)
+        res.cells.insert(0, stats.Cell(f"Friedman chi-square over {ranking.blocks} blocks", ranking.statistic,
+                                       ranking.statistic, ranking.statistic, ranking.p, ranking.blocks,
+                                       True, False, ranking.smallest_p < a))
+        if out is not None:
+            path = out / f"cd_{claim.id}_{plant}_{gains}.png"
+            _cd_diagram(ranking, f"{claim.id} ({plant}, gains={gains}): mean rank, 1 = best", path)
+            res.figure = path.name
+    ps = [c.p for c in res.cells if c.p is not None]
+    res.p = max(ps) if ps else None
+    return res
+
+
+def judge(results: list[CaseResult]) -> None:
+    """Holm-correct the p-values of a file's cases and set every verdict in place."""
+    tested = [r for r in results if r.cells and r.p is not None]
+    for r, adj in zip(tested, stats.holm([r.p for r in tested])):
+        r.p_adjusted = float(adj)
+    for r in results:
+        if r.cells:
+            r.verdict, r.reason = stats.case_verdict(r.cells, r.p_adjusted, r.claim.alpha)
+
+
+def check_file(path: str | Path, fast: bool = False, out: Path | None = None,
+               log=None) -> list[CaseResult]:
+    """Judge every claim of a file (``fast``: only ``fast: true`` claims, fewer seeds and plants)."""
+    spec = load_claims(path)
+    seeds = spec.fast_seeds if fast else spec.seeds
+    results: list[CaseResult] = []
+    for claim in spec.claims:
+        if fast and not claim.fast:
+            continue
+        for plant, gains in claim.cases():
+            if fast and plant not in spec.fast_plants:
+                continue
+            if log is not None:
+                log(f"  {claim.id} on {plant}/{gains}")
+            results.append(evaluate_case(claim, plant, gains, seeds, out))
+    if not results:
+        raise ClaimsFileError(f"{path}: no claim to check" + (" in the fast tier (mark some 'fast: true')"
+                                                               if fast else ""))
+    judge(results)
+    return results

@@ -1,0 +1,103 @@
+"""The verdict table of checked claims: as a DataFrame, as Markdown and as JSON."""
+
+from __future__ import annotations
+
+import json
+import math
+
+import pandas as pd
+
+from bench.claims.run import CaseResult
+
+COLUMNS = ("claim", "plant", "gains", "source", "source says", "metric", "test", "effect [interval]",
+           "adjusted p", "verdict", "expected", "matches", "reason")
+
+
+def _num(x: float) -> str:
+    if x is None:
+        return "-"
+    if math.isinf(x):
+        return "inf" if x > 0 else "-inf"
+    return f"{x:.3g}"
+
+
+def effect_text(r: CaseResult) -> str:
+    """The deciding cell's effect with its interval and unit (``-`` when skipped)."""
+    c = r.shown
+    if c is None:
+        return "-"
+    unit = "share" if r.claim.test == "share" else r.claim.unit
+    if c.p is None:
+        return f"{_num(c.effect)} {unit}"
+    return f"{_num(c.effect)} [{_num(c.low)}, {_num(c.high)}] {unit}"
+
+
+def _says(text: str, width: int = 90) -> str:
+    return text if len(text) <= width else text[: width - 1].rstrip() + "…"
+
+
+def verdict_table(results: list[CaseResult], short: bool = True) -> pd.DataFrame:
+    """One row per claim and case: what the source says, the effect, adjusted p, verdict, expected."""
+    rows = []
+    for r in results:
+        rows.append({
+            "claim": r.claim.id, "plant": r.plant, "gains": r.gains, "source": r.claim.source,
+            "source says": _says(r.claim.sentence) if short else r.claim.sentence,
+            "metric": f"{r.claim.signal}.{r.claim.index}", "test": r.claim.test,
+            "effect [interval]": effect_text(r),
+            "adjusted p": _num(r.p_adjusted) if r.p_adjusted is not None else "-",
+            "verdict": r.verdict, "expected": r.expected, "matches": "yes" if r.matches else "NO",
+            "reason": r.reason,
+        })
+    return pd.DataFrame(rows, columns=list(COLUMNS))
+
+
+def _md_row(values) -> str:
+    return "| " + " | ".join(str(v).replace("|", "\\|").replace("\n", " ") for v in values) + " |"
+
+
+def markdown_table(frame: pd.DataFrame) -> str:
+    """A DataFrame as a GitHub Markdown table."""
+    lines = [_md_row(frame.columns), _md_row(["---"] * len(frame.columns))]
+    lines += [_md_row(row) for row in frame.itertuples(index=False)]
+    return "\n".join(lines)
+
+
+def verdict_markdown(results: list[CaseResult], title: str = "Claims") -> str:
+    """The verdict table and, per case, every cell that was judged (Markdown)."""
+    frame = verdict_table(results).drop(columns=["source says"])
+    out = [f"# {title}", "", markdown_table(frame), "", "## Claims and cells", ""]
+    seen = set()
+    for r in results:
+        if r.claim.id not in seen:
+            seen.add(r.claim.id)
+            out += [f"### {r.claim.id}", "", f"> {r.claim.sentence}", "", f"Source: {r.claim.source}. "
+                    f"Metric {r.claim.signal}.{r.claim.index} [{r.claim.unit}], {r.claim.direction} is better; "
+                    f"test {r.claim.test}, alpha {r.claim.alpha:g}, min_effect {r.claim.min_effect:g}.", ""]
+        out.append(f"- **{r.plant} / gains={r.gains}: {r.verdict}** (expected {r.expected}). {r.reason}")
+        for c in r.cells:
+            p = "" if c.p is None else f", p = {_num(c.p)}"
+            out.append(f"  - {c.label}: {_num(c.effect)} [{_num(c.low)}, {_num(c.high)}], n = {c.n}{p}")
+        if r.figure:
+            out.append(f"  - critical-difference diagram: `{r.figure}`")
+    return "\n".join(out) + "\n"
+
+
+def verdict_json(results: list[CaseResult]) -> str:
+    """Every case with its cells, as JSON text (non-finite numbers as strings)."""
+    def num(x):
+        return None if x is None else (x if math.isfinite(x) else str(x))
+
+    items = []
+    for r in results:
+        items.append({
+            "claim": r.claim.id, "plant": r.plant, "gains": r.gains, "source": r.claim.source,
+            "sentence": r.claim.sentence, "metric": f"{r.claim.signal}.{r.claim.index}", "unit": r.claim.unit,
+            "test": r.claim.test, "alpha": r.claim.alpha, "min_effect": r.claim.min_effect,
+            "p": num(r.p), "p_adjusted": num(r.p_adjusted), "verdict": r.verdict, "expected": r.expected,
+            "matches": r.matches, "reason": r.reason, "figure": r.figure,
+            "cells": [{"label": c.label, "effect": num(c.effect), "low": num(c.low), "high": num(c.high),
+                       "p": num(c.p), "n": c.n, "holds": c.holds, "refuted": c.refuted,
+                       "reachable": c.reachable} for c in r.cells],
+        })
+    return json.dumps(items, indent=1)

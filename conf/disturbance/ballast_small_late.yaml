@@ -1,0 +1,10 @@
+# A second ballast-water case for the ranking suite (conf/suite/ranking.yaml), ASSUMED like
+# ballast.yaml and fixed before any method was scored: a smaller mass (1 % of the vehicle mass,
+# against 1.5 %) taken on later (from t = 90 s, against 70 s), in the same forward tank, filling
+# over 5 s. Both cases lie inside the final 60 s scoring window of a 120 s run.
+_target_: plants.disturbances.Ballast
+onset: 90.0
+fill_time: 5.0
+mass_fraction: 0.010
+x_fraction: 0.25
+z_tank: 0.0
