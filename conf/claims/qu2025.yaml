@@ -25,7 +25,17 @@ claims:
     test: friedman
     alpha: 0.05
     min_effect: 0.5
-    expected: pending
+    # gains=paper: Disagrees on both plants. Over the six-scenario suite ALOS + ADRC ranks first on depth and
+    # is the only row that converges; the paper's cascade oscillates (docs/claims.md, README "What the paper's
+    # gains do"). On remus100 the cascade also ranks below proposed guidance + PD. Only "proposed-guidance rows
+    # beat ALOS + TSMC" agrees. The tiers (proposed < PD < ALOS rows) are read from Table 2's 1.3 cm and
+    # 2.8 cm and the sentence; our copy of the paper lacks the other Table 2 values.
+    # gains=tuned: pending until the tuned gain sets are merged.
+    expected:
+      remus100/paper: fail
+      qu_prototype/paper: fail
+      remus100/tuned: pending
+      qu_prototype/tuned: pending
   - id: pitch-ranking
     sentence: >-
       In comparison to the PD, TSMC, and ADRC methods, the proposed control method exhibited a faster
@@ -42,7 +52,15 @@ claims:
     test: friedman
     alpha: 0.05
     min_effect: 0.5
-    expected: pending
+    # gains=paper: Disagrees on both plants: ALOS + ADRC tracks its pitch reference best by a wide margin;
+    # the proposed controller at tc = 9 s leaves the pitch loop unstable (python -m bench.linear) and its pitch
+    # error is not smaller than TSMC's, and smaller than PD's by less than the 0.5 deg that matters.
+    # gains=tuned: pending until the tuned gain sets are merged.
+    expected:
+      remus100/paper: fail
+      qu_prototype/paper: fail
+      remus100/tuned: pending
+      qu_prototype/tuned: pending
   - id: proposed-guidance-beats-alos
     sentence: >-
       Compared to the ALOS guidance, the data listed in Table 2 demonstrate that the proposed guidance
@@ -60,7 +78,16 @@ claims:
     test: wilcoxon
     alpha: 0.05
     min_effect: 0.5
-    expected: pending
+    # gains=paper: Half agrees: both proposed-guidance rows beat ALOS + TSMC with ballast, by far (TSMC's
+    # error grows after the ballast), but ALOS + ADRC beats both on both plants and both disturbance
+    # settings; without ballast the cascade is not better than ALOS + TSMC by the 0.5 cm that matters
+    # (worse on remus100). The paper ran ALOS + TSMC without disturbance; we score every row on both.
+    # gains=tuned: pending until the tuned gain sets are merged.
+    expected:
+      remus100/paper: fail
+      qu_prototype/paper: fail
+      remus100/tuned: pending
+      qu_prototype/tuned: pending
   - id: proposed-beats-alos-depth-mae
     sentence: >-
       Compared to ALOS guidance with TSMC and ADRC control methods, the proposed method outperformed
@@ -78,7 +105,16 @@ claims:
     test: wilcoxon
     alpha: 0.05
     min_effect: 1.0
-    expected: pending
+    # gains=paper: Half agrees: the cascade's maximum depth error is far below ALOS + TSMC's with ballast, and
+    # far above ALOS + ADRC's (which converges while the cascade oscillates). Robust at 8 seeds: in
+    # the fast tier.
+    # gains=tuned: pending until the tuned gain sets are merged.
+    fast: true
+    expected:
+      remus100/paper: fail
+      qu_prototype/paper: fail
+      remus100/tuned: pending
+      qu_prototype/tuned: pending
   - id: faster-pitch-convergence
     sentence: >-
       In comparison to the PD, TSMC, and ADRC methods, the proposed control method exhibited a faster
@@ -95,7 +131,15 @@ claims:
     test: wilcoxon
     alpha: 0.05
     min_effect: 1.0
-    expected: pending
+    # gains=paper: Disagrees: with the paper's gains neither the proposed controller nor PD or TSMC brings the
+    # pitch error within 2 deg for good before the ballast (70 s), so they tie at the censoring time, and
+    # only ADRC converges. The paper reports convergence within 2 deg after 16 s.
+    # gains=tuned: pending until the tuned gain sets are merged.
+    expected:
+      remus100/paper: fail
+      qu_prototype/paper: fail
+      remus100/tuned: pending
+      qu_prototype/tuned: pending
   - id: less-overshoot
     sentence: >-
       In comparison to the PD, TSMC, and ADRC methods, the proposed control method exhibited [...]
@@ -112,7 +156,17 @@ claims:
     test: wilcoxon
     alpha: 0.05
     min_effect: 1.0
-    expected: pending
+    # gains=paper: Disagrees on the comparison with PD (the cascade overshoots the 2 m step by more) and
+    # with TSMC on remus100 (on the prototype it is better by less than the 1 cm that matters); agrees
+    # against ADRC, which overshoots most. Measured on depth overshoot: the
+    # metrics have no pitch overshoot. Robust at 8 seeds: in the fast tier.
+    # gains=tuned: pending until the tuned gain sets are merged.
+    fast: true
+    expected:
+      remus100/paper: fail
+      qu_prototype/paper: fail
+      remus100/tuned: pending
+      qu_prototype/tuned: pending
   - id: tf-ordering
     sentence: >-
       The depth-tracking guidance results in the first subplot verified that the longer the planning
@@ -128,7 +182,14 @@ claims:
     test: wilcoxon
     alpha: 0.05
     min_effect: 1.0
-    expected: pending
+    # gains=paper: Disagrees: at tc = 9 s the depth never settles for any tf (the cascade oscillates), so the
+    # settling times tie at the censoring time and no ordering can be seen.
+    # gains=tuned: pending until the tuned gain sets are merged.
+    expected:
+      remus100/paper: fail
+      qu_prototype/paper: fail
+      remus100/tuned: pending
+      qu_prototype/tuned: pending
   - id: tf-ordering-noiseless
     sentence: >-
       Moreover, the system's convergence rate is governed by the planning time duration tf. The longer
@@ -146,7 +207,15 @@ claims:
     test: inequality
     alpha: 0.05
     min_effect: 1.0
-    expected: pending
+    # gains=paper: Disagrees for the same reason without noise or ballast: no tf settles within 5 % of the
+    # step, so the inequalities fail with zero margin. The claim is the analysis' prediction for a stable
+    # cascade, which the paper's tc = 9 s does not give on our plants.
+    # gains=tuned: pending until the tuned gain sets are merged.
+    expected:
+      remus100/paper: fail
+      qu_prototype/paper: fail
+      remus100/tuned: pending
+      qu_prototype/tuned: pending
   - id: tf6-oscillates
     sentence: >-
       Under reversed sequencing (tf = 6 s < tc = 9 s), the guidance system was forced to converge prior
@@ -165,7 +234,16 @@ claims:
     threshold: 0.5
     alpha: 0.05
     min_effect: 0.0
-    expected: pending
+    # gains=paper: Agrees, but not for the paper's reason: tf = 6 s oscillates on both plants, as do tf = 10 and
+    # 13 s (next claim): the oscillation comes from the unstable pitch loop at tc = 9 s, not from tf < tc.
+    # Robust at 8 seeds: in the fast tier.
+    # gains=tuned: pending until the tuned gain sets are merged.
+    fast: true
+    expected:
+      remus100/paper: pass
+      qu_prototype/paper: pass
+      remus100/tuned: pending
+      qu_prototype/tuned: pending
   - id: tf10-13-no-oscillation
     sentence: >-
       The guidance system's planning time durations with tf = 10 s and tf = 13 s were specifically
@@ -183,7 +261,15 @@ claims:
     threshold: 0.5
     alpha: 0.05
     min_effect: 0.0
-    expected: pending
+    # gains=paper: Disagrees: every run at tf = 10 and 13 s oscillates on both plants (limit cycle of the
+    # unstable pitch loop, README "What the paper's gains do"). Robust at 8 seeds: in the fast tier.
+    # gains=tuned: pending until the tuned gain sets are merged.
+    fast: true
+    expected:
+      remus100/paper: fail
+      qu_prototype/paper: fail
+      remus100/tuned: pending
+      qu_prototype/tuned: pending
   - id: pitch-converges-near-20s
     sentence: >-
       Analysis of the second subplot indicates that the pitch-tracking errors consistently achieved
@@ -201,7 +287,15 @@ claims:
     target: 20.0
     alpha: 0.05
     min_effect: 5.0
-    expected: pending
+    # gains=paper: Disagrees: the pitch error never stays within 2 deg before the ballast for any tf, so the
+    # convergence time is censored at 70 s, far outside 20 +- 5 s. Robust at 8 seeds: in the fast tier.
+    # gains=tuned: pending until the tuned gain sets are merged.
+    fast: true
+    expected:
+      remus100/paper: fail
+      qu_prototype/paper: fail
+      remus100/tuned: pending
+      qu_prototype/tuned: pending
   - id: estimator-converges-first
     sentence: >-
       As illustrated in Fig. 1, state estimation should converge first to offer the depth-tracking
@@ -217,7 +311,15 @@ claims:
     threshold: 0.5
     alpha: 0.05
     min_effect: 0.0
-    expected: pending
+    # gains=paper: Disagrees: the differentiator's estimates do not stay within 1 cm / 1 deg of the true errors
+    # before the ballast while the vehicle oscillates (bench.metrics tolerances, five and two times the
+    # sensor noise); the paper judges against the measured values, in a run that converges.
+    # gains=tuned: pending until the tuned gain sets are merged.
+    expected:
+      remus100/paper: fail
+      qu_prototype/paper: fail
+      remus100/tuned: pending
+      qu_prototype/tuned: pending
   - id: temporal-sequencing
     sentence: >-
       It thereby enables a decoupling control strategy characterized by a temporal convergence
@@ -234,4 +336,11 @@ claims:
     threshold: 0.5
     alpha: 0.05
     min_effect: 0.0
-    expected: pending
+    # gains=paper: Disagrees: the ordering estimator < controller < guidance needs all three layers to
+    # converge, and with the paper's gains none does (the flag is unset in every run).
+    # gains=tuned: pending until the tuned gain sets are merged.
+    expected:
+      remus100/paper: fail
+      qu_prototype/paper: fail
+      remus100/tuned: pending
+      qu_prototype/tuned: pending
