@@ -97,10 +97,11 @@ def test_diverged_runs_are_worst_and_both_diverged_tie():
 
 
 def test_inequality_is_a_plain_margin():
-    assert verdict([stats.paired_cell("a", np.array([1.0]), np.array([2.0]), "lower", "inequality", 0.05, 0.5)]) \
-        == "pass"
-    assert verdict([stats.paired_cell("a", np.array([1.0]), np.array([1.4]), "lower", "inequality", 0.05, 0.5)]) \
-        == "fail"
+    def margin(better, worse):
+        cell = stats.paired_cell("a", np.array([better]), np.array([worse]), "lower", "inequality", 0.05, 0.5)
+        return verdict([cell])
+
+    assert margin(1.0, 2.0) == "pass" and margin(1.0, 1.4) == "fail"
 
 
 def test_share_test():

@@ -23,9 +23,11 @@ PRINTED = ["claim", "plant", "gains", "source says", "effect [interval]", "adjus
 def _parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="depthbench-claims", description=__doc__.splitlines()[0])
     p.add_argument("files", nargs="*", type=Path, help=f"claims files (default: {DEFAULT_FILE.name})")
-    p.add_argument("--fast", action="store_true", help="only claims marked 'fast: true', fewer seeds and plants")
+    p.add_argument("--fast", action="store_true",
+                   help="only claims marked 'fast: true', with fewer seeds and plants")
     p.add_argument("--out", type=Path, default=Path("results/claims"),
-                   help="folder for claims.md, claims.json, diagrams and the run cache (default: results/claims)")
+                   help="folder for claims.md, claims.json, diagrams and the run cache "
+                        "(default: results/claims)")
     return p
 
 

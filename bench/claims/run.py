@@ -158,11 +158,11 @@ class CaseResult:
 
 
 def _cd_diagram(ranking: stats.Ranking, title: str, path: Path) -> None:
-    fig, ax = plt.subplots(figsize=(7, 2.2))
+    fig, ax = plt.subplots(figsize=(8, 2.4))
     sp.critical_difference_diagram(ranking.mean_ranks, ranking.posthoc, ax=ax)
     ax.set_title(title, fontsize=9)
     fig.tight_layout()
-    atomic_write(path, lambda p: fig.savefig(p, format="png", dpi=110))
+    atomic_write(path, lambda p: fig.savefig(p, format="png", dpi=110, bbox_inches="tight"))
     plt.close(fig)
 
 

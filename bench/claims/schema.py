@@ -210,7 +210,8 @@ def _entries(value: Any, err) -> list[Entry]:
             continue
         scenario, _, disturbance = item.partition("/")
         if not disturbance:
-            raise err("scenarios", f"entry {item!r} must be 'scenario/disturbance', e.g. 'qu2025_step/ballast'")
+            raise err("scenarios", f"entry {item!r} must be 'scenario/disturbance', "
+                                   "e.g. 'qu2025_step/ballast'")
         for group, name in (("scenario", scenario), ("disturbance", disturbance)):
             if name not in _config_names(group):
                 raise err("scenarios", f"unknown {group} {name!r} in {item!r}; valid ones are "
@@ -295,14 +296,16 @@ def parse_claim(raw: Any, path: Path, position: int) -> Claim:
     entries = _entries(raw["scenarios"], err)
     metric = raw["metric"]
     if not isinstance(metric, dict) or set(metric) != {"signal", "index"}:
-        raise err("metric", "must be a mapping with keys 'signal' and 'index', e.g. {signal: depth, index: AAE}")
+        raise err("metric", "must be a mapping with keys 'signal' and 'index', "
+                            "e.g. {signal: depth, index: AAE}")
     key = (metric["signal"], metric["index"])
     if key not in METRICS:
         raise err("metric", f"unknown metric {metric['signal']}.{metric['index']}; valid ones are "
                             f"{[f'{s}.{i}' for s, i in METRICS]}")
     direction = raw["direction"]
     if direction not in DIRECTIONS:
-        raise err("direction", f"must be one of {list(DIRECTIONS)} (which values are better), got {direction!r}")
+        raise err("direction", f"must be one of {list(DIRECTIONS)} (which values are better), "
+                               f"got {direction!r}")
     test = raw["test"]
     if test not in TESTS:
         raise err("test", f"unknown test {test!r}; valid ones are {list(TESTS)}")
@@ -316,7 +319,8 @@ def parse_claim(raw: Any, path: Path, position: int) -> Claim:
                           "noisy claims need a statistical test")
     kind = METRICS[key][1]
     if (test == "share") != (kind in (FLAG, VERDICT)):
-        raise err("test", f"metric {key[0]}.{key[1]} is a per-run {'flag' if kind in (FLAG, VERDICT) else 'value'}"
+        per_run = "flag" if kind in (FLAG, VERDICT) else "value"
+        raise err("test", f"metric {key[0]}.{key[1]} is a per-run {per_run}"
                           f": use {'test: share' if kind in (FLAG, VERDICT) else 'a paired or within test'}")
 
     methods = raw["methods"]
@@ -355,7 +359,8 @@ def parse_claim(raw: Any, path: Path, position: int) -> Claim:
     target = raw.get("target")
     if test == "within":
         if target is None:
-            raise err("target", "test 'within' needs the target value (the claim: within target ± min_effect)")
+            raise err("target", "test 'within' needs the target value "
+                                "(the claim: within target ± min_effect)")
         target = _number(target, err, "target")
         if min_effect <= 0:
             raise err("min_effect", "test 'within' needs a positive tolerance (target ± min_effect)")

@@ -114,7 +114,8 @@ def one_sided_p(d: np.ndarray, test: str) -> float:
     if nonzero.size == 0:
         return 1.0
     if test == "sign":
-        return float(stats.binomtest(int((nonzero > 0).sum()), nonzero.size, 0.5, alternative="greater").pvalue)
+        k = int((nonzero > 0).sum())
+        return float(stats.binomtest(k, nonzero.size, 0.5, alternative="greater").pvalue)
     return float(stats.wilcoxon(nonzero, alternative="greater").pvalue)
 
 
@@ -165,7 +166,8 @@ def within_cell(label: str, x: np.ndarray, target: float, tolerance: float, alph
     refuted when the interval lies entirely outside the band.
     """
     x = np.asarray(x, float)
-    p = max(one_sided_p(x - (target - tolerance), "wilcoxon"), one_sided_p(target + tolerance - x, "wilcoxon"))
+    p = max(one_sided_p(x - (target - tolerance), "wilcoxon"),
+            one_sided_p(target + tolerance - x, "wilcoxon"))
     effect = float(np.median(x) - target)
     low, high = _median_interval((x,), np.median, alpha, paired=False)
     low, high = low - target, high - target
@@ -220,8 +222,9 @@ def ranking_cells(ranking: Ranking, data: pd.DataFrame, pairs: list[tuple[str, s
     cells = []
     reachable = ranking.smallest_p < alpha
     for better, worse in pairs:
-        d = improvement(data[better].to_numpy(float), data[worse].to_numpy(float), direction)
-        ob, ow = orient(data[better].to_numpy(float), direction), orient(data[worse].to_numpy(float), direction)
+        xb, xw = data[better].to_numpy(float), data[worse].to_numpy(float)
+        d = improvement(xb, xw, direction)
+        ob, ow = orient(xb, direction), orient(xw, direction)
         low, high = _median_interval((ow, ob), _median_diff, alpha, paired=True)
         in_order = ranking.mean_ranks[better] < ranking.mean_ranks[worse]
         p = float(ranking.posthoc.loc[better, worse]) if in_order else 1.0

@@ -72,7 +72,8 @@ def verdict_markdown(results: list[CaseResult], title: str = "Claims") -> str:
         if r.claim.id not in seen:
             seen.add(r.claim.id)
             out += [f"### {r.claim.id}", "", f"> {r.claim.sentence}", "", f"Source: {r.claim.source}. "
-                    f"Metric {r.claim.signal}.{r.claim.index} [{r.claim.unit}], {r.claim.direction} is better; "
+                    f"Metric {r.claim.signal}.{r.claim.index} [{r.claim.unit}], "
+                    f"{r.claim.direction} is better; "
                     f"test {r.claim.test}, alpha {r.claim.alpha:g}, min_effect {r.claim.min_effect:g}.", ""]
         out.append(f"- **{r.plant} / gains={r.gains}: {r.verdict}** (expected {r.expected}). {r.reason}")
         for c in r.cells:

@@ -1,0 +1,160 @@
+"""Claims files: validation (exit 2), expectations (exit 1), the fast tier of qu2025.yaml (exit 0)."""
+
+from __future__ import annotations
+
+import copy
+import json
+import subprocess
+import sys
+import time
+
+import pytest
+import yaml
+
+import bench
+from bench.claims import cli, load_claims
+from bench.claims.run import gains_available
+from bench.claims.schema import FLAG, METRICS, TIME, VALUE, VERDICT, ClaimsFileError
+
+QU2025 = cli.DEFAULT_FILE
+
+# a cheap deterministic claim: one noiseless 40 s run per arm
+BASE = {
+    "id": "cheap",
+    "sentence": "The proposed cascade tracks depth better than ALOS + ADRC.",
+    "source": "test",
+    "plants": ["remus100"],
+    "gains": ["paper"],
+    "scenarios": ["qu2025_step/none"],
+    "sensors": "ideal",
+    "metric": {"signal": "depth", "index": "AAE"},
+    "direction": "lower",
+    "methods": ["proposed+proposed+proposed", "alos+adrc+proposed"],
+    "test": "inequality",
+    "alpha": 0.05,
+    "min_effect": 0.5,
+    "overrides": ["scenario.duration=40", "scenario.final_window=20"],
+    "expected": "pass",
+}
+
+
+def write(tmp_path, claims, name="claims.yaml"):
+    path = tmp_path / name
+    path.write_text(yaml.safe_dump({"seeds": 4, "claims": claims}, sort_keys=False))
+    return path
+
+
+def run_cli(capsys, *args):
+    code = cli.main([str(a) for a in args])
+    out = capsys.readouterr()
+    return code, out.out, out.err
+
+
+def test_qu2025_is_valid_and_measured():
+    spec = load_claims(QU2025)
+    assert len(spec.claims) >= 12 and any(c.fast for c in spec.claims)
+    for claim in spec.claims:
+        assert set(claim.plants) == {"remus100", "qu_prototype"} and set(claim.gains) == {"paper", "tuned"}
+        for (plant, gains), verdict in claim.expected.items():
+            assert gains == "tuned" or verdict != "pending", f"{claim.id} on {plant}/{gains} not measured"
+
+
+@pytest.mark.filterwarnings("ignore::UserWarning")  # the trim note of REMUS 100
+def test_metric_list_matches_bench_metrics():
+    _, table = bench.run(seeds=1, disturbance="none", sensors="ideal",
+                         overrides=["scenario.duration=20", "scenario.final_window=10"])
+    produced = set(zip(table["signal"], table["metric"]))
+    for (signal, index), (unit, kind) in METRICS.items():
+        if kind in (VALUE, TIME) or (kind == FLAG and index != "estimator_first"):
+            assert (signal, index) in produced
+            assert set(table[(table.signal == signal) & (table.metric == index)]["unit"]) == {unit}
+    verdicts = {i for (s, i), (_, k) in METRICS.items() if k == VERDICT}
+    assert set(table["verdict"]) <= verdicts
+
+
+@pytest.mark.parametrize("change, words", [
+    ({"direction": None}, ["'cheap'", "'direction'", "is missing"]),
+    ({"metric": {"signal": "depth", "index": "XYZ"}}, ["'cheap'", "'metric'", "depth.XYZ", "depth.AAE"]),
+    ({"methods": ["proposed+pdd+proposed", "alos+adrc+proposed"]},
+     ["'cheap'", "'methods'", "'pdd'", "['adrc', 'pd'"]),
+    ({"methods": ["proposed+pd", "alos+adrc+proposed"]}, ["'methods'", "guidance+controller+estimator"]),
+    ({"alpha": 1.5}, ["'cheap'", "'alpha'", "< 0.5"]),
+    ({"alpha": 0}, ["'alpha'", "> 0.0"]),
+    ({"alpha": "0.05"}, ["'alpha'", "finite number"]),
+    ({"expected": "passes"}, ["'expected'", "'passes'", "inconclusive"]),
+    ({"expected": {"remus100/paper": "pass", "remus100/tuned": "fail"}}, ["'expected'", "remus100/tuned"]),
+    ({"scenarios": ["qu2025_step/ballasts"]}, ["'scenarios'", "'ballasts'", "ballast"]),
+    ({"scenarios": ["suite:nope"]}, ["'scenarios'", "'nope'", "ranking"]),
+    ({"plants": ["remus"]}, ["'plants'", "'remus'", "remus100"]),
+    ({"test": "friedman", "sensors": "noisy"}, ["'methods'", "three arms"]),
+    ({"test": "wilcoxon"}, ["'test'", "sensors: ideal"]),
+    ({"min_efect": 1.0}, ["'min_efect'", "not a claims field"]),
+    ({"parameter": {"name": "tf", "values": [6]}}, ["'parameter'", "guidance.tf"]),
+])
+def test_malformed_claim_exits_2_naming_claim_and_field(tmp_path, capsys, change, words):
+    claim = copy.deepcopy(BASE)
+    for key, value in change.items():
+        if value is None:
+            claim.pop(key)
+        else:
+            claim[key] = value
+    code, out, err = run_cli(capsys, write(tmp_path, [claim]), "--out", tmp_path / "out")
+    assert code == 2 and out == ""
+    assert len(err.strip().splitlines()) <= 2 + 1  # the "checking" line and one or two lines of error
+    for word in words:
+        assert word in err
+    assert not (tmp_path / "out").exists()
+
+
+def test_malformed_file_level(tmp_path, capsys):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("claims: [\n")
+    code, _, err = run_cli(capsys, bad)
+    assert code == 2 and "not valid YAML" in err
+    code, _, err = run_cli(capsys, tmp_path / "missing.yaml")
+    assert code == 2 and "cannot read" in err
+    code, _, err = run_cli(capsys, write(tmp_path, [BASE, BASE]))
+    assert code == 2 and "'cheap'" in err and "more than one claim" in err
+    with pytest.raises(ClaimsFileError, match="non-empty list 'claims'"):
+        load_claims(write(tmp_path, []))
+
+
+def test_bad_usage_exits_2_without_traceback(tmp_path):
+    proc = subprocess.run([sys.executable, "-m", "bench.claims", "--nope"], capture_output=True, text=True,
+                          timeout=120)
+    assert proc.returncode == 2 and "Traceback" not in proc.stderr and "--nope" in proc.stderr
+    path = write(tmp_path, [dict(BASE, alpha=2)])
+    proc = subprocess.run([sys.executable, "-m", "bench.claims", str(path)], capture_output=True, text=True,
+                          timeout=120)
+    assert proc.returncode == 2 and "Traceback" not in proc.stderr
+    assert "claim 'cheap': field 'alpha'" in proc.stderr
+
+
+def test_wrong_expectation_exits_1_naming_it(tmp_path, capsys):
+    codes = {}
+    for expected in ("pass", "fail"):
+        out_dir = tmp_path / expected
+        codes[expected] = run_cli(capsys, write(tmp_path, [dict(BASE, expected=expected)]), "--out", out_dir)
+        assert (out_dir / "claims.md").is_file()
+        assert json.loads((out_dir / "claims.json").read_text())[0]["expected"] == expected
+    assert sorted(c for c, _, _ in codes.values()) == [0, 1]  # the simulation agrees with exactly one
+    wrong = next(e for e, (c, _, _) in codes.items() if c == 1)
+    right = "fail" if wrong == "pass" else "pass"
+    assert f"cheap on remus100/gains=paper: expected {wrong}, got {right}" in codes[wrong][2]
+    assert "differ from the expectation" in codes[wrong][2]
+
+
+def test_fast_tier_of_qu2025(tmp_path, capsys):
+    start = time.perf_counter()
+    code, out, err = run_cli(capsys, "--fast", "--out", tmp_path)
+    wall = time.perf_counter() - start
+    print(f"fast tier: {wall:.1f} s")
+    assert code == 0, err
+    assert wall < 120
+    results = json.loads((tmp_path / "claims_fast.json").read_text())
+    fast_ids = {c.id for c in load_claims(QU2025).claims if c.fast}
+    assert {r["claim"] for r in results} == fast_ids and {r["plant"] for r in results} == {"remus100"}
+    tuned = [r for r in results if r["gains"] == "tuned"]
+    if not gains_available():
+        assert all(r["verdict"] == "skipped" and "'tuned' is not available" in r["reason"] for r in tuned)
+    assert "adjusted p" in out and "as expected" in out
