@@ -55,6 +55,7 @@ def test_qu2025_is_valid_and_measured():
     assert len(spec.claims) >= 12 and any(c.fast for c in spec.claims)
     for claim in spec.claims:
         assert set(claim.plants) == {"remus100", "qu_prototype"} and set(claim.gains) == {"paper", "tuned"}
+        assert len(claim.expected) == (2 if claim.pool else 4)
         for (plant, gains), verdict in claim.expected.items():
             assert gains == "tuned" or verdict != "pending", f"{claim.id} on {plant}/{gains} not measured"
 

@@ -75,8 +75,22 @@ def arm_overrides(claim: Claim, plant: str, gains: str, arm: Arm, entry: Entry) 
     return [*out, *claim.overrides]
 
 
-def run_config(overrides: list[str], seeds: int, cache: Path | None) -> pd.DataFrame:
-    """The tidy metrics table of one configuration over seeds ``0..seeds-1``, with its ``horizon``."""
+def run_config(overrides: list[str], seeds: int, cache: Path | None,
+               memo: dict | None = None) -> pd.DataFrame:
+    """The tidy metrics table of one configuration over seeds ``0..seeds-1``, with its ``horizon``.
+
+    ``memo`` (a dict kept by the caller) returns a configuration already seen in
+    this check without composing it again; ``cache`` is the folder of stored runs.
+    """
+    if memo is not None and (tuple(overrides), seeds) in memo:
+        return memo[(tuple(overrides), seeds)]
+    table = _run_config(overrides, seeds, cache)
+    if memo is not None:
+        memo[(tuple(overrides), seeds)] = table
+    return table
+
+
+def _run_config(overrides: list[str], seeds: int, cache: Path | None) -> pd.DataFrame:
     try:
         cfg = compose_config(overrides)
     except Exception as exc:  # Hydra/OmegaConf raise many types; the message says what is missing
@@ -166,18 +180,22 @@ def _cd_diagram(ranking: stats.Ranking, title: str, path: Path) -> None:
     plt.close(fig)
 
 
-def evaluate_case(claim: Claim, plant: str, gains: str, seeds: int, out: Path | None) -> CaseResult:
+def evaluate_case(claim: Claim, plant: str, gains: str, seeds: int, out: Path | None,
+                  memo: dict | None = None) -> CaseResult:
     """Run one case's configurations and judge its cells (before Holm correction)."""
     res = CaseResult(claim, plant, gains, claim.expected[(plant, gains)])
     n = 1 if claim.deterministic else seeds
     cache = out / "cache" if out is not None else None
     data: dict[tuple[str, str], np.ndarray] = {}
+    blocks: dict[str, list[np.ndarray]] = {arm.label: [] for arm in claim.arms}  # rankings: every plant
     try:
         for arm in claim.arms:
             for entry in claim.entries:
-                table = run_config(arm_overrides(claim, plant, gains, arm, entry), n, cache)
-                data[(arm.label, entry.label)] = per_run(table, claim)
-                res.configs += 1
+                for one in plant.split("+"):
+                    table = run_config(arm_overrides(claim, one, gains, arm, entry), n, cache, memo)
+                    data[(arm.label, entry.label)] = per_run(table, claim)
+                    blocks[arm.label].append(data[(arm.label, entry.label)])
+                    res.configs += 1
     except Unavailable as exc:
         res.reason = str(exc)
         return res
@@ -195,8 +213,7 @@ def evaluate_case(claim: Claim, plant: str, gains: str, seeds: int, out: Path | 
                                        claim.target, m, a)
                      for arm in claim.arms for e in claim.entries]
     else:
-        frame = pd.DataFrame({arm.label: np.concatenate([data[(arm.label, e.label)] for e in claim.entries])
-                              for arm in claim.arms})
+        frame = pd.DataFrame({label: np.concatenate(values) for label, values in blocks.items()})
         ranking = stats.friedman(frame, claim.direction, claim.posthoc)
         pairs = [(b.label, w.label) for b, w in claim.pairs()]
         res.cells = stats.ranking_cells(ranking, frame, pairs, claim.direction, a, m)
@@ -228,15 +245,16 @@ def check_file(path: str | Path, fast: bool = False, out: Path | None = None,
     spec = load_claims(path)
     seeds = spec.fast_seeds if fast else spec.seeds
     results: list[CaseResult] = []
+    memo: dict = {}
     for claim in spec.claims:
         if fast and not claim.fast:
             continue
         for plant, gains in claim.cases():
-            if fast and plant not in spec.fast_plants:
+            if fast and not set(plant.split("+")) <= set(spec.fast_plants):
                 continue
             if log is not None:
                 log(f"  {claim.id} on {plant}/{gains}")
-            results.append(evaluate_case(claim, plant, gains, seeds, out))
+            results.append(evaluate_case(claim, plant, gains, seeds, out, memo))
     if not results:
         raise ClaimsFileError(f"{path}: no claim to check" + (" in the fast tier (mark some 'fast: true')"
                                                                if fast else ""))

@@ -62,7 +62,7 @@ before the pitch controller (or the controller never did).
 
 REQUIRED = ("id", "sentence", "source", "plants", "gains", "scenarios", "metric", "direction",
             "methods", "test", "alpha", "min_effect", "expected")
-OPTIONAL = ("parameter", "sensors", "threshold", "target", "overrides", "fast", "posthoc")
+OPTIONAL = ("parameter", "sensors", "threshold", "target", "overrides", "fast", "posthoc", "pool")
 POSTHOC = ("conover", "nemenyi")
 
 
@@ -140,6 +140,7 @@ class Claim:
     overrides: list[str] = field(default_factory=list)
     fast: bool = False
     posthoc: str = "conover"
+    pool: str | None = None
 
     @property
     def unit(self) -> str:
@@ -163,8 +164,17 @@ class Claim:
                 for later in self.tiers[i + 1:] for b in later]
 
     def cases(self) -> list[tuple[str, str]]:
-        """``(plant, gains)`` combinations: the claim must hold on every scenario of each."""
-        return [(p, g) for g in self.gains for p in self.plants]
+        """``(plant, gains)`` combinations: the claim must hold on every scenario of each.
+
+        With ``pool: plants`` (rankings) the plants form one case, named ``"a+b"``.
+        """
+        return _cases(self.plants, self.gains, self.pool)
+
+
+def _cases(plants: list[str], gains: list[str], pool: str | None) -> list[tuple[str, str]]:
+    if pool == "plants":
+        return [("+".join(plants), g) for g in gains]
+    return [(p, g) for g in gains for p in plants]
 
 
 @dataclass
@@ -375,12 +385,17 @@ def parse_claim(raw: Any, path: Path, position: int) -> Claim:
     posthoc = raw.get("posthoc", "conover")
     if posthoc not in POSTHOC:
         raise err("posthoc", f"must be one of {list(POSTHOC)}, got {posthoc!r}")
-    cases = [(p, g) for g in gains for p in plants]
+    pool = raw.get("pool")
+    if pool not in (None, "plants"):
+        raise err("pool", f"must be 'plants' (rank over seeds × scenarios × plants) or absent, got {pool!r}")
+    if pool is not None and test != "friedman":
+        raise err("pool", "only a Friedman ranking pools plants into one case")
+    cases = _cases(plants, gains, pool)
     return Claim(
         id=cid, sentence=raw["sentence"].strip(), source=raw["source"].strip(), plants=plants, gains=gains,
         entries=entries, signal=key[0], index=key[1], direction=direction, tiers=tiers, test=test,
         alpha=alpha, min_effect=min_effect, expected=_expected(raw["expected"], cases, err), sensors=sensors,
-        threshold=threshold, target=target, overrides=list(overrides), fast=fast, posthoc=posthoc,
+        threshold=threshold, target=target, overrides=list(overrides), fast=fast, posthoc=posthoc, pool=pool,
     )
 
 

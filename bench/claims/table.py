@@ -96,7 +96,7 @@ def verdict_json(results: list[CaseResult]) -> str:
             "sentence": r.claim.sentence, "metric": f"{r.claim.signal}.{r.claim.index}", "unit": r.claim.unit,
             "test": r.claim.test, "alpha": r.claim.alpha, "min_effect": r.claim.min_effect,
             "p": num(r.p), "p_adjusted": num(r.p_adjusted), "verdict": r.verdict, "expected": r.expected,
-            "matches": r.matches, "reason": r.reason, "figure": r.figure,
+            "matches": r.matches, "reason": r.reason, "figure": r.figure, "configurations": r.configs,
             "cells": [{"label": c.label, "effect": num(c.effect), "low": num(c.low), "high": num(c.high),
                        "p": num(c.p), "n": c.n, "holds": c.holds, "refuted": c.refuted,
                        "reachable": c.reachable} for c in r.cells],

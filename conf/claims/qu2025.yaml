@@ -61,6 +61,55 @@ claims:
       qu_prototype/paper: fail
       remus100/tuned: pending
       qu_prototype/tuned: pending
+  - id: depth-ranking-pooled
+    sentence: >-
+      Compared to the ALOS guidance, the data listed in Table 2 demonstrate that the proposed guidance
+      system with PD controller and proposed controller exhibited superior performance in the
+      depth-tracking task. [...] the proposed method outperformed them in the depth-tracking control
+      task with the AAE of 1.3 cm
+    source: Qu et al. (2025), Results, "Performance comparison of selected methods", Table 2
+    plants: [remus100, qu_prototype]
+    pool: plants
+    gains: [paper, tuned]
+    scenarios: [suite:ranking]
+    metric: {signal: depth, index: AAE}
+    direction: lower
+    methods:
+      - proposed+proposed+proposed
+      - proposed+pd+proposed
+      - [alos+tsmc+proposed, alos+adrc+proposed]
+    test: friedman
+    alpha: 0.05
+    min_effect: 0.5
+    # gains=paper: the same ranking as depth-ranking, over seeds × scenarios × both plants at once (one
+    # Friedman test, twice the blocks). Disagrees, as on each plant alone: ALOS + ADRC ranks first.
+    # gains=tuned: pending until the tuned gain sets are merged.
+    expected:
+      remus100+qu_prototype/paper: fail
+      remus100+qu_prototype/tuned: pending
+  - id: pitch-ranking-pooled
+    sentence: >-
+      In comparison to the PD, TSMC, and ADRC methods, the proposed control method exhibited a faster
+      convergence rate, higher tracking accuracy, and reduced overshoot.
+    source: Qu et al. (2025), Results, "Performance comparison of selected methods", Fig. 4, Table 2
+    plants: [remus100, qu_prototype]
+    pool: plants
+    gains: [paper, tuned]
+    scenarios: [suite:ranking]
+    metric: {signal: pitch, index: AAE}
+    direction: lower
+    methods:
+      - proposed+proposed+proposed
+      - [proposed+pd+proposed, alos+tsmc+proposed, alos+adrc+proposed]
+    test: friedman
+    alpha: 0.05
+    min_effect: 0.5
+    # gains=paper: pitch-ranking over seeds × scenarios × both plants at once. Disagrees, as on each
+    # plant alone: ALOS + ADRC tracks the pitch reference best.
+    # gains=tuned: pending until the tuned gain sets are merged.
+    expected:
+      remus100+qu_prototype/paper: fail
+      remus100+qu_prototype/tuned: pending
   - id: proposed-guidance-beats-alos
     sentence: >-
       Compared to the ALOS guidance, the data listed in Table 2 demonstrate that the proposed guidance
