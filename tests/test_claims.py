@@ -12,7 +12,7 @@ import pytest
 import yaml
 
 import bench
-from bench.claims import cli, load_claims
+from bench.claims import claims_table, cli, load_claims
 from bench.claims.run import gains_available
 from bench.claims.schema import FLAG, METRICS, TIME, VALUE, VERDICT, ClaimsFileError
 
@@ -91,6 +91,9 @@ def test_metric_list_matches_bench_metrics():
     ({"test": "wilcoxon"}, ["'test'", "sensors: ideal"]),
     ({"min_efect": 1.0}, ["'min_efect'", "not a claims field"]),
     ({"parameter": {"name": "tf", "values": [6]}}, ["'parameter'", "guidance.tf"]),
+    ({"methods": ["proposed+proposed+proposed"], "parameter": {"name": "guidance.tff", "values": [6, 10]}},
+     ["'cheap'", "'parameter'", "tff"]),
+    ({"overrides": ["scenario.durration=40"]}, ["'cheap'", "'overrides'", "durration"]),
 ])
 def test_malformed_claim_exits_2_naming_claim_and_field(tmp_path, capsys, change, words):
     claim = copy.deepcopy(BASE)
@@ -143,6 +146,12 @@ def test_wrong_expectation_exits_1_naming_it(tmp_path, capsys):
     right = "fail" if wrong == "pass" else "pass"
     assert f"cheap on remus100/gains=paper: expected {wrong}, got {right}" in codes[wrong][2]
     assert "differ from the expectation" in codes[wrong][2]
+
+
+def test_claims_table_for_reports(tmp_path):
+    frame, markdown = claims_table([write(tmp_path, [BASE])], out=tmp_path)
+    assert list(frame["claim"]) == ["cheap"] and frame.loc[0, "verdict"] in ("pass", "fail")
+    assert markdown.startswith("| claim | plant | gains | source |") and "cheap" in markdown
 
 
 def test_fast_tier_of_qu2025(tmp_path, capsys):

@@ -34,7 +34,17 @@ from omegaconf import OmegaConf  # noqa: E402
 
 from bench.api import build, compose_config, execute  # noqa: E402
 from bench.claims import stats  # noqa: E402
-from bench.claims.schema import FLAG, TIME, VERDICT, Arm, Claim, ClaimsFileError, Entry, load_claims  # noqa: E402
+from bench.claims.schema import (  # noqa: E402
+    FLAG,
+    TIME,
+    VERDICT,
+    Arm,
+    Claim,
+    ClaimsFile,
+    ClaimsFileError,
+    Entry,
+    load_claims,
+)
 from bench.results import atomic_write, write_table  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -239,10 +249,33 @@ def judge(results: list[CaseResult]) -> None:
             r.verdict, r.reason = stats.case_verdict(r.cells, r.p_adjusted, r.claim.alpha)
 
 
+def check_experiments(spec: ClaimsFile) -> None:
+    """Compose each claim's parameter and overrides once, so that a wrong key is a file error (exit 2)."""
+    for claim in spec.claims:
+        if claim.arms[0].parameter is None and not claim.overrides:
+            continue
+        arm, entry = claim.arms[0], claim.entries[0]
+        overrides = [f"plant={claim.plants[0]}", *arm.method.overrides(), f"scenario={entry.scenario}",
+                     f"disturbance={entry.disturbance}", *claim.overrides]
+        field_name = "overrides"
+        if arm.parameter is not None:
+            overrides.append(f"{arm.parameter}={arm.value}")
+            field_name = "parameter' or 'overrides"
+        try:
+            cfg = compose_config(overrides)
+        except Exception as exc:  # Hydra/OmegaConf raise many types; the first line says which key
+            raise ClaimsFileError(f"{spec.path}: claim {claim.id!r}: field '{field_name}': "
+                                  f"{str(exc).splitlines()[0]}") from None
+        if arm.parameter is not None and OmegaConf.select(cfg, arm.parameter) is None:
+            raise ClaimsFileError(f"{spec.path}: claim {claim.id!r}: field 'parameter': "
+                                  f"{arm.parameter!r} is not a configuration key")
+
+
 def check_file(path: str | Path, fast: bool = False, out: Path | None = None,
                log=None) -> list[CaseResult]:
     """Judge every claim of a file (``fast``: only ``fast: true`` claims, fewer seeds and plants)."""
     spec = load_claims(path)
+    check_experiments(spec)
     seeds = spec.fast_seeds if fast else spec.seeds
     results: list[CaseResult] = []
     memo: dict = {}

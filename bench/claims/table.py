@@ -7,7 +7,8 @@ import math
 
 import pandas as pd
 
-from bench.claims.run import CaseResult
+from bench.claims.run import CaseResult, check_file
+from bench.claims.schema import CONF_DIR
 
 COLUMNS = ("claim", "plant", "gains", "source", "source says", "metric", "test", "effect [interval]",
            "adjusted p", "verdict", "expected", "matches", "reason")
@@ -102,3 +103,16 @@ def verdict_json(results: list[CaseResult]) -> str:
                        "reachable": c.reachable} for c in r.cells],
         })
     return json.dumps(items, indent=1)
+
+
+def claims_table(files=None, fast: bool = False, out=None) -> tuple[pd.DataFrame, str]:
+    """Check claims files and return the verdict table as a DataFrame and as a Markdown table.
+
+    For reports (e.g. the ``table2`` report).  ``files`` defaults to
+    ``conf/claims/qu2025.yaml``; ``out`` is the folder for diagrams and the run cache.
+    """
+    results: list[CaseResult] = []
+    for path in files or [CONF_DIR / "claims" / "qu2025.yaml"]:
+        results += check_file(path, fast=fast, out=out)
+    frame = verdict_table(results)
+    return frame, markdown_table(frame.drop(columns=["source says"]))
