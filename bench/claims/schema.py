@@ -319,7 +319,9 @@ def parse_claim(raw: Any, path: Path, position: int) -> Claim:
     test = raw["test"]
     if test not in TESTS:
         raise err("test", f"unknown test {test!r}; valid ones are {list(TESTS)}")
-    alpha = _number(raw["alpha"], err, "alpha", 0.0, 0.5, open_low=True)
+    alpha = _number(raw["alpha"], err, "alpha")
+    if not 0.0 < alpha < 0.5:
+        raise err("alpha", f"must be a significance level in (0, 0.5), got {raw['alpha']!r}")
     min_effect = _number(raw["min_effect"], err, "min_effect", 0.0)
     sensors = raw.get("sensors", "noisy")
     if sensors not in SENSORS:
