@@ -168,3 +168,29 @@ def test_fast_tier_of_qu2025(tmp_path, capsys):
     if not gains_available():
         assert all(r["verdict"] == "skipped" and "'tuned' is not available" in r["reason"] for r in tuned)
     assert "adjusted p" in out and "as expected" in out
+
+
+def test_pooled_ranking_is_one_case(tmp_path):
+    claim = dict(BASE, test="friedman", sensors="noisy", plants=["remus100", "qu_prototype"], pool="plants",
+                 methods=["proposed+proposed+proposed", ["alos+adrc+proposed", "proposed+pd+proposed"]],
+                 expected={"remus100+qu_prototype/paper": "fail"})
+    (spec,) = load_claims(write(tmp_path, [claim])).claims
+    assert spec.cases() == [("remus100+qu_prototype", "paper")]
+    with pytest.raises(ClaimsFileError, match="'pool'.*Friedman"):
+        load_claims(write(tmp_path, [dict(claim, test="wilcoxon")]))
+
+
+def test_reference_output_is_current():
+    """The committed full-tier output covers every case of qu2025.yaml with today's expectations."""
+    reference = json.loads((QU2025.parents[2] / "results/reference/claims/claims.json").read_text())
+    recorded = {(r["claim"], r["plant"], r["gains"]): r for r in reference}
+    for claim in load_claims(QU2025).claims:
+        for (plant, gains), expected in claim.expected.items():
+            r = recorded[(claim.id, plant, gains)]
+            assert r["expected"] == expected and r["matches"], (claim.id, plant, gains)
+
+
+@pytest.mark.slow
+def test_full_tier_of_qu2025(tmp_path, capsys):
+    code, _, err = run_cli(capsys, "--out", tmp_path)
+    assert code == 0, err

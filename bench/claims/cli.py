@@ -33,8 +33,14 @@ def _parser() -> argparse.ArgumentParser:
 
 def mismatches(results: list[CaseResult]) -> list[str]:
     """One readable line per case whose verdict differs from its expectation."""
-    return [f"{r.claim.id} on {r.plant}/gains={r.gains}: expected {r.expected}, got {r.verdict}"
-            f" ({r.reason})" for r in results if not r.matches]
+    lines = []
+    for r in results:
+        if r.matches:
+            continue
+        what = (f"no verdict recorded (pending), measured {r.verdict}: write it in" if r.expected == "pending"
+                else f"expected {r.expected}, got {r.verdict}")
+        lines.append(f"{r.claim.id} on {r.plant}/gains={r.gains}: {what} ({r.reason})")
+    return lines
 
 
 def main(argv: list[str] | None = None) -> int:
