@@ -151,7 +151,7 @@ def test_wrong_expectation_exits_1_naming_it(tmp_path, capsys):
 def test_claims_table_for_reports(tmp_path):
     frame, markdown = claims_table([write(tmp_path, [BASE])], out=tmp_path)
     assert list(frame["claim"]) == ["cheap"] and frame.loc[0, "verdict"] in ("pass", "fail")
-    assert markdown.startswith("| claim | plant | gains | source |") and "cheap" in markdown
+    assert markdown.startswith("| claim | plant | gains | source says |") and "cheap" in markdown
 
 
 def test_fast_tier_of_qu2025(tmp_path, capsys):
@@ -194,3 +194,17 @@ def test_reference_output_is_current():
 def test_full_tier_of_qu2025(tmp_path, capsys):
     code, _, err = run_cli(capsys, "--out", tmp_path)
     assert code == 0, err
+
+
+def test_stored_runs_are_reused(tmp_path, capsys, monkeypatch):
+    path = write(tmp_path, [BASE])
+    first = run_cli(capsys, path, "--out", tmp_path / "out")
+    assert len(list((tmp_path / "out" / "cache").glob("*.parquet"))) == 2  # one per arm
+
+    def no_simulation(*args, **kwargs):
+        raise AssertionError("simulated although the configuration is stored")
+
+    monkeypatch.setattr("bench.claims.run.execute", no_simulation)
+    assert run_cli(capsys, path, "--out", tmp_path / "out")[0] == first[0]
+    with pytest.raises(AssertionError, match="simulated although"):
+        run_cli(capsys, path, "--out", tmp_path / "elsewhere")

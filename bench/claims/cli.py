@@ -43,6 +43,15 @@ def mismatches(results: list[CaseResult]) -> list[str]:
     return lines
 
 
+def _shown(path: Path) -> str:
+    """A file name relative to the working directory or the repository when inside it."""
+    path = path.resolve()
+    for base in (Path.cwd(), DEFAULT_FILE.parents[2]):
+        if path.is_relative_to(base):
+            return path.relative_to(base).as_posix()
+    return str(path)
+
+
 def main(argv: list[str] | None = None) -> int:
     """Console entry point; returns the exit status."""
     args = _parser().parse_args(argv)
@@ -61,7 +70,7 @@ def main(argv: list[str] | None = None) -> int:
     with_pd = table[PRINTED].to_string(index=False, max_colwidth=48)
     print(with_pd)
     name = "claims_fast" if args.fast else "claims"
-    title = f"Claims ({'fast tier' if args.fast else 'full tier'}): {', '.join(str(f) for f in files)}"
+    title = f"Claims ({'fast tier' if args.fast else 'full tier'}): {', '.join(_shown(f) for f in files)}"
     write_text(args.out / f"{name}.md", verdict_markdown(results, title))
     write_text(args.out / f"{name}.json", verdict_json(results))
     wrong = mismatches(results)

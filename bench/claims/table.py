@@ -12,6 +12,9 @@ from bench.claims.schema import CONF_DIR
 
 COLUMNS = ("claim", "plant", "gains", "source", "source says", "metric", "test", "effect [interval]",
            "adjusted p", "verdict", "expected", "matches", "reason")
+SHOWN = ("claim", "plant", "gains", "source says", "metric", "effect [interval]", "adjusted p", "verdict",
+         "expected", "matches")
+"""The columns of the Markdown table (source and reason are given per claim below it)."""
 
 
 def _num(x: float) -> str:
@@ -66,7 +69,7 @@ def markdown_table(frame: pd.DataFrame) -> str:
 
 def verdict_markdown(results: list[CaseResult], title: str = "Claims") -> str:
     """The verdict table and, per case, every cell that was judged (Markdown)."""
-    frame = verdict_table(results).drop(columns=["source says"])
+    frame = verdict_table(results)[list(SHOWN)]
     out = [f"# {title}", "", markdown_table(frame), "", "## Claims and cells", ""]
     seen = set()
     for r in results:
@@ -115,4 +118,4 @@ def claims_table(files=None, fast: bool = False, out=None) -> tuple[pd.DataFrame
     for path in files or [CONF_DIR / "claims" / "qu2025.yaml"]:
         results += check_file(path, fast=fast, out=out)
     frame = verdict_table(results)
-    return frame, markdown_table(frame.drop(columns=["source says"]))
+    return frame, markdown_table(frame[list(SHOWN)])
