@@ -8,11 +8,12 @@ import subprocess
 import sys
 import time
 
+import pandas as pd
 import pytest
 import yaml
 
 import bench
-from bench.claims import claims_table, cli, load_claims
+from bench.claims import claims_table, cli, load_claims, stored_table
 from bench.claims.run import gains_available
 from bench.claims.schema import FLAG, METRICS, TIME, VALUE, VERDICT, ClaimsFileError
 
@@ -148,10 +149,14 @@ def test_wrong_expectation_exits_1_naming_it(tmp_path, capsys):
     assert "differ from the expectation" in codes[wrong][2]
 
 
-def test_claims_table_for_reports(tmp_path):
+def test_claims_table_for_reports(tmp_path, capsys):
     frame, markdown = claims_table([write(tmp_path, [BASE])], out=tmp_path)
     assert list(frame["claim"]) == ["cheap"] and frame.loc[0, "verdict"] in ("pass", "fail")
     assert markdown.startswith("| claim | plant | gains | source says |") and "cheap" in markdown
+    run_cli(capsys, write(tmp_path, [BASE]), "--out", tmp_path)
+    stored, stored_md = stored_table(tmp_path / "claims.json")
+    pd.testing.assert_frame_equal(stored, frame)
+    assert stored_md == markdown
 
 
 def test_fast_tier_of_qu2025(tmp_path, capsys):

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import math
+from pathlib import Path
 
 import pandas as pd
 
@@ -42,17 +43,18 @@ def _says(text: str, width: int = 90) -> str:
 
 def verdict_table(results: list[CaseResult], short: bool = True) -> pd.DataFrame:
     """One row per claim and case: what the source says, the effect, adjusted p, verdict, expected."""
-    rows = []
-    for r in results:
-        rows.append({
-            "claim": r.claim.id, "plant": r.plant, "gains": r.gains, "source": r.claim.source,
-            "source says": _says(r.claim.sentence) if short else r.claim.sentence,
-            "metric": f"{r.claim.signal}.{r.claim.index}", "test": r.claim.test,
-            "effect [interval]": effect_text(r),
-            "adjusted p": _num(r.p_adjusted) if r.p_adjusted is not None else "-",
-            "verdict": r.verdict, "expected": r.expected, "matches": "yes" if r.matches else "NO",
-            "reason": r.reason,
-        })
+    return _frame(records(results), short)
+
+
+def _frame(items: list[dict], short: bool = True) -> pd.DataFrame:
+    rows = [{
+        "claim": i["claim"], "plant": i["plant"], "gains": i["gains"], "source": i["source"],
+        "source says": _says(i["sentence"]) if short else i["sentence"], "metric": i["metric"],
+        "test": i["test"], "effect [interval]": i["effect_text"],
+        "adjusted p": "-" if i["p_adjusted"] is None else _num(float(i["p_adjusted"])),
+        "verdict": i["verdict"], "expected": i["expected"], "matches": "yes" if i["matches"] else "NO",
+        "reason": i["reason"],
+    } for i in items]
     return pd.DataFrame(rows, columns=list(COLUMNS))
 
 
@@ -88,8 +90,8 @@ def verdict_markdown(results: list[CaseResult], title: str = "Claims") -> str:
     return "\n".join(out) + "\n"
 
 
-def verdict_json(results: list[CaseResult]) -> str:
-    """Every case with its cells, as JSON text (non-finite numbers as strings)."""
+def records(results: list[CaseResult]) -> list[dict]:
+    """Every case with its cells as plain data (non-finite numbers as strings), as in ``claims.json``."""
     def num(x):
         return None if x is None else (x if math.isfinite(x) else str(x))
 
@@ -101,11 +103,26 @@ def verdict_json(results: list[CaseResult]) -> str:
             "test": r.claim.test, "alpha": r.claim.alpha, "min_effect": r.claim.min_effect,
             "p": num(r.p), "p_adjusted": num(r.p_adjusted), "verdict": r.verdict, "expected": r.expected,
             "matches": r.matches, "reason": r.reason, "figure": r.figure, "configurations": r.configs,
+            "effect_text": effect_text(r),
             "cells": [{"label": c.label, "effect": num(c.effect), "low": num(c.low), "high": num(c.high),
                        "p": num(c.p), "n": c.n, "holds": c.holds, "refuted": c.refuted,
                        "reachable": c.reachable} for c in r.cells],
         })
-    return json.dumps(items, indent=1)
+    return items
+
+
+def verdict_json(results: list[CaseResult]) -> str:
+    """:func:`records` as JSON text (the ``claims.json`` file)."""
+    return json.dumps(records(results), indent=1)
+
+
+def stored_table(path: str | Path) -> tuple[pd.DataFrame, str]:
+    """The verdict table of a stored ``claims.json`` (nothing is simulated), as a DataFrame and Markdown.
+
+    For reports: ``stored_table("results/reference/claims/claims.json")``.
+    """
+    frame = _frame(json.loads(Path(path).read_text(encoding="utf-8")))
+    return frame, markdown_table(frame[list(SHOWN)])
 
 
 def claims_table(files=None, fast: bool = False, out=None) -> tuple[pd.DataFrame, str]:
