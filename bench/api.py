@@ -15,12 +15,23 @@ from hydra.utils import instantiate
 from omegaconf import DictConfig, OmegaConf
 
 from bench.metrics import compute_metrics
-from bench.registry import CONTROLLERS, ESTIMATORS, GUIDANCE
+from bench.registry import REGISTRIES, load_all, matrix_list
 from bench.simulate import simulate
 from bench.trajectory import Trajectory
 
 GROUPS = ("plant", "guidance", "controller", "estimator", "scenario", "disturbance", "sensors")
-_REGISTRIES = {"guidance": GUIDANCE, "controller": CONTROLLERS, "estimator": ESTIMATORS}
+MATRIX_RESOLVER = "depthbench.matrix"
+"""OmegaConf resolver: ``${depthbench.matrix:controller}`` is the comma-separated
+``CONTROLLERS.matrix_names()`` (used by ``conf/experiment/matrix.yaml``)."""
+
+
+def register_resolvers() -> None:
+    """Register depthbench's OmegaConf resolvers (done when this module is imported)."""
+    if not OmegaConf.has_resolver(MATRIX_RESOLVER):
+        OmegaConf.register_new_resolver(MATRIX_RESOLVER, matrix_list)
+
+
+register_resolvers()
 
 
 def compose_config(overrides: Sequence[str] = ()) -> DictConfig:
@@ -34,6 +45,7 @@ def compose_config(overrides: Sequence[str] = ()) -> DictConfig:
 
 def build(cfg: DictConfig) -> dict[str, Any]:
     """Instantiate every group of a composed configuration."""
+    load_all()  # plug-ins from other packages get their registered names (and any clash is reported)
     parts = {g: instantiate(cfg[g]) for g in GROUPS}
     parts["envelope"] = instantiate(cfg.envelope)
     return parts
@@ -84,8 +96,8 @@ def run(
                          ("estimator", estimator), ("scenario", scenario),
                          ("disturbance", disturbance), ("sensors", sensors)):
         if isinstance(value, str):
-            if group in _REGISTRIES:
-                _REGISTRIES[group].get(value)  # clear error listing valid names
+            if group in REGISTRIES:
+                REGISTRIES[group].get(value)  # clear error listing valid names
             names.append(f"{group}={value}")
         elif isinstance(value, type):
             objects[group] = value()

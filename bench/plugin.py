@@ -77,7 +77,13 @@ class ChannelSample:
 class Plugin:
     """Common behaviour: parameter introspection, repr, internal-state logging."""
 
+    #: the registered name, set by the registry (``bench.registry``) when it registers the class
     name: ClassVar[str] = "?"
+    #: whether ``+experiment=matrix`` includes this plug-in (``Registry.matrix_names``)
+    in_matrix: ClassVar[bool] = True
+    #: numeric hyper-parameters for which a negative value is valid (``bench.testing`` skips
+    #: its negative-value check for them; NaN must still be rejected)
+    signed_params: ClassVar[tuple[str, ...]] = ()
     #: names of internal signals exposed through :meth:`internals` (logged per step)
     internal_names: ClassVar[tuple[str, ...]] = ()
 
@@ -97,6 +103,10 @@ class Plugin:
 
     def label(self) -> str:
         """Row key such as ``proposed[tf=6]`` built from non-default parameters."""
+        if self.name == "?":  # a plug-in from another package, used before the registries loaded
+            from bench.registry import load_all
+
+            load_all()
         sig = inspect.signature(type(self).__init__)
         changed = [
             f"{k}={np.asarray(v).tolist() if isinstance(v, np.ndarray) else v}"

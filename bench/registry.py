@@ -1,45 +1,117 @@
 """Name-to-class registries for guidance laws, controllers and estimators.
 
-Plug-ins register themselves with a decorator::
+Built-in plug-ins register themselves with a decorator::
 
     @GUIDANCE.register("proposed")
     class ProposedGuidance(Guidance): ...
 
-and the Python API accepts either a registered name or a class (as SciPy's
+Plug-ins from other packages declare an entry point in the group of their kind
+(``depthbench.guidance``, ``depthbench.controllers``, ``depthbench.estimators``):
+the entry point's name is the registered name, its value the class, e.g. in the
+plug-in's ``pyproject.toml``::
+
+    [project.entry-points."depthbench.controllers"]
+    mine = "my_package.mine:MyController"
+
+The Python API accepts either a registered name or a class (as SciPy's
 ``solve_ivp(method=...)``).  This module imports nothing from the plug-in
-packages; :func:`load_all` imports them so that every built-in is registered.
+packages until a registry is first asked for its names: :func:`load_all` then
+imports the built-ins and the entry points, once.  A name clash or a plug-in
+that cannot be loaded raises :class:`PluginError` naming the package and the
+entry point.
 """
 
 from __future__ import annotations
 
 import importlib
-from collections.abc import Iterator
+import importlib.util
+from collections.abc import Callable, Iterable, Iterator
+from importlib.metadata import EntryPoint, entry_points
+
+from bench.plugin import Controller, Estimator, Guidance
+
+#: entry-point group naming a plug-in package's Hydra config package (see ``hydra_plugins``)
+CONF_GROUP = "depthbench.conf"
+
+
+class PluginError(Exception):
+    """An installed plug-in cannot be used: a name clash, an import error or a wrong base class."""
+
+
+def _origin(ep: EntryPoint) -> str:
+    """``package 'x' (entry point 'name = value' in group 'g')`` for error messages."""
+    dist = ep.dist.name if ep.dist is not None else "<unknown package>"
+    return f"package {dist!r} (entry point '{ep.name} = {ep.value}' in group {ep.group!r})"
 
 
 class Registry:
-    """A mapping from names to plug-in classes of one kind."""
+    """A mapping from names to plug-in classes of one kind.
 
-    def __init__(self, kind: str, package: str) -> None:
+    Parameters
+    ----------
+    kind : str
+        The kind, as used in messages and config groups (``"controller"``).
+    package : str
+        The built-in package whose import registers the built-ins.
+    group : str
+        The entry-point group of plug-ins from other packages.
+    base : type
+        The base class every plug-in of this kind derives from.
+    """
+
+    def __init__(self, kind: str, package: str, group: str, base: type) -> None:
         self.kind = kind
         self.package = package
+        self.group = group
+        self.base = base
         self._classes: dict[str, type] = {}
+        self._origins: dict[str, str] = {}
 
-    def register(self, name: str):
-        """Class decorator adding ``cls`` under ``name``."""
+    def register(self, name: str) -> Callable[[type], type]:
+        """Class decorator adding a built-in ``cls`` under ``name``."""
 
         def deco(cls: type) -> type:
-            if name in self._classes and self._classes[name] is not cls:
-                raise ValueError(f"{self.kind} {name!r} is already registered")
-            self._classes[name] = cls
-            cls.name = name
+            self._add(name, cls, f"built-in {cls.__module__}.{cls.__qualname__}")
             return cls
 
         return deco
 
+    def _add(self, name: str, cls: type, origin: str) -> None:
+        if name in self._classes and self._classes[name] is not cls:
+            raise PluginError(f"{self.kind} {name!r} of {origin} clashes with the {self.kind} of the same "
+                              f"name from {self._origins[name]}; rename one of the entry points")
+        self._classes[name] = cls
+        self._origins[name] = origin
+        cls.name = name
+
+    def add_entry_points(self, eps: Iterable[EntryPoint]) -> None:
+        """Load and register plug-ins from entry points, with a clear error for a broken one."""
+        for ep in sorted(eps, key=lambda e: (e.name, e.value)):
+            origin = _origin(ep)
+            try:
+                cls = ep.load()
+            except Exception as exc:
+                raise PluginError(f"{self.kind} plug-in {ep.name!r} of {origin} cannot be loaded: "
+                                  f"{type(exc).__name__}: {exc}") from None
+            if not (isinstance(cls, type) and issubclass(cls, self.base)):
+                raise PluginError(f"{self.kind} plug-in {ep.name!r} of {origin} is {cls!r}, not a subclass "
+                                  f"of {self.base.__module__}.{self.base.__name__}")
+            self._add(ep.name, cls, origin)
+
     def names(self) -> list[str]:
-        """Sorted registered names."""
+        """Sorted registered names (built-ins and installed plug-ins)."""
         load_all()
         return sorted(self._classes)
+
+    def matrix_names(self) -> list[str]:
+        """Sorted names whose class joins ``+experiment=matrix`` (``in_matrix = True``)."""
+        load_all()
+        return sorted(n for n, cls in self._classes.items() if getattr(cls, "in_matrix", True))
+
+    def origin(self, name: str) -> str:
+        """Where ``name`` comes from: a built-in module or an installed package's entry point."""
+        self.get(name)
+        return self._origins[name]
 
     def get(self, name_or_class) -> type:
         """Resolve a name or a class to a class, listing valid names on failure."""
@@ -61,18 +133,48 @@ class Registry:
         return name in self._classes
 
 
-GUIDANCE = Registry("guidance", "guidance")
-CONTROLLERS = Registry("controller", "controllers")
-ESTIMATORS = Registry("estimator", "estimators")
+GUIDANCE = Registry("guidance", "guidance", "depthbench.guidance", Guidance)
+CONTROLLERS = Registry("controller", "controllers", "depthbench.controllers", Controller)
+ESTIMATORS = Registry("estimator", "estimators", "depthbench.estimators", Estimator)
+#: the registries by config group
+REGISTRIES = {"guidance": GUIDANCE, "controller": CONTROLLERS, "estimator": ESTIMATORS}
 
 _loaded = False
+_error: PluginError | None = None
 
 
 def load_all() -> None:
-    """Import the built-in plug-in packages so that they register themselves."""
-    global _loaded
+    """Register the built-ins and every installed plug-in (once; a failure is raised at every call)."""
+    global _loaded, _error
+    if _error is not None:
+        raise _error
     if _loaded:
         return
     _loaded = True
-    for reg in (GUIDANCE, CONTROLLERS, ESTIMATORS):
-        importlib.import_module(reg.package)
+    try:
+        for reg in REGISTRIES.values():
+            importlib.import_module(reg.package)
+        for reg in REGISTRIES.values():
+            reg.add_entry_points(entry_points(group=reg.group))
+        check_config_packages(entry_points(group=CONF_GROUP))
+    except PluginError as exc:
+        _error = exc
+        raise
+
+
+def check_config_packages(eps: Iterable[EntryPoint]) -> None:
+    """Each ``depthbench.conf`` entry point must name an importable package (Hydra's search path)."""
+    for ep in eps:
+        try:
+            found = importlib.util.find_spec(ep.value) is not None
+        except (ImportError, ValueError) as exc:
+            raise PluginError(f"config package of {_origin(ep)} cannot be found: {exc}") from None
+        if not found:
+            raise PluginError(f"config package {ep.value!r} of {_origin(ep)} is not importable")
+
+
+def matrix_list(kind: str) -> str:
+    """Comma-separated :meth:`Registry.matrix_names` of ``kind`` (the ``depthbench.matrix`` resolver)."""
+    if kind not in REGISTRIES:
+        raise ValueError(f"depthbench.matrix: unknown kind {kind!r}; valid ones are {sorted(REGISTRIES)}")
+    return ",".join(REGISTRIES[kind].matrix_names())

@@ -75,6 +75,7 @@ class ADRC(Controller):
     """
 
     internal_names = ("z1", "z2", "z3")
+    signed_params = ("d0",)  # an elevator offset (rad): negative values are valid
 
     def __init__(
         self,

@@ -56,6 +56,8 @@ class PD(Controller):
     tuning. Proc. American Control Conference (pole placement at ``-omega``).
     """
 
+    signed_params = ("bias",)  # an elevator offset (rad): negative values are valid
+
     def __init__(
         self,
         kp: float | None = None,
@@ -80,7 +82,7 @@ class PD(Controller):
         check_positive("pd controller", kp=self.kp_)
         if not (np.isfinite(self.kd_) and self.kd_ >= 0):
             raise ValueError(f"pd controller: kd must be a finite number >= 0, got {self.kd!r}")
-        self.bias_ = initial_elevator(plant, self.bias)
+        self.bias_ = initial_elevator(plant, self.bias, name="bias")
         self.delta_max_ = plant.delta_max
         self.batch_ = batch
 

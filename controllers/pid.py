@@ -62,6 +62,7 @@ class PID(Controller):
     """
 
     internal_names = ("integral",)
+    signed_params = ("d0",)  # an elevator offset (rad): negative values are valid
 
     def __init__(
         self,

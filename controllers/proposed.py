@@ -48,6 +48,7 @@ class ProposedController(Controller):
     """
 
     internal_names = ("D_hat", "theta_dd_des")
+    signed_params = ("d0",)  # an elevator offset (rad): negative values are valid
 
     def __init__(
         self,
@@ -96,8 +97,8 @@ class ProposedController(Controller):
         return {"D_hat": self.d_hat_, "theta_dd_des": self.acc_}
 
 
-def initial_elevator(plant, d0: str | float) -> float:
-    """Resolve an initial integrator value: ``"trim"`` or a number (rad)."""
+def initial_elevator(plant, d0: str | float, name: str = "d0") -> float:
+    """Resolve an initial integrator value: ``"trim"`` or a number (rad); errors name parameter ``name``."""
     if isinstance(d0, str) and d0 == "trim":
         return plant.trim()[1]
     try:
@@ -105,5 +106,5 @@ def initial_elevator(plant, d0: str | float) -> float:
     except (TypeError, ValueError):
         value = math.nan
     if not math.isfinite(value):
-        raise ValueError(f"initial elevator d0 must be 'trim' or a finite number in rad, got {d0!r}")
+        raise ValueError(f"initial elevator {name} must be 'trim' or a finite number in rad, got {d0!r}")
     return value

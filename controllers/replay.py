@@ -58,6 +58,8 @@ class Replay(Controller):
     Prestero (2001), chapter 6 (simulation against REMUS field data).
     """
 
+    in_matrix = False  # open loop: not a method to compare in +experiment=matrix
+
     def __init__(self, file: str | None = None, relative_to_trim: bool = True) -> None:
         self.file = file
         self.relative_to_trim = relative_to_trim

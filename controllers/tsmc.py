@@ -77,6 +77,7 @@ class TSMC(Controller):
     """
 
     internal_names = ("s",)
+    signed_params = ("bias",)  # an elevator offset (rad): negative values are valid
 
     def __init__(
         self,
@@ -101,7 +102,8 @@ class TSMC(Controller):
     def reset(self, plant, h: float, batch: int) -> None:
         check_positive("tsmc controller", h=h)
         p, q = self.p, self.q
-        if not (int(p) == p and int(q) == q and p % 2 == 1 and q % 2 == 1 and 1 < p / q < 2):
+        if not (math.isfinite(p) and math.isfinite(q) and int(p) == p and int(q) == q
+                and p % 2 == 1 and q % 2 == 1 and 1 < p / q < 2):
             raise ValueError(f"tsmc controller: p and q must be odd integers with 1 < p/q < 2, "
                              f"got p={p!r}, q={q!r}")
         self.ratio_ = p / q
@@ -111,7 +113,7 @@ class TSMC(Controller):
         self.b_ = b
         omega = rule_frequency("pd", self.bandwidth_tc, self.bandwidth_sigma)
         self.omega_ = omega
-        self.bias_ = initial_elevator(plant, self.bias)
+        self.bias_ = initial_elevator(plant, self.bias, name="bias")
         self.k_ = abs(b) * (plant.delta_max + abs(self.bias_)) if self.k is None else float(self.k)
         self.phi_ = self.k_ / omega**2 if self.phi is None else float(self.phi)
         self.beta_ = omega**self.ratio_ if self.beta is None else float(self.beta)

@@ -127,5 +127,15 @@ def pattern_frequency(pattern: str, bandwidth: float) -> float:
 
 
 def rule_frequency(pattern: str, tc: float = 9.0, sigma: float | None = None) -> float:
-    """``omega`` of ``pattern`` under the shared rule (same bandwidth as the proposed law)."""
+    """``omega`` of ``pattern`` under the shared rule (same bandwidth as the proposed law).
+
+    ``tc`` and ``sigma`` are the controllers' ``bandwidth_tc`` and ``bandwidth_sigma``, the names
+    its errors use.
+    """
+    given = {"bandwidth_tc": tc} if sigma is None else {"bandwidth_tc": tc, "bandwidth_sigma": sigma}
+    for name, value in given.items():
+        v = np.asarray(value, dtype=float)
+        if not (np.all(np.isfinite(v)) and np.all(v > 0)):
+            raise ValueError(f"{pattern} bandwidth rule: {name} must be a positive finite number, "
+                             f"got {value!r}")
     return pattern_frequency(pattern, target_bandwidth(tc, sigma))

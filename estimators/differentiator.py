@@ -77,7 +77,7 @@ class Differentiator(Estimator):
         check_positive("differentiator", td=self.td, h=h)
         for name in ("k", "n_filter"):
             v = getattr(self, name)
-            if int(v) != v:
+            if not (math.isfinite(v) and int(v) == v):
                 raise ValueError(f"differentiator: {name} must be an integer, got {v!r}")
         if self.k < 3:
             raise ValueError(f"differentiator: k must be at least 3 for a quadratic fit, got {self.k}")

@@ -1,0 +1,1 @@
+"""Hydra configs of the example plug-in (entry point ``depthbench.conf``): ``controller/pidf.yaml``."""
