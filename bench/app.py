@@ -23,6 +23,7 @@ from omegaconf import DictConfig
 
 from bench.api import build, execute, resolved_yaml
 from bench.metrics import summarise
+from bench.registry import PluginError, load_all
 from bench.results import write_table, write_text, write_versions
 
 log = logging.getLogger("depthbench")
@@ -173,6 +174,10 @@ def sweeper_fallback(argv: list[str]) -> list[str]:
 
 def main() -> None:
     """Console-script entry point."""
+    try:
+        load_all()  # a broken or clashing installed plug-in: one line naming its package, no traceback
+    except PluginError as exc:
+        sys.exit(f"depthbench: {exc}")
     sys.argv.extend(sweeper_fallback(sys.argv[1:]))
     app()
 

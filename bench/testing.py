@@ -364,20 +364,13 @@ def check_finite_outputs(ctx: Context) -> None:
                 ctx.fail(f"internal signal {key!r} is not finite{where}")
 
 
-@check("batch_invariance")
-def check_batch_invariance(ctx: Context) -> None:
-    """Run ``i`` of a batch equals the same inputs run alone (to 1e-12)."""
-    sig = ctx.inputs(BATCH)
-    for channel in ctx.channels():
-        out, internals = ctx.run(ctx.make(), sig, channel)
-        for i in range(BATCH):
-            alone = {k: v[i:i + 1] for k, v in sig.items()}
-            out_i, int_i = ctx.run(ctx.make(), alone, channel)
-            np.testing.assert_allclose(out[:, i:i + 1], out_i, rtol=1e-12, atol=1e-12,
-                                       err_msg=f"run {i} of {BATCH} differs from the run alone")
-            for key in internals:
-                np.testing.assert_allclose(internals[key][i:i + 1], int_i[key], rtol=1e-12, atol=1e-12,
-                                           err_msg=f"internal {key!r} of run {i} differs from the run alone")
+def assert_close(actual: np.ndarray, desired: np.ndarray, what: str, tol: float = 0.0) -> None:
+    """Fail with a one-line message when ``|actual - desired| > tol (1 + |desired|)`` anywhere."""
+    diff = np.abs(np.asarray(actual, dtype=float) - np.asarray(desired, dtype=float))
+    bad = ~(diff <= tol * (1.0 + np.abs(desired)))
+    if np.any(bad):
+        first = tuple(int(i) for i in np.argwhere(bad)[0])
+        raise AssertionError(f"{what}: they differ by up to {np.nanmax(diff):.3g} (first at index {first})")
 
 
 @check("determinism")
@@ -387,9 +380,24 @@ def check_determinism(ctx: Context) -> None:
     for channel in ctx.channels():
         out1, int1 = ctx.run(ctx.make(), sig, channel)
         out2, int2 = ctx.run(ctx.make(), sig, channel)
-        np.testing.assert_array_equal(out1, out2, err_msg="two identical runs differ")
+        assert_close(out2, out1, "two identical runs differ")
         for key in int1:
-            np.testing.assert_array_equal(int1[key], int2[key], err_msg=f"internal {key!r} differs")
+            assert_close(int2[key], int1[key], f"internal {key!r} of two identical runs differs")
+
+
+@check("batch_invariance")
+def check_batch_invariance(ctx: Context) -> None:
+    """Run ``i`` of a batch equals the same inputs run alone (to 1e-12)."""
+    sig = ctx.inputs(BATCH)
+    for channel in ctx.channels():
+        out, internals = ctx.run(ctx.make(), sig, channel)
+        for i in range(BATCH):
+            alone = {k: v[i:i + 1] for k, v in sig.items()}
+            out_i, int_i = ctx.run(ctx.make(), alone, channel)
+            assert_close(out[:, i:i + 1], out_i, f"run {i} of {BATCH} differs from the run alone", 1e-12)
+            for key in internals:
+                assert_close(internals[key][i:i + 1], int_i[key],
+                             f"internal {key!r} of run {i} differs from the run alone", 1e-12)
 
 
 @check("reset_restarts")
@@ -400,7 +408,7 @@ def check_reset_restarts(ctx: Context) -> None:
         plugin = ctx.make()
         out1, _ = ctx.run(plugin, sig, channel)
         out2, _ = ctx.run(plugin, sig, channel)
-        np.testing.assert_array_equal(out1, out2, err_msg="a second reset() did not restart the plug-in")
+        assert_close(out2, out1, "a second reset() did not restart the plug-in: the outputs")
 
 
 def numeric_params(ctx: Context) -> list[str]:
