@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import logging
 import os
 import subprocess
 import sys
@@ -9,6 +10,7 @@ import warnings
 from pathlib import Path
 
 import numpy as np
+import pytest
 from omegaconf import OmegaConf
 
 import plants
@@ -32,9 +34,10 @@ def trimmed_plant(name: str = "remus100", **overrides) -> plants.VerticalPlane:
     return plant
 
 
-def cli(args, cwd, check=True) -> subprocess.CompletedProcess:
-    """Run ``python -m bench *args`` in ``cwd``; with ``check``, fail the test on a non-zero exit."""
-    env = dict(os.environ, HYDRA_FULL_ERROR="0")
+def cli(args, cwd, check=True, env: dict[str, str] | None = None) -> subprocess.CompletedProcess:
+    """Run ``python -m bench *args`` in ``cwd`` (``env``: extra variables); with ``check``, fail the
+    test on a non-zero exit."""
+    env = dict(os.environ, HYDRA_FULL_ERROR="0", **(env or {}))
     proc = subprocess.run([sys.executable, "-m", "bench", *args], cwd=cwd, env=env,
                           capture_output=True, text=True, timeout=300)
     if check:
@@ -50,3 +53,16 @@ def assert_same_run(a, i, b, j):
     assert a.status[i] == b.status[j] and a.message[i] == b.message[j]
     np.testing.assert_array_equal(a.t_fail[i], b.t_fail[j])
     assert a.seeds[i] == b.seeds[j]
+
+
+@pytest.fixture
+def restore_logging():
+    """Hydra's launcher configures the root logger (with a file in the sweep folder): undo it."""
+    root = logging.getLogger()
+    handlers, level = list(root.handlers), root.level
+    yield
+    for h in root.handlers:
+        if h not in handlers:
+            h.close()
+    root.handlers[:] = handlers
+    root.setLevel(level)

@@ -13,7 +13,7 @@ from hydra.utils import instantiate
 
 import bench
 from bench.api import GROUPS, build
-from bench.registry import CONTROLLERS, ESTIMATORS, GUIDANCE
+from bench.registry import REGISTRIES
 from guidance.proposed import ProposedGuidance
 
 CONF = Path(__file__).resolve().parents[1] / "conf"
@@ -33,10 +33,15 @@ def test_every_config_option_composes_and_instantiates(group):
             assert obj is not None
 
 
-def test_registries_match_config_files():
-    assert set(GUIDANCE.names()) == set(options("guidance"))
-    assert set(CONTROLLERS.names()) == set(options("controller"))
-    assert set(ESTIMATORS.names()) == set(options("estimator"))
+@pytest.mark.parametrize("group", sorted(REGISTRIES))
+def test_registries_match_config_files(group):
+    """Every built-in has its file in conf/, and every registered name (installed plug-ins too) composes."""
+    reg = REGISTRIES[group]
+    assert {n for n in reg.names() if reg.origin(n).startswith("built-in ")} == set(options(group))
+    with initialize_config_module(config_module="conf", version_base="1.3"):
+        for name in reg.names():
+            cfg = compose(config_name="config", overrides=[f"{group}={name}"])
+            assert type(instantiate(cfg[group])) is reg.get(name)
 
 
 def test_default_composition_is_the_paper_cascade():

@@ -2,14 +2,13 @@
 
 from __future__ import annotations
 
-import logging
 import pickle
 import sys
 from pathlib import Path
 
 import pandas as pd
 import pytest
-from _support import cli
+from _support import cli, restore_logging  # noqa: F401 (a fixture)
 from hydra._internal.config_loader_impl import ConfigLoaderImpl
 from hydra.core.hydra_config import HydraConfig
 from hydra.errors import ConfigCompositionException
@@ -20,19 +19,6 @@ from bench.app import SWEEPER_PLUGIN, sweeper_fallback
 from hydra_plugins.depthbench_sweeper.depthbench_sweeper import DepthbenchSweeper, PrecomposedConfigLoader
 
 SHORT = ["scenario.duration=12", "scenario.final_window=6", "plot=false"]
-
-
-@pytest.fixture
-def restore_logging():
-    """Hydra's launcher configures the root logger (with a file in the sweep folder): undo it."""
-    root = logging.getLogger()
-    handlers, level = list(root.handlers), root.level
-    yield
-    for h in root.handlers:
-        if h not in handlers:
-            h.close()
-    root.handlers[:] = handlers
-    root.setLevel(level)
 
 
 def sweep_in_process(tmp_path: Path, overrides: list[str], task=None) -> list:
