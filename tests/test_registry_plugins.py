@@ -23,7 +23,7 @@ from hydra.test_utils.test_utils import SweepTaskFunction
 
 from bench.api import compose_config
 from bench.plugin import Controller
-from bench.registry import CONTROLLERS, GUIDANCE, PluginError, Registry, matrix_list
+from bench.registry import CONTROLLERS, GUIDANCE, PluginError, Registry, check_config_packages, matrix_list
 from hydra_plugins.depthbench_searchpath.depthbench_searchpath import DepthbenchSearchPathPlugin
 
 SHORT = ["scenario.duration=12", "scenario.final_window=6", "plot=false"]
@@ -163,6 +163,15 @@ def test_a_name_clash_between_two_packages_names_both(tmp_path, monkeypatch):
         reg.add_entry_points(eps_of("fake-plugin", reg.group))
 
 
+def test_a_config_package_that_cannot_be_imported_names_its_package(tmp_path, monkeypatch):
+    fake_dist(tmp_path, "confless-plugin", {"depthbench.conf": {"confless": "no_such_conf_xyz"}})
+    monkeypatch.syspath_prepend(tmp_path)
+    with pytest.raises(PluginError, match=r"config package 'no_such_conf_xyz' of package 'confless-plugin' "
+                                          r"\(entry point 'confless = no_such_conf_xyz' in group "
+                                          r"'depthbench.conf'\) is not importable"):
+        check_config_packages(eps_of("confless-plugin", "depthbench.conf"))
+
+
 def test_matrix_names_leave_out_plugins_that_opt_out():
     assert "replay" in CONTROLLERS.names() and "replay" not in CONTROLLERS.matrix_names()
     assert set(CONTROLLERS.matrix_names()) == {n for n in CONTROLLERS.names() if CONTROLLERS.get(n).in_matrix}
@@ -244,3 +253,11 @@ def test_a_matrix_sweep_runs_every_registered_controller(tmp_path, sweeper):
     assert labels == [f"controller={c},guidance=los" for c in expected]
     classes = [CONTROLLERS.get(c) for c in expected]
     assert [t for _, t in seen] == [f"{c.__module__}.{c.__qualname__}" for c in classes]
+
+
+def test_ci_installs_the_example_plugin_with_the_readmes_test_command():
+    root = Path(__file__).resolve().parents[1]
+    command = (root / ".ci/run").read_text().strip().splitlines()[-1]
+    assert "pip install ./examples/depthbench-example-controller && pytest -q" in command
+    assert f"```bash\n{command}\n```" in (root / "README.md").read_text()
+    assert (root / "examples/depthbench-example-controller/pyproject.toml").is_file()
