@@ -28,7 +28,7 @@ from hydra_plugins.depthbench_searchpath.depthbench_searchpath import Depthbench
 
 SHORT = ["scenario.duration=12", "scenario.final_window=6", "plot=false"]
 # load the real registries now, before any test puts a fake distribution on the path
-INSTALLED_CONTROLLERS = CONTROLLERS.names()
+CONTROLLERS.names()
 
 CONTROLLER_MODULE = '''
 import numpy as np
