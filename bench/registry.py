@@ -68,10 +68,12 @@ class Registry:
         self._origins: dict[str, str] = {}
 
     def register(self, name: str) -> Callable[[type], type]:
-        """Class decorator adding a built-in ``cls`` under ``name``."""
+        """Class decorator adding ``cls`` under ``name`` (the built-ins' way; also works in a notebook)."""
 
         def deco(cls: type) -> type:
-            self._add(name, cls, f"built-in {cls.__module__}.{cls.__qualname__}")
+            where = f"{cls.__module__}.{cls.__qualname__}"
+            builtin = cls.__module__.startswith(f"{self.package}.")
+            self._add(name, cls, f"built-in {where}" if builtin else f"class {where} (registered in code)")
             return cls
 
         return deco
@@ -79,7 +81,7 @@ class Registry:
     def _add(self, name: str, cls: type, origin: str) -> None:
         if name in self._classes and self._classes[name] is not cls:
             raise PluginError(f"{self.kind} {name!r} of {origin} clashes with the {self.kind} of the same "
-                              f"name from {self._origins[name]}; rename one of the entry points")
+                              f"name from {self._origins[name]}; rename one of them")
         self._classes[name] = cls
         self._origins[name] = origin
         cls.name = name
