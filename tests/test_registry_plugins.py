@@ -21,6 +21,7 @@ from hydra import compose, initialize_config_module
 from hydra.core.hydra_config import HydraConfig
 from hydra.test_utils.test_utils import SweepTaskFunction
 
+from bench import registry
 from bench.api import compose_config
 from bench.plugin import Controller
 from bench.registry import CONTROLLERS, GUIDANCE, PluginError, Registry, check_config_packages, matrix_list
@@ -128,6 +129,18 @@ def test_a_plugin_that_cannot_be_imported_names_its_package(tmp_path, monkeypatc
         "controller plug-in 'bad' of package 'broken-plugin' (entry point 'bad = no_such_module_xyz:Law' in "
         "group 'depthbench.controllers') cannot be loaded: ModuleNotFoundError: No module named "
         "'no_such_module_xyz'")
+
+
+def test_load_all_reports_a_broken_plugin_at_every_call(tmp_path, monkeypatch):
+    fake_dist(tmp_path, "broken-plugin", {"depthbench.controllers": {"bad": "no_such_module_xyz:Law"}})
+    monkeypatch.syspath_prepend(tmp_path)
+    fresh = {kind: Registry(r.kind, r.package, r.group, r.base) for kind, r in registry.REGISTRIES.items()}
+    monkeypatch.setattr(registry, "REGISTRIES", fresh)
+    monkeypatch.setattr(registry, "_loaded", False)
+    monkeypatch.setattr(registry, "_error", None)
+    for _ in range(2):  # not only the first time
+        with pytest.raises(PluginError, match="package 'broken-plugin'"):
+            registry.load_all()
 
 
 def test_a_plugin_of_the_wrong_kind_names_its_package(tmp_path, monkeypatch):
