@@ -11,7 +11,6 @@ law-specific tests that follow are not generic.
 from __future__ import annotations
 
 import math
-import re
 
 import numpy as np
 import pytest
