@@ -20,7 +20,7 @@ plot: true              # write figure.png (Fig. 3 style)
 report_figures: true    # a sweep's report (bench.report, <sweep>/report/) draws its figures
 results_dir: results    # where runs and sweeps are written (relative to the working directory)
 envelope:
-  _target_: bench.simulate.Envelope
+  _target_: bench.envelope.Envelope
   max_pitch_deg: 80.0
   max_depth_error: 50.0
 

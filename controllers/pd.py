@@ -56,6 +56,8 @@ class PD(Controller):
     tuning. Proc. American Control Conference (pole placement at ``-omega``).
     """
 
+    signed_params = ("bias",)  # an elevator offset (rad): negative values are valid
+
     def __init__(
         self,
         kp: float | None = None,
@@ -74,16 +76,26 @@ class PD(Controller):
         check_positive("pd controller", h=h)
         b = plant.params.pitch_input_gain()
         omega = rule_frequency("pd", self.bandwidth_tc, self.bandwidth_sigma)
-        self.omega_ = omega
         self.kp_ = -omega**2 / b if self.kp is None else float(self.kp)
         self.kd_ = -2.0 * omega / b if self.kd is None else float(self.kd)
         check_positive("pd controller", kp=self.kp_)
         if not (np.isfinite(self.kd_) and self.kd_ >= 0):
             raise ValueError(f"pd controller: kd must be a finite number >= 0, got {self.kd!r}")
-        self.bias_ = initial_elevator(plant, self.bias)
+        self.bias_ = initial_elevator(plant, self.bias, name="bias")
         self.delta_max_ = plant.delta_max
-        self.batch_ = batch
 
     def step(self, t: float, obs: Observation) -> np.ndarray:
         raw = self.bias_ + self.kp_ * obs.theta_e + self.kd_ * obs.theta_e_dot
         return np.clip(raw, -self.delta_max_, self.delta_max_)
+
+    def linearise(self):
+        """The law about its bias, unsaturated (after :meth:`reset`): ``delta = kp theta_e + kd theta_e_dot``.
+
+        Returns
+        -------
+        control.StateSpace
+            No state; inputs ``theta_e, theta_e_dot``; output ``delta`` (see :mod:`bench.linear`).
+        """
+        from bench.linear import error_controller_system
+
+        return error_controller_system(None, None, None, [[self.kp_, self.kd_]], [])

@@ -62,6 +62,7 @@ class PID(Controller):
     """
 
     internal_names = ("integral",)
+    signed_params = ("d0",)  # an elevator offset (rad): negative values are valid
 
     def __init__(
         self,
@@ -85,7 +86,6 @@ class PID(Controller):
         check_positive("pid controller", h=h)
         b = plant.params.pitch_input_gain()
         omega = rule_frequency("pid", self.bandwidth_tc, self.bandwidth_sigma)
-        self.omega_ = omega
         self.kp_ = -3.0 * omega**2 / b if self.kp is None else float(self.kp)
         self.ki_ = -(omega**3) / b if self.ki is None else float(self.ki)
         self.kd_ = -3.0 * omega / b if self.kd is None else float(self.kd)
@@ -114,3 +114,19 @@ class PID(Controller):
 
     def internals(self) -> dict[str, np.ndarray]:
         return {"integral": self.integral_}
+
+    def linearise(self):
+        """The law about trim, unsaturated (no tracking term) (after :meth:`reset`), continuous time.
+
+        ``delta = kp theta_e + integral + kd theta_e_dot``, ``d integral / dt = ki theta_e``.
+
+        Returns
+        -------
+        control.StateSpace
+            State ``integral``; inputs ``theta_e, theta_e_dot``; output ``delta``
+            (see :mod:`bench.linear`).
+        """
+        from bench.linear import error_controller_system
+
+        return error_controller_system([[0.0]], [[self.ki_, 0.0]], [[1.0]], [[self.kp_, self.kd_]],
+                                       ["integral"])

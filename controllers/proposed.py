@@ -48,6 +48,7 @@ class ProposedController(Controller):
     """
 
     internal_names = ("D_hat", "theta_dd_des")
+    signed_params = ("d0",)  # an elevator offset (rad): negative values are valid
 
     def __init__(
         self,
@@ -95,9 +96,27 @@ class ProposedController(Controller):
     def internals(self) -> dict[str, np.ndarray]:
         return {"D_hat": self.d_hat_, "theta_dd_des": self.acc_}
 
+    def linearise(self):
+        """The law about trim, unsaturated (after :meth:`reset`), continuous time.
 
-def initial_elevator(plant, d0: str | float) -> float:
-    """Resolve an initial integrator value: ``"trim"`` or a number (rad)."""
+        ``delta = M_theta acc + D_hat`` and ``d D_hat / dt = sigma M_theta acc`` with
+        ``acc = -6 theta_e / t_c^2 - 4 theta_e_dot / t_c``; ``delta`` and ``D_hat``
+        are deviations from the trim elevator.
+
+        Returns
+        -------
+        control.StateSpace
+            State ``D_hat``; inputs ``theta_e, theta_e_dot``; output ``delta`` (see :mod:`bench.linear`).
+        """
+        from bench.linear import error_controller_system
+
+        acc = (-self.c6_, -self.c4_)  # gains per run (arrays) give a 3-D matrix: a clear error
+        return error_controller_system([[0.0]], [[self.sigma_ * self.m_theta_ * g for g in acc]], [[1.0]],
+                                       [[self.m_theta_ * g for g in acc]], ["D_hat"])
+
+
+def initial_elevator(plant, d0: str | float, name: str = "d0") -> float:
+    """Resolve an initial integrator value: ``"trim"`` or a number (rad); errors name parameter ``name``."""
     if isinstance(d0, str) and d0 == "trim":
         return plant.trim()[1]
     try:
@@ -105,5 +124,5 @@ def initial_elevator(plant, d0: str | float) -> float:
     except (TypeError, ValueError):
         value = math.nan
     if not math.isfinite(value):
-        raise ValueError(f"initial elevator d0 must be 'trim' or a finite number in rad, got {d0!r}")
+        raise ValueError(f"initial elevator {name} must be 'trim' or a finite number in rad, got {d0!r}")
     return value
