@@ -218,10 +218,11 @@ def test_real_sweep_report(tmp_path):
     md = (out / "table.md").read_text()
     assert "| guidance.tf |" in md and "| proposed | proposed | 6 | 2/2 |" in md
     page = (out / "report.md").read_text()
-    for part in ("## Setup", "## Methods, gains and their provenance", "tf        = 10 s : the paper's value",
+    for part in ("## Setup", "## Methods, gains and their provenance", "tf        = 10 s :",
                  "Derived in `reset()` on remus100", "`m_theta_ = ",
-                 "## Versions", "git commit", "![fig4_time](fig4_time.png)", "## Linear analysis"):
-        assert part in page, part
+                 "## Versions", "git commit", "![fig4_time](fig4_time.png)", "## Linear analysis",
+                 "pitch poles [1/s]", "| remus100 | proposed | proposed | **no** | **no** |"):
+        assert part in page, part  # the paper's cascade at tc = 9 s: unstable pitch loop and cascade
     assert (tmp_path / "s" / "report" / "table.md").read_text() == md  # same code in the callback
 
 
@@ -239,6 +240,8 @@ def test_matrix_report_draws_heat_maps_with_marked_cells(tmp_path):
     assert "fig4_time.png" not in heat  # synthetic jobs store no bands: no time series
     md = (out / "table.md").read_text()
     assert "† diverged 4/4 (at 50.0–53.0 s)" in md and "| proposed | adrc | 0/4 | n/a |" in md
+    page = (out / "report.md").read_text()  # synthetic configurations cannot be built: said, not raised
+    assert "Not analysed: remus100 + proposed + proposed: " in page
 
 
 def test_linear_section_without_analyse_says_so(sweep, monkeypatch):

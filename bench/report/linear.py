@@ -72,6 +72,10 @@ def _header(name: str) -> str:
     return name.replace("_", " ") + (f" [{unit}]" if unit else "")
 
 
+def _names(job: Job) -> str:
+    return " + ".join(job.choices.get(k, "?") for k in LABELS)
+
+
 def linear_section(jobs: Sequence[Job], analyse: Callable[..., Any] | None = None) -> list[str]:
     """Markdown lines: one table row per distinct (plant, guidance, controller) configuration."""
     analyse = analyse or analyser()
@@ -79,15 +83,21 @@ def linear_section(jobs: Sequence[Job], analyse: Callable[..., Any] | None = Non
     if analyse is None:
         return lines + ["Not available: this install's `bench.linear` has no `analyse()`.", ""]
     results: dict[str, tuple[Job, Any]] = {}
+    failed: dict[str, str] = {}
     for job in jobs:
         if not all(k in job.config for k in ("plant", "guidance", "controller")):
             continue
         key = json.dumps({k: job.config[k] for k in ("plant", "guidance", "controller")}, sort_keys=True,
                          default=str)
-        if key not in results:
+        if key in results or key in failed:
+            continue
+        try:
             results[key] = (job, analyse_job(job, analyse))
+        except Exception as exc:  # a stored configuration this install cannot build: say so, go on
+            failed[key] = f"{_names(job)}: {type(exc).__name__}: {str(exc).splitlines()[0][:200]}"
+    notes = [f"Not analysed: {text}" for text in failed.values()]
     if not results:
-        return lines + ["No job has a stored configuration to analyse.", ""]
+        return lines + ["No job has a stored configuration this install can analyse.", "", *notes, ""]
     first = next(iter(results.values()))[1]
     fields = [f.name for f in dataclasses.fields(first) if f.name not in LABELS]
     fields = [f for f in STABILITY if hasattr(first, f)] + fields
@@ -101,4 +111,4 @@ def linear_section(jobs: Sequence[Job], analyse: Callable[..., Any] | None = Non
         label = [job.choices.get("plant", "?"), job.choices.get("guidance", "?"),
                  job.choices.get("controller", "?")]
         lines.append("| " + " | ".join(label + [fmt_field(getattr(res, f)) for f in fields]) + " |")
-    return lines + [""]
+    return lines + ["", *[f"- {n}" for n in notes], ""] if notes else lines + [""]
