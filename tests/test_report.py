@@ -171,7 +171,7 @@ def test_linear_section_renders_the_analysis(sweep):
     assert len(calls) == 3
     table = "\n".join(lines)
     assert "| pitch poles [1/s] | gain margin | cascade poles [1/s] |" in table
-    assert "+0.23 ± 0.5j, -1" in table and "| 2.5 |" in table and "n/a (no linearisation)" in table
+    assert "+0.23 ± 0.5j, -1" in table and "| 2.5 | n/a |" in table
 
 
 def _real_config(guidance: str, controller: str) -> dict:

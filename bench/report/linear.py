@@ -50,7 +50,7 @@ STABILITY = ("pitch_stable", "cascade_stable")
 def fmt_field(value: Any) -> str:
     """One field of the analysis: poles as ``a ± bj`` lists, numbers to 3 figures, ``None`` as n/a."""
     if value is None:
-        return "n/a (no linearisation)"
+        return "n/a"
     if isinstance(value, bool | np.bool_):
         return "yes" if value else "**no**"
     arr = np.asarray(value)
@@ -104,7 +104,8 @@ def linear_section(jobs: Sequence[Job], analyse: Callable[..., Any] | None = Non
     lines += ["Linearised at level trim with exact states, from each method's configured gains "
               "(`bench.linear.analyse`). A pole with a positive real part is an unstable loop; with an "
               "open-loop unstable plant the margins alone do not decide stability, the poles do. "
-              "Margins are the pitch loop's (gain margin as a ratio; none: no crossing).", "",
+              "Margins are the pitch loop's (gain margin as a ratio; none: no crossing). n/a: a law of the "
+              "pair has no linearisation.", "",
               "| plant | guidance | controller | " + " | ".join(map(_header, fields)) + " |",
               "|" + "---|" * (3 + len(fields))]
     for job, res in results.values():

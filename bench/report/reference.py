@@ -71,6 +71,18 @@ def command(name: str) -> str:
     return "depthbench " + " ".join(EXPERIMENTS[name])
 
 
+def replace_folder(source: Path, target: Path) -> None:
+    """Put a copy of ``source`` at ``target``, swapping whole folders so no half-copied one is left."""
+    new, old = target.with_name(target.name + ".new"), target.with_name(target.name + ".old")
+    for leftover in (new, old):
+        shutil.rmtree(leftover, ignore_errors=True)
+    shutil.copytree(source, new)
+    if target.exists():
+        target.rename(old)
+    new.rename(target)
+    shutil.rmtree(old, ignore_errors=True)
+
+
 def regenerate(names: list[str], reference: Path = REFERENCE) -> None:
     """Run the sweeps ``names`` into a temporary folder and write their reports under ``reference``."""
     with tempfile.TemporaryDirectory(prefix="depthbench-reference-") as tmp:
@@ -84,9 +96,7 @@ def regenerate(names: list[str], reference: Path = REFERENCE) -> None:
             staging = Path(tmp) / f"{name}-report"
             build_report(sweep, out=staging, formats=("png",),
                          command=f"python -m bench.report.reference {name} (runs: {command(name)})")
-            if out.exists():
-                shutil.rmtree(out)
-            shutil.copytree(staging, out)
+            replace_folder(staging, out)
             print(f"wrote {out}", flush=True)
 
 
