@@ -14,6 +14,7 @@ from hydra.core.global_hydra import GlobalHydra
 from hydra.utils import instantiate
 from omegaconf import DictConfig, OmegaConf
 
+from bench.config_check import build_checked, check_parts, check_top_level
 from bench.metrics import compute_metrics
 from bench.registry import CONTROLLERS, ESTIMATORS, GUIDANCE
 from bench.simulate import simulate
@@ -92,10 +93,16 @@ def run(
         else:
             objects[group] = value
     cfg = compose_config([*names, *overrides])
-    parts = build(cfg)
+    if isinstance(seeds, int):
+        cfg.seeds = seeds
+    if h is not None:
+        cfg.h = h
+    batch = check_top_level(cfg) if isinstance(seeds, int) else len(list(seeds))
+    parts = build_checked(cfg)
     parts.update(objects)
+    check_parts(parts, batch=batch, h=float(cfg.h))
     return execute(parts, seeds=seeds if not isinstance(seeds, int) else range(seeds),
-                   h=cfg.h if h is None else h, log_every=cfg.log_every, log=cfg.log)
+                   h=cfg.h, log_every=cfg.log_every, log=cfg.log)
 
 
 def resolved_yaml(cfg: DictConfig) -> str:

@@ -6,12 +6,16 @@ records a status row instead of taking a sweep down.
 
 from __future__ import annotations
 
+import contextlib
 import importlib.util
 import json
 import logging
+import os
 import re
+import shutil
 import sys
 import traceback
+from collections.abc import Sequence
 from pathlib import Path
 
 import hydra
@@ -21,7 +25,9 @@ from hydra.core.hydra_config import HydraConfig
 from hydra.types import RunMode
 from omegaconf import DictConfig
 
-from bench.api import build, execute, resolved_yaml
+from bench.api import build, compose_config, execute, resolved_yaml
+from bench.config_check import ConfigError, check_config
+from bench.jobstore import is_finished, job_key, publish, staging, withdraw
 from bench.metrics import summarise
 from bench.results import write_table, write_text, write_versions
 
@@ -37,7 +43,11 @@ def job_label(hc) -> str:
 
 
 def run_job(cfg: DictConfig, out: Path, label: str) -> tuple[pd.DataFrame, pd.DataFrame]:
-    """Run one configured job, write its files under ``out``; return its metrics table and summary."""
+    """Run one configured job, write its files under ``out``; return its metrics table and summary.
+
+    ``out`` is a staging folder (:func:`bench.jobstore.staging`): the caller
+    publishes its files when the job is done.
+    """
     write_text(out / "config_resolved.yaml", resolved_yaml(cfg))
     write_versions(out / "versions.json")
     parts = build(cfg)
@@ -55,7 +65,7 @@ def run_job(cfg: DictConfig, out: Path, label: str) -> tuple[pd.DataFrame, pd.Da
     write_table(preview.to_frame(), out / "preview", csv=False)
     if cfg.save_trajectory:
         write_table(traj.to_frame(), out / "trajectory")
-    if cfg.plot:
+    if cfg.plot and preview.signals:
         from bench.plotting import plot_runs
 
         title = (f"{meta['plant']}: guidance {meta['guidance']}, controller {meta['controller']}, "
@@ -108,6 +118,9 @@ def print_summary(table: pd.DataFrame, label: str, summary: pd.DataFrame | None 
           + ", ".join(f"{k} {v}" for k, v in runs["verdict"].value_counts().items()))
     for msg in runs.loc[runs["status"] != "ok", "message"].unique():
         print(f"  diverged: {msg}")
+    if s.empty:
+        print("(no indices: log=none keeps no signals, only each run's status)")
+        return
     timing = s["unit"].isin(["s", "1"])
     for col in ("mean", "std", "min", "max"):
         s[col] = [("never" if timing_row else "n/a") if np.isnan(v) else f"{v:.4g}"
@@ -127,23 +140,73 @@ def error_row(cfg: DictConfig, label: str, exc: BaseException) -> pd.DataFrame:
     }])
 
 
-@hydra.main(version_base="1.3", config_path="pkg://conf", config_name="config")
-def app(cfg: DictConfig) -> None:
-    """Run the configured job (see ``conf/config.yaml``)."""
+def task(cfg: DictConfig) -> None:
+    """One job of the app: check, skip if cached, run into a staging folder, publish.
+
+    A usage error (:class:`~bench.config_check.ConfigError`) of a single run
+    propagates to :func:`main` (exit code 2) after removing the run folder
+    Hydra made for it; in a sweep it is recorded as the job's ``error`` row,
+    like any other failure of a job.  A job whose folder holds a finished
+    result with the same key is skipped unless ``force=true``.
+    """
     hc = HydraConfig.get()
     out = Path(hc.runtime.output_dir)
     label = job_label(hc)
+    multirun = hc.mode == RunMode.MULTIRUN
     try:
-        table, summary = run_job(cfg, out, label)
-    except Exception as exc:
-        if hc.mode != RunMode.MULTIRUN:
+        key = job_key(cfg)
+        if not cfg.get("force", False) and is_finished(out, key):
+            log.info("job %s: already finished with this configuration and code (cached; force=true "
+                     "recomputes)", label)
+            print(f"\njob {label}: cached result in {out} (force=true recomputes)")
+            return
+        withdraw(out)
+        check_config(cfg)
+    except ConfigError as exc:
+        if not multirun:
+            discard_run_dir(out)
             raise
-        log.error("job %s failed: %s", label, exc)
-        write_text(out / "error.txt", traceback.format_exc())
-        write_table(error_row(cfg, label, exc), out / "metrics")
+        key = job_key(cfg)
+        record_failure(cfg, out, label, key, exc)
         return
+    with staging(out) as tmp:
+        try:
+            table, summary = run_job(cfg, tmp, label)
+        except Exception as exc:
+            if not multirun:
+                raise
+            record_failure(cfg, out, label, key, exc)
+            return
+        publish(tmp, out, key, "ok", label)
     print_summary(table, label, summary)
     print(f"\nresults written to {out}")
+
+
+def record_failure(cfg: DictConfig, out: Path, label: str, key: str, exc: BaseException) -> None:
+    """Publish a failed job's ``error`` row and traceback, with an ``error`` marker (never cached)."""
+    log.error("job %s failed: %s", label, exc)
+    with staging(out) as tmp:
+        write_text(tmp / "error.txt", traceback.format_exc())
+        write_table(error_row(cfg, label, exc), tmp / "metrics")
+        publish(tmp, out, key, "error", label)
+
+
+def discard_run_dir(out: Path) -> None:
+    """Remove the folder Hydra made for a run refused as a usage error, if it holds only Hydra's files."""
+    hydra_files = [out / ".hydra", *out.glob("*.log")]
+    if any(p not in hydra_files for p in out.iterdir()):
+        return
+    for p in hydra_files:
+        if p.is_dir():
+            shutil.rmtree(p, ignore_errors=True)
+        else:
+            p.unlink(missing_ok=True)
+    with contextlib.suppress(OSError):
+        out.rmdir()
+
+
+app = hydra.main(version_base="1.3", config_path="pkg://conf", config_name="config")(task)
+"""The Hydra application (see ``conf/config.yaml``)."""
 
 
 SWEEPER_PLUGIN = "hydra_plugins.depthbench_sweeper"
@@ -171,10 +234,89 @@ def sweeper_fallback(argv: list[str]) -> list[str]:
     return ["hydra/sweeper=basic"]
 
 
-def main() -> None:
-    """Console-script entry point."""
-    sys.argv.extend(sweeper_fallback(sys.argv[1:]))
-    app()
+HYDRA_FLAGS_WITHOUT_RUN = ("help", "hydra_help", "version", "cfg", "info", "shell_completion",
+                           "experimental_rerun")
+"""Hydra command-line flags after which no job runs (nothing to check beforehand)."""
 
 
-__all__ = ["app", "main"]
+def main(argv: Sequence[str] | None = None) -> None:
+    """Console-script entry point: the app, with usage errors as one line and exit code 2.
+
+    A single run's configuration is composed and checked
+    (:func:`bench.config_check.check_config`) before Hydra creates its run
+    folder; a sweep's jobs are all checked by depthbench's sweeper before the
+    first one starts.  Usage errors (an unknown config option or key, a value
+    out of range, a malformed file) print ``depthbench: error: ...`` and exit
+    with code 2; ``--debug`` or ``HYDRA_FULL_ERROR=1`` shows the traceback.
+    """
+    args = list(sys.argv[1:] if argv is None else argv)
+    debug = "--debug" in args or os.environ.get("HYDRA_FULL_ERROR") == "1"
+    args = [a for a in args if a != "--debug"]
+    args += sweeper_fallback(args)
+    sys.argv = [sys.argv[0], *args]
+    previous = os.environ.get("HYDRA_FULL_ERROR")
+    os.environ["HYDRA_FULL_ERROR"] = "1"  # Hydra raises instead of printing: errors are handled here
+    try:
+        precheck(args)
+        app()
+    except Exception as exc:
+        message = usage_message(exc)
+        if debug or message is None:
+            raise
+        print(f"depthbench: error: {message}", file=sys.stderr)
+        sys.exit(2)
+    finally:
+        if previous is None:
+            os.environ.pop("HYDRA_FULL_ERROR", None)
+        else:
+            os.environ["HYDRA_FULL_ERROR"] = previous
+
+
+def precheck(args: Sequence[str]) -> None:
+    """Compose and check a single run's configuration before Hydra makes its run folder.
+
+    Sweeps are checked job by job by depthbench's sweeper; runs with Hydra's
+    informational flags (``--cfg``, ``--help``, ...) or another config
+    source are left to Hydra.
+    """
+    from hydra._internal.utils import get_args_parser
+
+    parsed, _ = get_args_parser().parse_known_args(list(args))
+    if parsed.multirun or parsed.config_path or parsed.config_name or parsed.config_dir:
+        return
+    if any(getattr(parsed, flag, None) for flag in HYDRA_FLAGS_WITHOUT_RUN):
+        return
+    overrides = [o for o in parsed.overrides if not re.match(r"[+~]*hydra[./]", o)]
+    check_config(compose_config(overrides))
+
+
+def usage_message(exc: BaseException) -> str | None:
+    """A one-line message for a usage error, or ``None`` for anything else (a bug: traceback)."""
+    from hydra.errors import ConfigCompositionException, HydraException, OverrideParseException
+    from omegaconf.errors import OmegaConfBaseException
+
+    if isinstance(exc, ConfigError):
+        return str(exc)
+    cause = exc.__cause__
+    text = str(exc) + ("\n" + str(cause) if cause is not None else "")
+    missing = re.search(r"Could not find '([^']+)/([^']+)'", text)
+    if missing:
+        group, option = missing.groups()
+        options = re.findall(r"^\t(\S+)$", text, flags=re.MULTILINE)
+        valid = f"; valid ones are {options}" if options else ""
+        return f"{group}={option}: no such option in config group '{group}'{valid}"
+    key = re.search(r"Could not override '([^']+)'", text)
+    if key and "not in struct" in text:
+        name = key.group(1)
+        return (f"{name}: no such key in the configuration (check the spelling, or add a new key "
+                f"with +{name}=...)")
+    if isinstance(exc, (ConfigCompositionException, OverrideParseException, HydraException,
+                        OmegaConfBaseException)):
+        first = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
+        if cause is not None and str(cause).strip():
+            first += f": {str(cause).strip().splitlines()[0]}"
+        return first
+    return None
+
+
+__all__ = ["app", "main", "task"]

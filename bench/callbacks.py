@@ -11,17 +11,42 @@ import pandas as pd
 from hydra.experimental.callback import Callback
 from omegaconf import DictConfig
 
+from bench.jobstore import finished_jobs
 from bench.metrics import headline_table, summarise
 from bench.results import write_table, write_text
 from bench.trajectory import Trajectory
 
 
 def collect(sweep_dir: Path) -> pd.DataFrame:
-    """Concatenate every job's ``metrics.parquet`` below ``sweep_dir``."""
-    files = sorted(sweep_dir.glob("*/metrics.parquet"), key=lambda p: _job_key(p.parent))
+    """Concatenate the ``metrics.parquet`` of every finished job of the sweep in ``sweep_dir``.
+
+    Only job folders with a completion marker count (:mod:`bench.jobstore`:
+    a job that failed before publishing or was killed has none), and, when
+    the sweep wrote ``jobs.json``, only this sweep's jobs (a folder reused for
+    a smaller sweep may hold more).
+    """
+    files = [j / "metrics.parquet" for j in job_dirs(sweep_dir) if (j / "metrics.parquet").exists()]
     if not files:
         return pd.DataFrame()
     return pd.concat([pd.read_parquet(f) for f in files], ignore_index=True)
+
+
+def job_dirs(sweep_dir: Path) -> list[Path]:
+    """The finished job folders of the sweep in ``sweep_dir``, in job order (see :func:`collect`)."""
+    jobs = finished_jobs(sweep_dir)
+    listed = sweep_jobs(sweep_dir)
+    if listed is not None:
+        jobs = [j for j in jobs if j.name in listed]
+    return sorted(jobs, key=_job_key)
+
+
+def sweep_jobs(sweep_dir: Path) -> set[str] | None:
+    """Folder names of the jobs listed in the sweep's ``jobs.json`` (``None`` without one)."""
+    try:
+        jobs = json.loads((Path(sweep_dir) / "jobs.json").read_text())
+    except (OSError, ValueError):
+        return None
+    return {str(j["num"]) for j in jobs}
 
 
 def load_preview(job_dir: Path) -> Trajectory | None:
@@ -53,8 +78,7 @@ class AggregateSweep(Callback):
         print("\ncombined sweep table (mean ± std over seeds, final window):")
         print(text)
         if config.get("plot", True):
-            jobs = sorted((p for p in sweep_dir.iterdir() if p.is_dir()), key=_job_key)
-            previews = [t for t in map(load_preview, jobs) if t is not None]
+            previews = [t for t in map(load_preview, job_dirs(sweep_dir)) if t is not None]
             if previews:
                 from bench.plotting import plot_runs
 

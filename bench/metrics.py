@@ -95,8 +95,13 @@ def compute_metrics(traj: Trajectory) -> pd.DataFrame:
 
     Columns: ``run, seed, status, message, t_fail, signal, metric, unit, value``
     plus the labels in ``traj.meta`` (plant, guidance, controller, estimator,
-    scenario).  Diverged runs keep their rows with ``NaN`` values.
+    scenario).  Diverged runs keep their rows with ``NaN`` values.  A
+    trajectory logged without the signals the indices need (``log="none"``)
+    gives one status row per run (signal ``run``, metric ``status``, value
+    ``NaN``): status, message and failure time are all it holds.
     """
+    if not set(NEEDED_SIGNALS) <= traj.signals.keys():
+        return _table(traj, {("run", "status", ""): np.full(traj.batch, np.nan)})
     win = final_window(traj)
     dt_log = traj.meta["h"] * traj.meta["log_every"]
     z_err = traj["z"] - traj["z_ref"]
@@ -110,7 +115,15 @@ def compute_metrics(traj: Trajectory) -> pd.DataFrame:
     for metric, v in input_indices(np.degrees(delta[:, win]), dt_log).items():
         rows[("elevator", metric, "deg s" if metric == "IACI" else "deg")] = v
     rows.update(transient_metrics(traj))
+    return _table(traj, rows)
 
+
+NEEDED_SIGNALS = ("z", "z_ref", "theta", "theta_ref", "delta_s", "z_e_hat", "theta_e_hat")
+"""The signals the indices read; without them :func:`compute_metrics` gives status rows only."""
+
+
+def _table(traj: Trajectory, rows: dict[tuple[str, str, str], np.ndarray]) -> pd.DataFrame:
+    """The long table of ``rows`` (``(signal, metric, unit)`` -> per-run values) with the run labels."""
     # one block of B rows per (signal, metric), built as whole columns (one DataFrame, not one per block)
     b, k = traj.batch, len(rows)
     keys = list(rows)
@@ -127,8 +140,18 @@ def compute_metrics(traj: Trajectory) -> pd.DataFrame:
     columns["value"] = value
     for key in ("plant", "guidance", "controller", "estimator", "scenario"):
         columns[key] = traj.meta.get(key, "")
-    columns["verdict"] = np.tile(verdicts(traj), k)
+    scored = set(NEEDED_SIGNALS) <= traj.signals.keys()
+    verdict = verdicts(traj) if scored else np.where(status == "ok", "unscored", "diverged")
+    columns["verdict"] = np.tile(verdict, k)
     return pd.DataFrame(columns)
+
+
+TRANSIENT_KEYS = (
+    ("depth", "overshoot", "cm"), ("depth", "overshoot_pct", "%"), ("depth", "settling_time", "s"),
+    ("convergence", "estimator", "s"), ("convergence", "controller", "s"),
+    ("convergence", "guidance", "s"), ("convergence", "ordered", "1"),
+)
+"""The rows of :func:`transient_metrics`, in order."""
 
 
 def transient_metrics(traj: Trajectory) -> dict[tuple[str, str, str], np.ndarray]:
@@ -145,6 +168,9 @@ def transient_metrics(traj: Trajectory) -> dict[tuple[str, str, str], np.ndarray
       ``guidance``; ``ordered`` is 1 when estimator < controller < guidance.
     """
     pre = transient_horizon(traj)
+    if not pre.any():  # a disturbance from the start (onset 0): no undisturbed transient to judge
+        nan = np.full(traj.batch, np.nan)
+        return {key: nan for key in TRANSIENT_KEYS}
     t = traj.t[pre]
     z_err = (traj["z"] - traj["z_ref"])[:, pre]
     step = traj.meta.get("step_size", 0.0)
@@ -164,15 +190,9 @@ def transient_metrics(traj: Trajectory) -> dict[tuple[str, str, str], np.ndarray
     )
     ordered = np.where(np.isnan(t_est) | np.isnan(t_ctrl) | np.isnan(t_guid), np.nan,
                        ((t_est < t_ctrl) & (t_ctrl < t_guid)).astype(float))
-    return {
-        ("depth", "overshoot", "cm"): over * 100.0,
-        ("depth", "overshoot_pct", "%"): over / step * 100.0 if step > 0 else np.full(traj.batch, np.nan),
-        ("depth", "settling_time", "s"): t_guid,
-        ("convergence", "estimator", "s"): t_est,
-        ("convergence", "controller", "s"): t_ctrl,
-        ("convergence", "guidance", "s"): t_guid,
-        ("convergence", "ordered", "1"): ordered,
-    }
+    values = (over * 100.0, over / step * 100.0 if step > 0 else np.full(traj.batch, np.nan),
+              t_guid, t_est, t_ctrl, t_guid, ordered)
+    return dict(zip(TRANSIENT_KEYS, values))
 
 
 def summarise(table: pd.DataFrame, by: list[str] | None = None) -> pd.DataFrame:

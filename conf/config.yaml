@@ -18,6 +18,7 @@ log: all                # signals to keep: all | metrics (only what the indices 
 save_trajectory: false  # also write trajectory.parquet (SI units, radians)
 plot: true              # write figure.png (Fig. 3 style)
 results_dir: results    # where runs and sweeps are written (relative to the working directory)
+force: false            # recompute jobs whose folder already holds a finished result (docs/scaling.md)
 envelope:
   _target_: bench.simulate.Envelope
   max_pitch_deg: 80.0
@@ -33,7 +34,7 @@ hydra:
     chdir: false
     config:
       override_dirname:
-        exclude_keys: [experiment, seeds, plot, save_trajectory, results_dir]
+        exclude_keys: [experiment, seeds, plot, save_trajectory, results_dir, force]
   callbacks:
     aggregate_sweep:
       _target_: bench.callbacks.AggregateSweep

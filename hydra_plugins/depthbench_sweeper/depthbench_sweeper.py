@@ -11,18 +11,35 @@ of composing them again.  Everything else (the cartesian product of the sweep,
 sweeper's.  Its configuration is ``conf/hydra/sweeper/depthbench.yaml``,
 selected in ``conf/config.yaml``.
 
-This module imports only Hydra and OmegaConf: Hydra imports every plug-in
-module whenever it starts.
+On top of the basic sweeper, it checks every job's configuration with
+:func:`bench.config_check.check_config` before the first job starts (a usage
+error stops the sweep with nothing run, and removes the sweep folder if the
+sweep made it and it holds nothing else), writes the list of the sweep's jobs
+to ``jobs.json`` (so that aggregation reads only this sweep's jobs), and shows
+a progress bar of finished jobs when stderr is a terminal.  These work with
+any launcher: the progress counts the jobs' completion markers
+(:mod:`bench.jobstore`) in the sweep folder.
+
+This module imports only Hydra and OmegaConf at import time: Hydra imports
+every plug-in module whenever it starts.
 """
 
 from __future__ import annotations
 
+import contextlib
+import json
+import shutil
+import sys
+import threading
+import warnings
 from collections.abc import Sequence
+from pathlib import Path
 from typing import Any
 
 from hydra._internal.core_plugins.basic_sweeper import BasicSweeper
 from hydra.core.config_loader import ConfigLoader
 from hydra.core.object_type import ObjectType
+from hydra.errors import ConfigCompositionException
 from hydra.types import HydraContext, RunMode, TaskFunction
 from omegaconf import DictConfig
 
@@ -112,15 +129,127 @@ class DepthbenchSweeper(BasicSweeper):
     def __init__(self, max_batch_size: int | None = None, params: dict[str, str] | None = None) -> None:
         super().__init__(max_batch_size=max_batch_size, params=params)
         self.precomposed: PrecomposedConfigLoader | None = None
+        self.jobs: list[list[str]] = []
 
     def setup(self, *, hydra_context: HydraContext, task_function: TaskFunction, config: DictConfig) -> None:
         self.precomposed = PrecomposedConfigLoader(hydra_context.config_loader)
         context = HydraContext(config_loader=self.precomposed, callbacks=hydra_context.callbacks)
         super().setup(hydra_context=context, task_function=task_function, config=config)
 
+    def sweep(self, arguments: list[str]) -> Any:
+        """The basic sweeper's sweep, with a progress bar; a refused sweep leaves no folder behind."""
+        assert self.config is not None
+        sweep_dir = Path(self.config.hydra.sweep.dir).absolute()
+        created = [p for p in (sweep_dir, *sweep_dir.parents) if not p.exists()]  # by this sweep, if any
+        self.jobs = []
+        progress = JobProgress(sweep_dir, self)
+        try:
+            with progress:
+                return super().sweep(arguments)
+        except Exception as exc:
+            from bench.config_check import ConfigError
+
+            if isinstance(exc, (ConfigError, ConfigCompositionException)) and created:
+                _remove_if_only(sweep_dir, {"multirun.yaml"})
+                for parent in created[1:]:  # empty folders made on the way (e.g. results/multirun)
+                    with contextlib.suppress(OSError):
+                        parent.rmdir()
+            raise
+
     def validate_batch_is_legal(self, batch: Sequence[Sequence[str]]) -> None:
-        """Compose every job of the batch before any runs (errors as Hydra's) and keep the results."""
+        """Compose and check every job of the batch before any runs, and keep the configurations.
+
+        Composition errors are Hydra's; a job whose configuration is refused by
+        :func:`bench.config_check.check_config` raises its ``ConfigError``,
+        naming the job.
+        """
+        from bench.config_check import ConfigError, check_config
+
         assert self.precomposed is not None and self.config is not None
         self.precomposed.clear()
-        for overrides in batch:
-            self.precomposed.compose(self.config, overrides)
+        with warnings.catch_warnings(record=True) as caught:  # shown once the whole batch is valid
+            warnings.simplefilter("always")
+            for overrides in batch:
+                cfg = self.precomposed.compose(self.config, overrides)
+                try:
+                    check_config(cfg)
+                except ConfigError as exc:
+                    job = " ".join(overrides) or "(no overrides)"
+                    raise ConfigError(f"{exc} [job {len(self.jobs)}: {job}]") from exc
+                self.jobs.append(list(overrides))
+        for w in {(str(w.message), w.category, w.filename, w.lineno): w for w in caught}.values():
+            warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
+        self._write_jobs()
+
+    def total_jobs(self) -> int:
+        """Number of jobs of the whole sweep (known once the sweep has split its arguments)."""
+        return sum(len(b) for b in self.overrides or [])
+
+    def _write_jobs(self) -> None:
+        """``jobs.json`` in the sweep folder: each job's number and overrides, so far."""
+        from bench.results import write_text
+
+        assert self.config is not None
+        sweep_dir = Path(self.config.hydra.sweep.dir)
+        jobs = [{"num": i, "overrides": o} for i, o in enumerate(self.jobs)]
+        write_text(sweep_dir / "jobs.json", json.dumps(jobs, indent=2) + "\n")
+
+
+def _remove_if_only(folder: Path, names: set[str]) -> None:
+    """Remove ``folder`` if it holds nothing but files named in ``names``."""
+    with contextlib.suppress(OSError):
+        if all(p.name in names and p.is_file() for p in folder.iterdir()):
+            shutil.rmtree(folder)
+
+
+class JobProgress:
+    """A tqdm bar of the sweep's finished jobs (their completion markers), on an interactive stderr only.
+
+    It polls the sweep folder in a background thread, so it counts jobs run
+    by any launcher (in this process, local worker processes or a cluster).
+    Silent when stderr is not a terminal (CI, pipes) or tqdm is missing.
+    """
+
+    POLL = 0.5
+    """Seconds between two looks at the sweep folder."""
+
+    def __init__(self, sweep_dir: Path, sweeper: DepthbenchSweeper) -> None:
+        self.sweep_dir = sweep_dir
+        self.sweeper = sweeper
+        self._stop = threading.Event()
+        self._thread: threading.Thread | None = None
+
+    def __enter__(self) -> JobProgress:
+        if sys.stderr.isatty():
+            try:
+                import tqdm  # noqa: F401
+            except ImportError:
+                return self
+            self._thread = threading.Thread(target=self._run, daemon=True)
+            self._thread.start()
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self._stop.set()
+        if self._thread is not None:
+            self._thread.join(timeout=5)
+
+    def _run(self) -> None:
+        from tqdm import tqdm
+
+        from bench.jobstore import MARKER
+
+        bar = tqdm(total=0, desc="sweep", unit="job", file=sys.stderr, leave=True)
+        try:
+            while True:
+                stopping = self._stop.wait(self.POLL)
+                total = self.sweeper.total_jobs()
+                done = sum(1 for i in range(total) if (self.sweep_dir / str(i) / MARKER).exists())
+                if total != bar.total:
+                    bar.total = total
+                bar.n = done
+                bar.refresh()
+                if stopping:
+                    break
+        finally:
+            bar.close()

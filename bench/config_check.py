@@ -1,0 +1,223 @@
+"""Configuration validation: every usage error of a depthbench job, found before anything runs.
+
+:func:`check_config` is the one place where a composed configuration is
+checked (the command line calls it before Hydra creates a run folder, the
+sweeper for every job before the first one starts, and :func:`bench.api.run`
+before simulating).  It checks the top-level keys, instantiates every group,
+and resets copies of the plug-ins on the plant (as the simulation would) so
+that their own checks of hyper-parameters run too.  Every failure is a
+:class:`ConfigError` whose message names the field and the reason, in a line
+or two.  The catalogue of cases is ``docs/errors.md``.
+
+Runtime failures of a run (divergence, NaN) are not usage errors: they are
+recorded per run by the simulation.
+"""
+
+from __future__ import annotations
+
+import copy
+import inspect
+import math
+import numbers
+import warnings
+from collections.abc import Mapping
+from typing import Any
+
+from omegaconf import DictConfig, OmegaConf
+
+LOG_CHOICES = ("all", "metrics", "none")
+"""Values of the top-level ``log`` key."""
+
+BOOL_KEYS = ("save_trajectory", "plot", "force")
+"""Top-level keys that must be booleans."""
+
+
+class ConfigError(ValueError):
+    """A usage error in a depthbench configuration; the message names the field and the reason."""
+
+
+def check_config(cfg: DictConfig) -> dict[str, Any]:
+    """Check a composed configuration; return its built parts (unused by the check itself).
+
+    Parameters
+    ----------
+    cfg : DictConfig
+        A configuration composed from ``conf/config.yaml`` (without or with the
+        ``hydra`` node).
+
+    Returns
+    -------
+    dict
+        The instantiated groups (as :func:`bench.api.build`), not reset.
+
+    Raises
+    ------
+    ConfigError
+        On the first usage error found, naming the field.
+    """
+    seeds = check_top_level(cfg)
+    parts = build_checked(cfg)
+    check_parts(parts, batch=seeds, h=float(cfg.h))
+    return parts
+
+
+def check_top_level(cfg: DictConfig) -> int:
+    """Check ``seeds``, ``h``, ``log``, ``log_every`` and the switches; return the seed count."""
+    seeds = _integer(cfg, "seeds", minimum=1, hint="the number of seed indices 0..seeds-1")
+    _positive_number(cfg, "h", hint="the control period in seconds")
+    _integer(cfg, "log_every", minimum=1, hint="log every n-th control instant")
+    log = cfg.get("log")
+    if log not in LOG_CHOICES:
+        raise ConfigError(f"log={log!r} is not a valid choice; valid ones are {list(LOG_CHOICES)}")
+    for key in BOOL_KEYS:
+        value = cfg.get(key, False)
+        if not isinstance(value, bool):
+            raise ConfigError(f"{key} must be true or false, got {value!r}")
+    return seeds
+
+
+def _integer(cfg: DictConfig, key: str, minimum: int, hint: str) -> int:
+    value = cfg.get(key)
+    if isinstance(value, bool) or not isinstance(value, numbers.Integral):
+        raise ConfigError(f"{key} must be an integer >= {minimum} ({hint}), got {value!r}")
+    if value < minimum:
+        raise ConfigError(f"{key} must be an integer >= {minimum} ({hint}), got {value}")
+    return int(value)
+
+
+def _positive_number(cfg: DictConfig, key: str, hint: str) -> float:
+    value = cfg.get(key)
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise ConfigError(f"{key} must be a positive number ({hint}), got {value!r}")
+    if not (math.isfinite(value) and value > 0):
+        raise ConfigError(f"{key} must be a positive finite number ({hint}), got {value}")
+    return float(value)
+
+
+def build_checked(cfg: DictConfig) -> dict[str, Any]:
+    """Instantiate every group of ``cfg``; a constructor's error becomes a :class:`ConfigError`."""
+    from hydra.utils import instantiate
+
+    from bench.api import GROUPS
+
+    parts: dict[str, Any] = {}
+    for group in (*GROUPS, "envelope"):
+        node = cfg[group]
+        _check_types(group, node)
+        try:
+            parts[group] = instantiate(node)
+        except Exception as exc:  # Hydra wraps the constructor's error: report the cause
+            cause = exc.__cause__ or exc
+            raise ConfigError(_prefixed(group, cause)) from exc
+    return parts
+
+
+def _check_types(group: str, node: DictConfig) -> None:
+    """Refuse a string where the target's constructor has a numeric default (``guidance.tf=abc``)."""
+    target = node.get("_target_") if isinstance(node, DictConfig) else None
+    if not target:
+        return
+    try:
+        from hydra.utils import get_object
+
+        signature = inspect.signature(get_object(target))
+    except Exception:  # an unimportable target is reported by instantiate
+        return
+    values = OmegaConf.to_container(node, resolve=True)
+    assert isinstance(values, Mapping)
+    for name, param in signature.parameters.items():
+        default = param.default
+        if name not in values or isinstance(default, bool) or not isinstance(default, (int, float)):
+            continue
+        value = values[name]
+        if isinstance(value, str) or isinstance(value, bool) or value is None:
+            raise ConfigError(f"{group}.{name} must be a number, got {value!r}")
+
+
+def check_parts(parts: Mapping[str, Any], batch: int, h: float) -> None:
+    """Check the built parts together: periods, windows, onset, replay file, plug-in resets.
+
+    Parameters
+    ----------
+    parts : mapping
+        Built groups (``plant``, ``guidance``, ``controller``, ``estimator``,
+        ``scenario``, ``disturbance``; the others are not needed here).
+    batch : int
+        Number of runs (the plug-ins are reset for this many).
+    h : float
+        Control period (s).
+    """
+    plant, scenario = parts["plant"], parts["scenario"]
+    try:
+        plant.substeps(h)
+    except ValueError as exc:
+        raise ConfigError(f"h: {_one_line(exc)}") from exc
+    duration, window = scenario.duration, scenario.final_window
+    if duration < h:
+        raise ConfigError(f"scenario.duration ({duration} s) is shorter than one control period "
+                          f"(h = {h} s)")
+    if window < h:
+        raise ConfigError(f"scenario.final_window ({window} s) is shorter than one control period "
+                          f"(h = {h} s): no instant to score; make it at least {h}")
+    disturbance = parts.get("disturbance")
+    onset = getattr(disturbance, "onset", None)
+    if onset is not None and getattr(disturbance, "mass_fraction", 0.0) > 0 and onset >= duration:
+        raise ConfigError(
+            f"disturbance.onset ({onset} s) is not inside the run (scenario.duration = {duration} s): "
+            f"the disturbance would never act; set an onset below {duration:g} or disturbance=none"
+        )
+    _check_replay(parts["controller"], duration, h)
+    with warnings.catch_warnings(record=True) as trim_warnings:
+        warnings.simplefilter("always")
+        try:
+            plant.trim(scenario.z0)  # warns once per plant and process: passed on below if all is well
+        except (ValueError, RuntimeError) as exc:
+            raise ConfigError(f"plant: {_one_line(exc)}") from exc
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # the run resets the plug-ins again and gives their warnings
+        estimator = parts["estimator"]
+        for layer in estimator if isinstance(estimator, (tuple, list)) else (estimator,):
+            _reset("estimator", layer, plant, h, batch)
+        _reset("guidance", parts["guidance"], plant, h, batch)
+        _reset("controller", parts["controller"], plant, h, batch)
+    for w in trim_warnings:
+        warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
+
+
+def _prefixed(group: str, exc: BaseException) -> str:
+    """The exception's first line, prefixed with the group unless it already names it."""
+    text = _one_line(exc)
+    return text if group in text.split(":")[0] else f"{group}: {text}"
+
+
+def _reset(group: str, plugin: Any, plant: Any, h: float, batch: int) -> None:
+    """Reset a copy of ``plugin`` as the simulation will; its errors become :class:`ConfigError`."""
+    try:
+        copy.deepcopy(plugin).reset(plant, h, batch)
+    except (ValueError, TypeError, FileNotFoundError) as exc:
+        raise ConfigError(_prefixed(group, exc)) from exc
+
+
+def _check_replay(controller: Any, duration: float, h: float) -> None:
+    """A replayed elevator file must be readable and cover the whole run."""
+    from controllers.replay import DEFAULT_FILE, Replay, load_elevator_csv
+
+    if not isinstance(controller, Replay):
+        return
+    path = DEFAULT_FILE if controller.file is None else controller.file
+    try:
+        t, _ = load_elevator_csv(path)
+    except (ValueError, FileNotFoundError) as exc:
+        raise ConfigError(f"controller.file: {_one_line(exc)}") from exc
+    last = duration - h  # the last control instant
+    if t[-1] < last - 1e-9:
+        raise ConfigError(
+            f"controller.file: replay file {str(path)!r} ends at t = {t[-1]:g} s, before the run's last "
+            f"control instant ({last:g} s); shorten scenario.duration or extend the file"
+        )
+
+
+def _one_line(exc: BaseException) -> str:
+    """The first line of an exception's message."""
+    text = str(exc).strip()
+    return text.splitlines()[0] if text else type(exc).__name__
