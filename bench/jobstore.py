@@ -21,13 +21,13 @@ Rerunning a sweep into the same folder skips the jobs whose marker says
 from __future__ import annotations
 
 import contextlib
+import datetime
 import functools
 import hashlib
 import json
 import os
 import secrets
 import shutil
-import time
 from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
@@ -139,7 +139,7 @@ def publish(tmp: Path, folder: Path, key: str, status: str, label: str) -> list[
     for name in names:
         os.replace(Path(tmp) / name, Path(folder) / name)
     marker = {"status": status, "key": key, "job": label, "files": names,
-              "finished": time.strftime("%Y-%m-%dT%H:%M:%S%z"), "code": code_version()}
+              "finished": datetime.datetime.now().astimezone().isoformat(), "code": code_version()}
     write_text(Path(folder) / MARKER, json.dumps(marker, indent=2) + "\n")
     return names
 

@@ -32,9 +32,15 @@ def trimmed_plant(name: str = "remus100", **overrides) -> plants.VerticalPlane:
     return plant
 
 
-def cli(args, cwd, check=True) -> subprocess.CompletedProcess:
-    """Run ``python -m bench *args`` in ``cwd``; with ``check``, fail the test on a non-zero exit."""
-    env = dict(os.environ, HYDRA_FULL_ERROR="0")
+def cli(args, cwd, check=True, env=None) -> subprocess.CompletedProcess:
+    """Run ``python -m bench *args`` in ``cwd``; with ``check``, fail the test on a non-zero exit.
+
+    ``env``: extra environment variables (``PYTHONPATH`` is prepended to the current one).
+    """
+    extra = dict(env or {})
+    if "PYTHONPATH" in extra and os.environ.get("PYTHONPATH"):
+        extra["PYTHONPATH"] += os.pathsep + os.environ["PYTHONPATH"]
+    env = dict(os.environ, HYDRA_FULL_ERROR="0", **extra)
     proc = subprocess.run([sys.executable, "-m", "bench", *args], cwd=cwd, env=env,
                           capture_output=True, text=True, timeout=300)
     if check:

@@ -250,3 +250,163 @@ def test_missing_replay_file(tmp_path):
 
     with pytest.raises(FileNotFoundError, match="does not exist"):
         load_elevator_csv(tmp_path / "nope.csv")
+
+
+# --------------------------------------------------------------------------------------
+# the command line's catalogue of usage errors (docs/errors.md): one line, exit code 2,
+# nothing written
+# --------------------------------------------------------------------------------------
+REPLAY = ["controller=replay", "scenario.duration=30", "scenario.final_window=10", "disturbance=none"]
+BAD_REPLAY_FILES = {
+    "no_columns": "time,delta_s\n0,0\n30,0\n",
+    "nan": "t,delta_s\n0,0\n1,nan\n30,0\n",
+    "not_increasing": "t,delta_s\n0,0\n2,0.1\n1,0.2\n30,0\n",
+    "short": "t,delta_s\n0,0\n10,0.01\n",
+    "empty": "t,delta_s\n",
+}
+CATALOGUE = [
+    # wrong names: the valid ones are listed
+    ("guidance=nosuchlaw", r"guidance=nosuchlaw: no such option .*'alos', 'ilos', 'los', 'proposed'"),
+    ("plant=nosuch", r"plant=nosuch: no such option .*'qu_prototype', 'remus100'"),
+    ("controller=nosuch", r"controller=nosuch: no such option .*'adrc'.*'tsmc'"),
+    ("estimator=nosuch", r"estimator=nosuch: no such option .*'plain', 'proposed', 'truth'"),
+    ("scenario=nosuch", r"scenario=nosuch: no such option .*'qu2025_step'"),
+    ("disturbance=nosuch", r"disturbance=nosuch: no such option .*'ballast', 'none'"),
+    ("sensors=nosuch", r"sensors=nosuch: no such option .*'ideal', 'noisy'"),
+    ("guidance.tff=3", r"guidance.tff: no such key"),
+    ("log=some", r"log='some' is not a valid choice; valid ones are \['all', 'metrics', 'none'\]"),
+    # impossible values and wrong types
+    ("seeds=0", r"seeds must be an integer >= 1 .*got 0"),
+    ("seeds=-3", r"seeds must be an integer >= 1 .*got -3"),
+    ("seeds=abc", r"seeds must be an integer >= 1 .*got 'abc'"),
+    ("seeds=2.5", r"seeds must be an integer >= 1 .*got 2.5"),
+    ("h=0", r"h must be a positive finite number .*got 0"),
+    ("h=-0.05", r"h must be a positive finite number .*got -0.05"),
+    ("h=abc", r"h must be a positive number .*got 'abc'"),
+    ("h=0.055", r"h: control period h=0.055 s must be an integer multiple of the plant sub-step"),
+    ("log_every=0", r"log_every must be an integer >= 1"),
+    ("scenario.duration=0", r"scenario duration must be a positive number of seconds, got 0"),
+    ("scenario.duration=-5", r"scenario duration must be a positive number of seconds, got -5"),
+    ("scenario.duration=abc", r"scenario.duration must be a number, got 'abc'"),
+    ("scenario.final_window=0", r"scenario final_window must be a positive number of seconds, got 0"),
+    ("scenario.final_window=-1", r"scenario final_window must be a positive number of seconds, got -1"),
+    ("scenario.final_window=200", r"scenario final_window \(200 s\) is longer than the duration"),
+    ("scenario.final_window=0.02", r"scenario.final_window \(0.02 s\) is shorter than one control period"),
+    ("scenario.duration=0.02 scenario.final_window=0.02",
+     r"scenario.duration \(0.02 s\) is shorter than one control period"),
+    ("disturbance.onset=-1", r"ballast onset must be a finite number >= 0, got -1"),
+    ("disturbance.onset=130", r"disturbance.onset \(130 s\) is not inside the run .*disturbance=none"),
+    ("disturbance.fill_time=-5", r"ballast fill_time must be a finite number >= 0"),
+    ("disturbance.mass_fraction=0.5", r"ballast mass_fraction 0.5 exceeds 0.2"),
+    ("sensors.depth_std=-0.002", r"sensor depth_std must be a finite number >= 0, got -0.002"),
+    ("sensors.pitch_std_deg=abc", r"sensors.pitch_std_deg must be a number, got 'abc'"),
+    ("guidance.tf=-1", r"proposed guidance: tf must be a positive finite number, got -1"),
+    ("guidance.tf=0", r"proposed guidance: tf must be a positive finite number, got 0"),
+    ("guidance.tf=abc", r"guidance.tf must be a number, got 'abc'"),
+    ("controller.tc=-9", r"tc must be a positive finite number, got -9"),
+    ("estimator.td=0", r"td must be a positive finite number, got 0"),
+    ("plant.params.delta_max_deg=0", r"plant parameter 'delta_max_deg' must be positive, got 0"),
+    ("plant.params.delta_max_deg=-13.6", r"plant parameter 'delta_max_deg' must be positive, got -13.6"),
+    ("plant.rate_limit_deg=-1", r"elevator rate limit must be positive"),
+    ("plant.dt=0", r"plant sub-step dt must be a positive number of seconds, got 0"),
+    ("envelope.max_pitch_deg=0", r"envelope max_pitch_deg must lie in \(0, 90\], got 0"),
+    ("plot=maybe", r"plot must be true or false, got 'maybe'"),
+    # sweeps: every job is checked before the first one runs
+    ("-m guidance=los,nosuch", r"guidance=nosuch: no such option .*'alos'"),
+    ("-m guidance.tf=6,-1", r"tf must be a positive finite number, got -1 \[job 1: guidance.tf=-1"),
+    # malformed replay files
+    ("controller.file=missing.csv", r"controller.file: replay file '.*missing.csv' does not exist"),
+    ("controller.file=no_columns.csv", r"controller.file: replay file .* lacks columns \['t'\]"),
+    ("controller.file=nan.csv", r"controller.file: replay file .* holds non-finite values"),
+    ("controller.file=not_increasing.csv", r"controller.file: .*column 't' must be strictly increasing"),
+    ("controller.file=short.csv", r"controller.file: replay file .* ends at t = 10 s, before the run's last"),
+    ("controller.file=empty.csv", r"controller.file: replay file .* is empty"),
+]
+"""``(command-line arguments, expected message)``: the catalogue of ``docs/errors.md``."""
+
+
+@pytest.fixture
+def restore_logging():
+    """Hydra configures the root logger when a sweep starts in this process: undo it."""
+    import logging
+
+    root = logging.getLogger()
+    handlers, level = list(root.handlers), root.level
+    yield
+    root.handlers[:] = handlers
+    root.setLevel(level)
+
+
+def run_main(args: list[str], tmp_path: Path, monkeypatch) -> SystemExit:
+    from bench.app import main
+
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.delenv("HYDRA_FULL_ERROR", raising=False)
+    for name, text in BAD_REPLAY_FILES.items():
+        (tmp_path / f"{name}.csv").write_text(text)
+    if any(a.startswith("controller.file=") for a in args):
+        args = [*REPLAY, *(f"controller.file={tmp_path / a.split('=', 1)[1]}" if a.startswith(
+            "controller.file=") else a for a in args)]
+    with pytest.raises(SystemExit) as info:
+        main([*args, "seeds=2" if not any(a.startswith("seeds=") for a in args) else "log=all",
+              f"results_dir={tmp_path / 'results'}", f"hydra.sweep.dir={tmp_path / 'results/sweep'}"])
+    return info.value
+
+
+@pytest.mark.usefixtures("restore_logging")
+@pytest.mark.parametrize("args, message", CATALOGUE, ids=[c[0] for c in CATALOGUE])
+def test_cli_usage_error(tmp_path, monkeypatch, capsys, args, message):
+    """Each case: exit code 2, a one- or two-line message naming the field, no traceback, no folder."""
+    exit_ = run_main(args.split(), tmp_path, monkeypatch)
+    err = capsys.readouterr().err
+    lines = [line for line in err.splitlines() if line.startswith("depthbench: error:")]
+    assert exit_.code == 2, err
+    assert len(lines) == 1 and re.search(message, lines[0]), err
+    after = err[err.index("depthbench: error:"):].splitlines()
+    assert len(after) <= 2 and "Traceback" not in err
+    assert not (tmp_path / "results").exists()  # nothing that looks like a run (or a sweep)
+
+
+def test_the_catalogue_has_at_least_30_cases_and_docs_list_them():
+    doc = (Path(__file__).resolve().parents[1] / "docs" / "errors.md").read_text()
+    assert len(CATALOGUE) >= 30
+    missing = [args for args, _ in CATALOGUE if f"`{args}`" not in doc]
+    assert not missing, f"docs/errors.md does not list {missing}"
+
+
+@pytest.mark.parametrize("how", ["--debug", "HYDRA_FULL_ERROR"])
+def test_debug_shows_the_traceback(tmp_path, monkeypatch, how):
+    from bench.app import main
+    from bench.config_check import ConfigError
+
+    monkeypatch.chdir(tmp_path)
+    args = ["seeds=0", f"results_dir={tmp_path}"]
+    if how == "--debug":
+        args.append("--debug")
+    else:
+        monkeypatch.setenv("HYDRA_FULL_ERROR", "1")
+    with pytest.raises(ConfigError, match="seeds must be"):
+        main(args)
+
+
+def test_a_good_run_still_runs_after_the_check(tmp_path, monkeypatch, capsys):
+    from bench.app import main
+
+    monkeypatch.chdir(tmp_path)
+    main(["seeds=1", "scenario.duration=2", "scenario.final_window=1", "disturbance=none", "plot=false",
+          f"results_dir={tmp_path}"])
+    run = next((tmp_path / "runs").iterdir())
+    assert (run / "done.json").exists() and "results written to" in capsys.readouterr().out
+
+
+@pytest.mark.parametrize("overrides, seeds, match", [
+    ([], 0, "seeds must be"),
+    (["scenario.final_window=0.01"], 1, "shorter than one control period"),
+    (["scenario.duration=30", "scenario.final_window=10"], 1, "disturbance.onset"),
+])
+def test_the_python_api_runs_the_same_checks(overrides, seeds, match):
+    import bench
+    from bench.config_check import ConfigError
+
+    with pytest.raises(ConfigError, match=match):
+        bench.run(seeds=seeds, overrides=overrides)

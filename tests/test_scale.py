@@ -1,0 +1,224 @@
+"""Sweeps that scale out and resume: launchers, atomic job folders, the cache, kill and resume, progress."""
+
+from __future__ import annotations
+
+import io
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pandas as pd
+import pytest
+from _support import cli
+
+from bench.callbacks import collect
+from bench.jobstore import MARKER, finished_jobs, is_finished, publish, read_marker, staging, withdraw
+from bench.results import write_text
+
+SHORT = ["scenario.duration=12", "scenario.final_window=6", "disturbance=none", "plot=false"]
+
+
+def sweep_metrics(folder: Path) -> pd.DataFrame:
+    return pd.read_parquet(folder / "sweep_metrics.parquet")
+
+
+# --------------------------------------------------------------------------------------
+# launchers: the same numbers whichever one ran the jobs
+# --------------------------------------------------------------------------------------
+def test_launchers_give_bit_identical_metrics(tmp_path):
+    """Basic launcher, joblib with 2 worker processes, submitit's local executor: identical tables."""
+    args = ["-m", "controller=pd,pid", "seeds=2", *SHORT]
+    launchers = {
+        "basic": [],
+        "joblib": ["hydra/launcher=joblib", "hydra.launcher.n_jobs=2"],
+        "submitit_local": ["hydra/launcher=submitit_local"],
+    }
+    tables = {}
+    for name, extra in launchers.items():
+        folder = tmp_path / name
+        proc = cli([*args, *extra, f"hydra.sweep.dir={folder}"], tmp_path)
+        assert "combined sweep table" in proc.stdout
+        assert name == "basic" or name in (folder / "multirun.yaml").read_text().lower()
+        tables[name] = sweep_metrics(folder)
+        assert sorted(tables[name]["job"].unique()) == sorted(tables["basic"]["job"].unique())
+    for name, table in tables.items():
+        pd.testing.assert_frame_equal(table, tables["basic"], check_exact=True, obj=name)
+    assert len(tables["basic"]) == 2 * 2 * 15  # jobs x seeds x indices
+
+
+# --------------------------------------------------------------------------------------
+# job folders: staged, published atomically, marked last
+# --------------------------------------------------------------------------------------
+def test_a_job_folder_is_finished_only_with_its_marker(tmp_path):
+    job = tmp_path / "0"
+    with staging(job) as tmp:
+        write_text(tmp / "metrics.parquet", "x")
+        assert not finished_jobs(tmp_path) and not (job / "metrics.parquet").exists()
+        names = publish(tmp, job, key="k1", status="ok", label="a=1")
+    assert names == ["metrics.parquet"] and not list(job.glob(".staging-*"))
+    assert is_finished(job, "k1") and not is_finished(job, "k2")
+    assert finished_jobs(tmp_path) == [job] and read_marker(job)["job"] == "a=1"
+
+    (job / ".staging-99-dead").mkdir()  # what a killed job leaves
+    withdraw(job)  # before a rerun: marker first, then its files and stale staging folders
+    assert not (job / MARKER).exists() and not (job / "metrics.parquet").exists()
+    assert not list(job.iterdir()) and not finished_jobs(tmp_path)
+
+    with pytest.raises(RuntimeError), staging(job) as tmp:  # a job that fails while writing
+        write_text(tmp / "metrics.parquet", "half")
+        raise RuntimeError("crash")
+    assert not list(job.iterdir())
+
+
+def test_an_error_marker_is_listed_but_never_cached(tmp_path):
+    job = tmp_path / "0"
+    with staging(job) as tmp:
+        write_text(tmp / "metrics.parquet", "x")
+        publish(tmp, job, key="k", status="error", label="a=1")
+    assert finished_jobs(tmp_path) == [job] and not is_finished(job, "k")
+
+
+def test_collect_reads_only_finished_jobs_of_this_sweep(tmp_path):
+    row = pd.DataFrame({"job": ["a"], "value": [1.0]})
+    for num, marked in (("0", True), ("1", False), ("2", True)):
+        folder = tmp_path / num
+        folder.mkdir()
+        row.assign(job=num).to_parquet(folder / "metrics.parquet")
+        if marked:
+            write_text(folder / MARKER, json.dumps({"status": "ok", "key": "k"}))
+    assert collect(tmp_path)["job"].tolist() == ["0", "2"]  # 1 has no marker: not a finished run
+    write_text(tmp_path / "jobs.json", json.dumps([{"num": 0, "overrides": []}]))
+    assert collect(tmp_path)["job"].tolist() == ["0"]  # 2 is from an older, larger sweep
+
+
+# --------------------------------------------------------------------------------------
+# resume: cached jobs skipped, failures rerun, force recomputes
+# --------------------------------------------------------------------------------------
+def test_rerun_skips_finished_jobs_and_force_recomputes(tmp_path):
+    folder = tmp_path / "sweep"
+    args = ["-m", "controller=pd,pid", "seeds=2", *SHORT, f"hydra.sweep.dir={folder}"]
+    first = cli(args, tmp_path)
+    assert "cached result in" not in first.stdout
+    markers = {j: (folder / j / MARKER).read_text() for j in ("0", "1")}
+    again = cli(args, tmp_path)
+    assert again.stdout.count("cached result in") == 2
+    assert {j: (folder / j / MARKER).read_text() for j in ("0", "1")} == markers  # not rewritten
+    jobs = [pd.read_parquet(folder / j / "metrics.parquet") for j in ("0", "1")]
+    pd.testing.assert_frame_equal(sweep_metrics(folder), pd.concat(jobs, ignore_index=True))
+    forced = cli([*args, "force=true"], tmp_path)
+    assert "cached result in" not in forced.stdout and forced.stdout.count("\nresults written to") == 2
+    assert {j: (folder / j / MARKER).read_text() for j in ("0", "1")} != markers
+
+
+def test_the_job_key_follows_the_configuration_and_the_code(monkeypatch):
+    from bench import jobstore
+    from bench.api import compose_config
+
+    key = jobstore.job_key(compose_config(["seeds=2"]))
+    assert jobstore.job_key(compose_config(["seeds=2", "results_dir=elsewhere", "force=true"])) == key
+    assert jobstore.job_key(compose_config(["seeds=3"])) != key
+    assert jobstore.job_key(compose_config(["seeds=2", "guidance.tf=6"])) != key
+    monkeypatch.setattr(jobstore, "source_hash", lambda: "edited")  # any edit of the code
+    assert jobstore.job_key(compose_config(["seeds=2"])) != key
+
+
+def test_a_failed_job_is_recorded_and_rerun_not_cached(tmp_path):
+    """A job that raises at run time records an ``error`` row; the next run of the sweep retries it."""
+    folder = tmp_path / "sweep"
+    env = {"PYTHONPATH": str(Path(__file__).parent)}
+    args = ["-m", "controller=pd", "controller._target_=_faulty.FaultyPD", "+controller.fault=none,raise", "seeds=3",
+            *SHORT, f"hydra.sweep.dir={folder}"]
+    proc = cli(args, tmp_path, env=env)
+    table = pd.read_csv(folder / "sweep_table.csv")
+    assert table["ok"].tolist() == ["3/3", "0/1"] and table["verdict"].iloc[1] == "error 1"
+    metrics = sweep_metrics(folder)
+    error = metrics[metrics.status == "error"]
+    assert len(error) == 1 and "injected failure at t = 3.00 s" in error.message.iloc[0]
+    assert read_marker(folder / "1")["status"] == "error" and (folder / "1/error.txt").exists()
+    again = cli(args, tmp_path, env=env)
+    assert f"cached result in {folder / '0'}" in again.stdout  # the good job only
+    assert f"cached result in {folder / '1'}" not in again.stdout
+    assert "injected failure" in again.stdout + again.stderr  # rerun, failed again
+    assert read_marker(folder / "1")["status"] == "error" and proc.returncode == again.returncode == 0
+
+
+# --------------------------------------------------------------------------------------
+# a sweep killed with SIGKILL resumes with no lost, duplicated or half-written rows
+# --------------------------------------------------------------------------------------
+KILL_SWEEP = ["-m", "controller=pd,pid,tsmc", "seeds=150", "log=metrics", "plot=false"]
+
+
+def test_sweep_killed_with_sigkill_resumes_without_lost_or_duplicated_rows(tmp_path):
+    folder = tmp_path / "killed"
+    command = [sys.executable, "-m", "bench", *KILL_SWEEP, f"hydra.sweep.dir={folder}"]
+    proc = subprocess.Popen(command, cwd=tmp_path, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                            env=dict(os.environ, HYDRA_FULL_ERROR="0"))
+    deadline = time.monotonic() + 240
+    while not (folder / "0" / MARKER).exists():  # kill once the first job is published
+        assert proc.poll() is None and time.monotonic() < deadline, "the sweep ended before the kill"
+        time.sleep(0.01)
+    os.kill(proc.pid, signal.SIGKILL)
+    proc.wait()
+    done = sorted(j.name for j in finished_jobs(folder))
+    print(f"\nkilled after jobs {done} were published")
+    assert 1 <= len(done) < 3 and not (folder / "sweep_metrics.parquet").exists()
+    for job in folder.iterdir():
+        if job.is_dir() and job.name not in done:  # unfinished: nothing that looks like a result
+            assert not (job / "metrics.parquet").exists() and not (job / MARKER).exists()
+            print(f"job {job.name} left: {sorted(p.name for p in job.iterdir())}")
+    before = {j: (folder / j / MARKER).read_text() for j in done}
+
+    resumed = cli([*KILL_SWEEP, f"hydra.sweep.dir={folder}"], tmp_path)
+    assert resumed.stdout.count("cached result in") == len(done)
+    assert {j: (folder / j / MARKER).read_text() for j in done} == before  # skipped, not redone
+    clean = tmp_path / "clean"
+    cli([*KILL_SWEEP, f"hydra.sweep.dir={clean}"], tmp_path)
+    table, reference = sweep_metrics(folder), sweep_metrics(clean)
+    assert not table.duplicated(["job", "run", "signal", "metric"]).any()
+    assert len(table) == 3 * 150 * 15
+    pd.testing.assert_frame_equal(table, reference, check_exact=True)
+    assert not list(folder.rglob(".staging-*")) and not list(folder.rglob(".*.tmp"))
+    print(f"resumed: {len(done)} cached, {3 - len(done)} rerun; {len(table)} rows, identical to a clean sweep")
+
+
+# --------------------------------------------------------------------------------------
+# progress: a bar on a terminal only
+# --------------------------------------------------------------------------------------
+class FakeSweeper:
+    def total_jobs(self) -> int:
+        return 3
+
+
+class Terminal(io.StringIO):
+    def isatty(self) -> bool:
+        return True
+
+
+def progress_class():
+    from hydra_plugins.depthbench_sweeper import depthbench_sweeper
+
+    return sys.modules[depthbench_sweeper.__name__].JobProgress
+
+
+def test_progress_bar_counts_published_jobs_on_a_terminal(tmp_path, monkeypatch):
+    for num in ("0", "2"):
+        write_text(tmp_path / num / MARKER, "{}")
+    terminal = Terminal()
+    monkeypatch.setattr(sys, "stderr", terminal)
+    progress = progress_class()(tmp_path, FakeSweeper())
+    monkeypatch.setattr(progress, "POLL", 0.01)
+    with progress:
+        time.sleep(0.1)
+    assert "2/3" in terminal.getvalue() and "sweep" in terminal.getvalue()
+
+
+def test_progress_is_silent_when_piped(tmp_path, monkeypatch):
+    piped = io.StringIO()
+    monkeypatch.setattr(sys, "stderr", piped)
+    with progress_class()(tmp_path, FakeSweeper()) as progress:
+        assert progress._thread is None
+    assert piped.getvalue() == ""
