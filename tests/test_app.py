@@ -17,7 +17,7 @@ from bench.registry import CONTROLLERS, ESTIMATORS, GUIDANCE
 from guidance.proposed import ProposedGuidance
 
 CONF = Path(__file__).resolve().parents[1] / "conf"
-SHORT = ["scenario.duration=12", "scenario.final_window=6", "plot=false"]
+SHORT = ["scenario.duration=12", "scenario.final_window=6", "disturbance=none", "plot=false"]
 
 
 def options(group: str) -> list[str]:
@@ -74,23 +74,40 @@ def test_cli_single_run_writes_results(tmp_path):
     assert not list(run_dir.glob(".*.tmp"))  # atomic writes leave no temporaries
 
 
-@pytest.mark.slow
 def test_cli_sweep_combined_table_and_failed_job(tmp_path):
-    proc = cli(["-m", "guidance.tf=6,-1,10", "seeds=1", *SHORT, f"results_dir={tmp_path}"], tmp_path)
-    sweep = next((tmp_path / "multirun").iterdir())
-    table = pd.read_csv(sweep / "sweep_table.csv")
-    assert len(table) == 3
+    """A job that raises at run time records an ``error`` row, the sweep goes on, and a rerun retries it.
+
+    The failure comes from ``tests/_faulty.py`` (a PD controller that raises at t = 3 s):
+    a value refused by the configuration check (such as ``guidance.tf=-1``) stops the
+    sweep before any job runs instead (``tests/test_bad_input.py``).
+    """
+    from bench.jobstore import read_marker
+
+    folder = tmp_path / "sweep"
+    env = {"PYTHONPATH": str(Path(__file__).parent)}
+    args = ["-m", "controller=pd", "controller._target_=_faulty.FaultyPD", "+controller.faults=none,raise:0",
+            "seeds=3", *SHORT, f"hydra.sweep.dir={folder}"]
+    proc = cli(args, tmp_path, env=env)
     assert "combined sweep table" in proc.stdout
-    failed = table[table.job.str.startswith("guidance.tf=-1")]
-    assert failed["verdict"].iloc[0] == "error 1" and failed["ok"].iloc[0] == "0/1"
-    metrics = pd.read_parquet(sweep / "sweep_metrics.parquet")
-    assert "tf must be a positive" in metrics[metrics.status == "error"].message.iloc[0]
+    table = pd.read_csv(folder / "sweep_table.csv")
+    assert table["ok"].tolist() == ["3/3", "0/1"] and table["verdict"].iloc[1] == "error 1"
+    metrics = pd.read_parquet(folder / "sweep_metrics.parquet")
+    error = metrics[metrics.status == "error"]
+    assert len(error) == 1 and "injected failure at t = 3.00 s" in error.message.iloc[0]
+    assert read_marker(folder / "1")["status"] == "error" and (folder / "1/error.txt").exists()
+    again = cli(args, tmp_path, env=env)  # the good jobs are cached, the failure is not
+    assert f"cached result in {folder / '0'}" in again.stdout
+    assert f"cached result in {folder / '1'}" not in again.stdout
+    assert "injected failure" in again.stdout + again.stderr
+    assert read_marker(folder / "1")["status"] == "error"
 
 
 def test_cli_unknown_option_lists_valid_ones(tmp_path):
     proc = cli(["guidance=nope", f"results_dir={tmp_path}"], tmp_path, check=False)
-    assert proc.returncode != 0
-    assert "proposed" in proc.stderr and "alos" in proc.stderr
+    assert proc.returncode == 2
+    assert proc.stderr.strip() == ("depthbench: error: guidance=nope: no such option in config group "
+                                   "'guidance'; valid ones are ['alos', 'ilos', 'los', 'proposed']")
+    assert not (tmp_path / "runs").exists()
 
 
 def test_cli_window_order_warning(tmp_path):

@@ -410,3 +410,35 @@ def test_the_python_api_runs_the_same_checks(overrides, seeds, match):
 
     with pytest.raises(ConfigError, match=match):
         bench.run(seeds=seeds, overrides=overrides)
+
+
+# --------------------------------------------------------------------------------------
+# settings that used to crash inside the metrics: they work now
+# --------------------------------------------------------------------------------------
+RUN = ["scenario.duration=12", "scenario.final_window=6"]
+
+
+def test_log_none_gives_status_rows():
+    import bench
+
+    traj, table = bench.run(seeds=3, overrides=[*RUN, "disturbance=none", "log=none"])
+    assert not traj.signals and list(traj.status) == ["ok"] * 3
+    assert len(table) == 3 and set(table.signal) == {"run"} and set(table.metric) == {"status"}
+    assert table["value"].isna().all() and set(table["verdict"]) == {"unscored"}
+
+
+def test_a_disturbance_from_the_start_is_scored():
+    import bench
+
+    _, table = bench.run(seeds=2, overrides=[*RUN, "disturbance.onset=0"])
+    indices = table[table.metric.isin(["AAE", "SDE", "MAE", "IACI", "SDCI"])]
+    assert len(indices) == 2 * 8 and np.isfinite(indices["value"]).all()
+    transient = table[table.metric.isin(["overshoot", "settling_time", "estimator", "ordered"])]
+    assert transient["value"].isna().all()  # nothing undisturbed to judge
+
+
+def test_the_status_rows_need_exactly_the_metric_signals():
+    from bench.metrics import NEEDED_SIGNALS
+    from bench.simulate import METRIC_SIGNALS
+
+    assert set(NEEDED_SIGNALS) == set(METRIC_SIGNALS)

@@ -19,7 +19,7 @@ from omegaconf import OmegaConf
 from bench.app import SWEEPER_PLUGIN, sweeper_fallback
 from hydra_plugins.depthbench_sweeper.depthbench_sweeper import DepthbenchSweeper, PrecomposedConfigLoader
 
-SHORT = ["scenario.duration=12", "scenario.final_window=6", "plot=false"]
+SHORT = ["scenario.duration=12", "scenario.final_window=6", "disturbance=none", "plot=false"]
 
 
 @pytest.fixture
@@ -171,7 +171,8 @@ def test_cli_sweep_runs_every_job_with_its_label(tmp_path):
     assert "combined sweep table" in proc.stdout
     sweep = next((tmp_path / "multirun").iterdir())
     table = pd.read_csv(sweep / "sweep_table.csv")
-    labels = [f"controller={c},scenario.duration=12,scenario.final_window=6" for c in ("pd", "pid")]
+    labels = [f"controller={c},disturbance=none,scenario.duration=12,scenario.final_window=6"
+              for c in ("pd", "pid")]
     assert table["job"].tolist() == labels and table["ok"].tolist() == ["1/1", "1/1"]
     assert sorted(pd.read_parquet(sweep / "sweep_metrics.parquet")["job"].unique()) == labels
     for job in ("0", "1"):
@@ -185,6 +186,6 @@ def test_cli_sweep_runs_every_job_with_its_label(tmp_path):
 def test_cli_sweep_with_a_bad_override_fails_before_any_job(tmp_path):
     proc = cli(["-m", "guidance=los,nope", "seeds=1", *SHORT, f"results_dir={tmp_path}"], tmp_path,
                check=False)
-    assert proc.returncode != 0
-    assert "Could not find 'guidance/nope'" in proc.stderr and "alos" in proc.stderr
-    assert not list(tmp_path.rglob("metrics.parquet"))
+    assert proc.returncode == 2
+    assert "guidance=nope: no such option" in proc.stderr and "'alos'" in proc.stderr
+    assert not list(tmp_path.rglob("metrics.parquet")) and not (tmp_path / "multirun").exists()
