@@ -27,7 +27,7 @@ from omegaconf import DictConfig
 
 from bench.api import build, compose_config, execute, resolved_yaml
 from bench.config_check import ConfigError, check_config
-from bench.jobstore import is_finished, job_key, publish, staging, withdraw
+from bench.jobstore import MARKER, is_finished, job_key, publish, staging, withdraw
 from bench.metrics import summarise
 from bench.results import write_table, write_text, write_versions
 
@@ -156,6 +156,7 @@ def task(cfg: DictConfig) -> None:
     try:
         key = job_key(cfg)
         if not cfg.get("force", False) and is_finished(out, key):
+            (out / MARKER).touch()  # confirmed by this sweep (its progress bar counts it)
             log.info("job %s: already finished with this configuration and code (cached; force=true "
                      "recomputes)", label)
             print(f"\njob {label}: cached result in {out} (force=true recomputes)")

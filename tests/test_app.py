@@ -74,31 +74,48 @@ def test_cli_single_run_writes_results(tmp_path):
     assert not list(run_dir.glob(".*.tmp"))  # atomic writes leave no temporaries
 
 
-def test_cli_sweep_combined_table_and_failed_job(tmp_path):
+@pytest.fixture
+def restore_logging():
+    """Hydra configures the root logger when a sweep runs in this process: undo it."""
+    import logging
+
+    root = logging.getLogger()
+    handlers, level = list(root.handlers), root.level
+    yield
+    for h in root.handlers:
+        if h not in handlers:
+            h.close()
+    root.handlers[:] = handlers
+    root.setLevel(level)
+
+
+@pytest.mark.usefixtures("restore_logging")
+def test_cli_sweep_combined_table_and_failed_job(tmp_path, capsys):
     """A job that raises at run time records an ``error`` row, the sweep goes on, and a rerun retries it.
 
     The failure comes from ``tests/_faulty.py`` (a PD controller that raises at t = 3 s):
     a value refused by the configuration check (such as ``guidance.tf=-1``) stops the
     sweep before any job runs instead (``tests/test_bad_input.py``).
     """
+    from bench.app import main
     from bench.jobstore import read_marker
 
     folder = tmp_path / "sweep"
-    env = {"PYTHONPATH": str(Path(__file__).parent)}
     args = ["-m", "controller=pd", "controller._target_=_faulty.FaultyPD", "+controller.faults=none,raise:0",
             "seeds=3", *SHORT, f"hydra.sweep.dir={folder}"]
-    proc = cli(args, tmp_path, env=env)
-    assert "combined sweep table" in proc.stdout
+    main(args)  # in this process (tests/ is on the path, for _faulty)
+    assert "combined sweep table" in capsys.readouterr().out
     table = pd.read_csv(folder / "sweep_table.csv")
     assert table["ok"].tolist() == ["3/3", "0/1"] and table["verdict"].iloc[1] == "error 1"
     metrics = pd.read_parquet(folder / "sweep_metrics.parquet")
     error = metrics[metrics.status == "error"]
     assert len(error) == 1 and "injected failure at t = 3.00 s" in error.message.iloc[0]
     assert read_marker(folder / "1")["status"] == "error" and (folder / "1/error.txt").exists()
-    again = cli(args, tmp_path, env=env)  # the good jobs are cached, the failure is not
-    assert f"cached result in {folder / '0'}" in again.stdout
-    assert f"cached result in {folder / '1'}" not in again.stdout
-    assert "injected failure" in again.stdout + again.stderr
+    main(args)  # again: the good job is cached, the failure is not
+    again = capsys.readouterr()
+    assert f"cached result in {folder / '0'}" in again.out
+    assert f"cached result in {folder / '1'}" not in again.out
+    assert "injected failure" in again.out + again.err
     assert read_marker(folder / "1")["status"] == "error"
 
 

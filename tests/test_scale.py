@@ -22,6 +22,29 @@ from bench.results import write_text
 SHORT = ["scenario.duration=12", "scenario.final_window=6", "disturbance=none", "plot=false"]
 
 
+@pytest.fixture
+def restore_logging():
+    """Hydra configures the root logger when a sweep runs in this process: undo it."""
+    import logging
+
+    root = logging.getLogger()
+    handlers, level = list(root.handlers), root.level
+    yield
+    for h in root.handlers:
+        if h not in handlers:
+            h.close()
+    root.handlers[:] = handlers
+    root.setLevel(level)
+
+
+def depthbench(args: list[str], capsys) -> str:
+    """Run the command line in this process (``bench.app.main``); return what it printed."""
+    from bench.app import main
+
+    main(args)
+    return capsys.readouterr().out
+
+
 def sweep_metrics(folder: Path) -> pd.DataFrame:
     return pd.read_parquet(folder / "sweep_metrics.parquet")
 
@@ -29,7 +52,8 @@ def sweep_metrics(folder: Path) -> pd.DataFrame:
 # --------------------------------------------------------------------------------------
 # launchers: the same numbers whichever one ran the jobs
 # --------------------------------------------------------------------------------------
-def test_launchers_give_bit_identical_metrics(tmp_path):
+@pytest.mark.usefixtures("restore_logging")
+def test_launchers_give_bit_identical_metrics(tmp_path, capsys):
     """Basic launcher, joblib with 2 worker processes, submitit's local executor: identical tables."""
     args = ["-m", "controller=pd,pid", "seeds=1", *SHORT]
     launchers = {
@@ -40,8 +64,8 @@ def test_launchers_give_bit_identical_metrics(tmp_path):
     tables = {}
     for name, extra in launchers.items():
         folder = tmp_path / name
-        proc = cli([*args, *extra, f"hydra.sweep.dir={folder}"], tmp_path)
-        assert "combined sweep table" in proc.stdout
+        out = depthbench([*args, *extra, f"hydra.sweep.dir={folder}"], capsys)
+        assert "combined sweep table" in out
         assert name == "basic" or name in (folder / "multirun.yaml").read_text().lower()
         tables[name] = sweep_metrics(folder)
         assert sorted(tables[name]["job"].unique()) == sorted(tables["basic"]["job"].unique())
@@ -98,17 +122,20 @@ def test_collect_reads_only_finished_jobs_of_this_sweep(tmp_path):
 # --------------------------------------------------------------------------------------
 # resume: cached jobs skipped, failures rerun, force recomputes
 # --------------------------------------------------------------------------------------
-def test_force_recomputes_finished_jobs(tmp_path):
+@pytest.mark.usefixtures("restore_logging")
+def test_force_recomputes_finished_jobs(tmp_path, capsys):
     """(Skipping finished jobs is shown by the kill-and-resume test below.)"""
     folder = tmp_path / "sweep"
     args = ["-m", "controller=pd,pid", "seeds=1", *SHORT, f"hydra.sweep.dir={folder}"]
-    first = cli(args, tmp_path)
-    assert "cached result in" not in first.stdout
+    first = depthbench(args, capsys)
+    assert "cached result in" not in first
     markers = {j: (folder / j / MARKER).read_text() for j in ("0", "1")}
     jobs = [pd.read_parquet(folder / j / "metrics.parquet") for j in ("0", "1")]
     pd.testing.assert_frame_equal(sweep_metrics(folder), pd.concat(jobs, ignore_index=True))
-    forced = cli([*args, "force=true"], tmp_path)
-    assert "cached result in" not in forced.stdout and forced.stdout.count("\nresults written to") == 2
+    cached = depthbench(args, capsys)
+    assert cached.count("cached result in") == 2
+    forced = depthbench([*args, "force=true"], capsys)
+    assert "cached result in" not in forced and forced.count("\nresults written to") == 2
     assert {j: (folder / j / MARKER).read_text() for j in ("0", "1")} != markers
 
 
@@ -184,11 +211,13 @@ def progress_class():
 
 
 def test_progress_bar_counts_published_jobs_on_a_terminal(tmp_path, monkeypatch):
-    for num in ("0", "2"):
-        write_text(tmp_path / num / MARKER, "{}")
+    write_text(tmp_path / "1" / MARKER, "{}")  # from an earlier sweep: not counted
+    os.utime(tmp_path / "1" / MARKER, (0, 0))
     terminal = Terminal()
     monkeypatch.setattr(sys, "stderr", terminal)
     progress = progress_class()(tmp_path, FakeSweeper())
+    for num in ("0", "2"):
+        write_text(tmp_path / num / MARKER, "{}")
     monkeypatch.setattr(progress, "POLL", 0.01)
     with progress:
         time.sleep(0.1)
@@ -201,3 +230,13 @@ def test_progress_is_silent_when_piped(tmp_path, monkeypatch):
     with progress_class()(tmp_path, FakeSweeper()) as progress:
         assert progress._thread is None
     assert piped.getvalue() == ""
+
+
+def test_the_slurm_preset_is_submitits_slurm_launcher():
+    from hydra import compose, initialize_config_module
+
+    with initialize_config_module(config_module="conf", version_base="1.3"):
+        cfg = compose(config_name="config", overrides=["hydra/launcher=slurm"], return_hydra_config=True)
+    launcher = cfg.hydra.launcher
+    assert launcher._target_ == "hydra_plugins.hydra_submitit_launcher.submitit_launcher.SlurmLauncher"
+    assert launcher.cpus_per_task == 1 and launcher.timeout_min == 60

@@ -31,6 +31,7 @@ import json
 import shutil
 import sys
 import threading
+import time
 import warnings
 from collections.abc import Sequence
 from pathlib import Path
@@ -206,7 +207,9 @@ class JobProgress:
     """A tqdm bar of the sweep's finished jobs (their completion markers), on an interactive stderr only.
 
     It polls the sweep folder in a background thread, so it counts jobs run
-    by any launcher (in this process, local worker processes or a cluster).
+    by any launcher (in this process, local worker processes or a cluster):
+    a job counts once its marker was written during this sweep (a cached job
+    touches its marker).
     Silent when stderr is not a terminal (CI, pipes) or tqdm is missing.
     """
 
@@ -216,16 +219,19 @@ class JobProgress:
     def __init__(self, sweep_dir: Path, sweeper: DepthbenchSweeper) -> None:
         self.sweep_dir = sweep_dir
         self.sweeper = sweeper
+        self.start = time.time()  # markers written (or confirmed, if cached) from now on count
         self._stop = threading.Event()
         self._thread: threading.Thread | None = None
 
     def __enter__(self) -> JobProgress:
         if sys.stderr.isatty():
-            try:
-                import tqdm  # noqa: F401
+            try:  # imported here, not in the thread: the sweep's own imports may hold the import lock
+                from tqdm import tqdm
             except ImportError:
                 return self
-            self._thread = threading.Thread(target=self._run, daemon=True)
+            from bench.jobstore import MARKER
+
+            self._thread = threading.Thread(target=self._run, args=(tqdm, MARKER), daemon=True)
             self._thread.start()
         return self
 
@@ -234,17 +240,13 @@ class JobProgress:
         if self._thread is not None:
             self._thread.join(timeout=5)
 
-    def _run(self) -> None:
-        from tqdm import tqdm
-
-        from bench.jobstore import MARKER
-
+    def _run(self, tqdm: Any, marker: str) -> None:
         bar = tqdm(total=0, desc="sweep", unit="job", file=sys.stderr, leave=True)
         try:
             while True:
                 stopping = self._stop.wait(self.POLL)
                 total = self.sweeper.total_jobs()
-                done = sum(1 for i in range(total) if (self.sweep_dir / str(i) / MARKER).exists())
+                done = sum(1 for i in range(total) if self._done(self.sweep_dir / str(i) / marker))
                 if total != bar.total:
                     bar.total = total
                 bar.n = done
@@ -253,3 +255,10 @@ class JobProgress:
                     break
         finally:
             bar.close()
+
+    def _done(self, marker: Path) -> bool:
+        """Whether this job's marker was written or confirmed during this sweep."""
+        try:
+            return marker.stat().st_mtime >= self.start
+        except OSError:
+            return False
