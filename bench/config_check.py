@@ -113,7 +113,12 @@ def build_checked(cfg: DictConfig) -> dict[str, Any]:
 
 
 def _check_types(group: str, node: DictConfig) -> None:
-    """Refuse a string where the target's constructor has a numeric default (``guidance.tf=abc``)."""
+    """Refuse a value of the wrong type for the target's constructor (``guidance.tf=abc``).
+
+    A parameter is numeric when its default is a number or its annotation
+    names ``float`` or ``int`` but not ``str``; boolean when its default is a
+    bool.  Other parameters are left to the constructor's own checks.
+    """
     target = node.get("_target_") if isinstance(node, DictConfig) else None
     if not target:
         return
@@ -126,11 +131,20 @@ def _check_types(group: str, node: DictConfig) -> None:
     values = OmegaConf.to_container(node, resolve=True)
     assert isinstance(values, Mapping)
     for name, param in signature.parameters.items():
-        default = param.default
-        if name not in values or isinstance(default, bool) or not isinstance(default, (int, float)):
+        if name not in values:
             continue
-        value = values[name]
-        if isinstance(value, str) or isinstance(value, bool) or value is None:
+        value, default = values[name], param.default
+        annotation = param.annotation if isinstance(param.annotation, str) else str(param.annotation)
+        if isinstance(default, bool):
+            if not isinstance(value, bool):
+                raise ConfigError(f"{group}.{name} must be true or false, got {value!r}")
+            continue
+        numeric = isinstance(default, (int, float)) or (
+            ("float" in annotation or "int" in annotation) and "str" not in annotation)
+        optional = default is None or "None" in annotation
+        if not numeric or (value is None and optional):
+            continue
+        if isinstance(value, (str, bool)) or value is None:
             raise ConfigError(f"{group}.{name} must be a number, got {value!r}")
 
 

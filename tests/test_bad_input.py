@@ -304,6 +304,9 @@ CATALOGUE = [
     ("guidance.tf=0", r"proposed guidance: tf must be a positive finite number, got 0"),
     ("guidance.tf=abc", r"guidance.tf must be a number, got 'abc'"),
     ("controller.tc=-9", r"tc must be a positive finite number, got -9"),
+    ("controller=pd controller.kp=abc", r"controller.kp must be a number, got 'abc'"),
+    ("controller=replay controller.relative_to_trim=maybe",
+     r"controller.relative_to_trim must be true or false, got 'maybe'"),
     ("estimator.td=0", r"td must be a positive finite number, got 0"),
     ("plant.params.delta_max_deg=0", r"plant parameter 'delta_max_deg' must be positive, got 0"),
     ("plant.params.delta_max_deg=-13.6", r"plant parameter 'delta_max_deg' must be positive, got -13.6"),
@@ -338,6 +341,7 @@ def restore_logging():
 
 
 def run_main(args: list[str], tmp_path: Path, monkeypatch) -> SystemExit:
+    """Run ``depthbench *args`` in this process (2 seeds unless ``args`` say); return its exit."""
     from bench.app import main
 
     monkeypatch.chdir(tmp_path)
@@ -345,11 +349,11 @@ def run_main(args: list[str], tmp_path: Path, monkeypatch) -> SystemExit:
     for name, text in BAD_REPLAY_FILES.items():
         (tmp_path / f"{name}.csv").write_text(text)
     if any(a.startswith("controller.file=") for a in args):
-        args = [*REPLAY, *(f"controller.file={tmp_path / a.split('=', 1)[1]}" if a.startswith(
-            "controller.file=") else a for a in args)]
+        args = [*REPLAY, *args]
+    if not any(a.startswith("seeds=") for a in args):
+        args = [*args, "seeds=2"]
     with pytest.raises(SystemExit) as info:
-        main([*args, "seeds=2" if not any(a.startswith("seeds=") for a in args) else "log=all",
-              f"results_dir={tmp_path / 'results'}", f"hydra.sweep.dir={tmp_path / 'results/sweep'}"])
+        main([*args, f"results_dir={tmp_path / 'results'}", f"hydra.sweep.dir={tmp_path / 'results/sweep'}"])
     return info.value
 
 
