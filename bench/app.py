@@ -167,7 +167,6 @@ def task(cfg: DictConfig) -> None:
         if not multirun:
             discard_run_dir(out)
             raise
-        key = job_key(cfg)
         record_failure(cfg, out, label, key, exc)
         return
     with staging(out) as tmp:
@@ -293,11 +292,13 @@ def precheck(args: Sequence[str]) -> None:
 
 def usage_message(exc: BaseException) -> str | None:
     """A one-line message for a usage error, or ``None`` for anything else (a bug: traceback)."""
-    from hydra.errors import ConfigCompositionException, HydraException, OverrideParseException
+    from hydra.errors import HydraException
     from omegaconf.errors import OmegaConfBaseException
 
     if isinstance(exc, ConfigError):
         return str(exc)
+    if not isinstance(exc, (HydraException, OmegaConfBaseException)):
+        return None
     cause = exc.__cause__
     text = str(exc) + ("\n" + str(cause) if cause is not None else "")
     missing = re.search(r"Could not find '([^']+)/([^']+)'", text)
@@ -311,13 +312,12 @@ def usage_message(exc: BaseException) -> str | None:
         name = key.group(1)
         return (f"{name}: no such key in the configuration (check the spelling, or add a new key "
                 f"with +{name}=...)")
-    if isinstance(exc, (ConfigCompositionException, OverrideParseException, HydraException,
-                        OmegaConfBaseException)):
-        first = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
-        if cause is not None and str(cause).strip():
-            first += f": {str(cause).strip().splitlines()[0]}"
-        return first
-    return None
+    first = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
+    if getattr(exc, "override", None):  # Hydra's OverrideParseException
+        return f"cannot parse the override {exc.override!r}: {first}"
+    if cause is not None and str(cause).strip():
+        first += f": {str(cause).strip().splitlines()[0]}"
+    return first
 
 
 __all__ = ["app", "main", "task"]

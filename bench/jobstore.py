@@ -78,7 +78,10 @@ def job_key(cfg: DictConfig) -> str:
     values = OmegaConf.to_container(cfg, resolve=False)
     assert isinstance(values, dict)
     kept = OmegaConf.create({k: v for k, v in values.items() if k not in KEY_EXCLUDES})
-    resolved = OmegaConf.to_container(kept, resolve=True)
+    try:
+        resolved = OmegaConf.to_container(kept, resolve=True)
+    except Exception:  # an interpolation into what was left out (e.g. hydra): hash it as written
+        resolved = OmegaConf.to_container(kept, resolve=False)
     text = json.dumps({"config": resolved, "code": code_version()}, sort_keys=True, default=str)
     return hashlib.sha256(text.encode()).hexdigest()
 

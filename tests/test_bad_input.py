@@ -275,6 +275,8 @@ CATALOGUE = [
     ("sensors=nosuch", r"sensors=nosuch: no such option .*'ideal', 'noisy'"),
     ("guidance.tff=3", r"guidance.tff: no such key"),
     ("log=some", r"log='some' is not a valid choice; valid ones are \['all', 'metrics', 'none'\]"),
+    ("+experiment=nosuch", r"experiment=nosuch: no such option .*'matrix', 'table2'"),
+    ("guidance.tf=[1,", r"cannot parse the override 'guidance.tf=\[1,': no viable alternative"),
     # impossible values and wrong types
     ("seeds=0", r"seeds must be an integer >= 1 .*got 0"),
     ("seeds=-3", r"seeds must be an integer >= 1 .*got -3"),
