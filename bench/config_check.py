@@ -26,7 +26,7 @@ from typing import Any
 from omegaconf import DictConfig, OmegaConf
 
 LOG_CHOICES = ("all", "metrics", "none")
-"""Values of the top-level ``log`` key."""
+"""Values of the top-level ``log`` key (the presets of ``bench.simulate.simulate(log=...)``)."""
 
 BOOL_KEYS = ("save_trajectory", "plot", "force")
 """Top-level keys that must be booleans."""
@@ -36,8 +36,8 @@ class ConfigError(ValueError):
     """A usage error in a depthbench configuration; the message names the field and the reason."""
 
 
-def check_config(cfg: DictConfig) -> dict[str, Any]:
-    """Check a composed configuration; return its built parts (unused by the check itself).
+def check_config(cfg: DictConfig) -> None:
+    """Check a composed configuration before anything runs or is written.
 
     Parameters
     ----------
@@ -45,20 +45,13 @@ def check_config(cfg: DictConfig) -> dict[str, Any]:
         A configuration composed from ``conf/config.yaml`` (without or with the
         ``hydra`` node).
 
-    Returns
-    -------
-    dict
-        The instantiated groups (as :func:`bench.api.build`), not reset.
-
     Raises
     ------
     ConfigError
         On the first usage error found, naming the field.
     """
     seeds = check_top_level(cfg)
-    parts = build_checked(cfg)
-    check_parts(parts, batch=seeds, h=float(cfg.h))
-    return parts
+    check_parts(build_checked(cfg), batch=seeds, h=float(cfg.h))
 
 
 def check_top_level(cfg: DictConfig) -> int:

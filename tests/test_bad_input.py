@@ -443,8 +443,10 @@ def test_a_disturbance_from_the_start_is_scored():
     assert transient["value"].isna().all()  # nothing undisturbed to judge
 
 
-def test_the_status_rows_need_exactly_the_metric_signals():
+def test_the_checks_agree_with_the_simulation():
+    from bench.config_check import LOG_CHOICES
     from bench.metrics import NEEDED_SIGNALS
-    from bench.simulate import METRIC_SIGNALS
+    from bench.simulate import LOG_PRESETS, METRIC_SIGNALS
 
-    assert set(NEEDED_SIGNALS) == set(METRIC_SIGNALS)
+    assert set(NEEDED_SIGNALS) == set(METRIC_SIGNALS)  # status rows exactly when these are missing
+    assert set(LOG_CHOICES) == set(LOG_PRESETS)
