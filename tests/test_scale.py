@@ -163,18 +163,18 @@ def test_sweep_killed_with_sigkill_resumes_without_lost_or_duplicated_rows(tmp_p
     proc = subprocess.Popen(command, cwd=tmp_path, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
                             env=dict(os.environ, HYDRA_FULL_ERROR="0"))
     deadline = time.monotonic() + 240
-    while not (folder / "0" / MARKER).exists():  # kill once the first job is published
+    while not list((folder / "1").glob(".staging-*")):  # kill while the second job is running
         assert proc.poll() is None and time.monotonic() < deadline, "the sweep ended before the kill"
-        time.sleep(0.01)
+        time.sleep(0.005)
     os.kill(proc.pid, signal.SIGKILL)
     proc.wait()
     done = sorted(j.name for j in finished_jobs(folder))
-    print(f"\nkilled after jobs {done} were published")
-    assert 1 <= len(done) < 3 and not (folder / "sweep_metrics.parquet").exists()
-    for job in folder.iterdir():
-        if job.is_dir() and job.name not in done:  # unfinished: nothing that looks like a result
-            assert not (job / "metrics.parquet").exists() and not (job / MARKER).exists()
-            print(f"job {job.name} left: {sorted(p.name for p in job.iterdir())}")
+    print(f"\nkilled while job 1 ran; published: jobs {done}")
+    assert done == ["0"] and not (folder / "sweep_metrics.parquet").exists()
+    left = sorted(p.name for p in (folder / "1").iterdir())
+    print(f"job 1 left: {left}")
+    assert MARKER not in left and "metrics.parquet" not in left  # nothing that looks like a result
+    assert any(name.startswith(".staging-") for name in left)  # its half-written files are hidden
     before = {j: (folder / j / MARKER).read_text() for j in done}
 
     resumed = cli([*KILL_SWEEP, f"hydra.sweep.dir={folder}"], tmp_path)
