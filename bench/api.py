@@ -16,12 +16,23 @@ from omegaconf import DictConfig, OmegaConf
 
 from bench.config_check import build_checked, check_parts, check_top_level
 from bench.metrics import compute_metrics
-from bench.registry import CONTROLLERS, ESTIMATORS, GUIDANCE
+from bench.registry import REGISTRIES, load_all, matrix_list
 from bench.simulate import simulate
 from bench.trajectory import Trajectory
 
 GROUPS = ("plant", "guidance", "controller", "estimator", "scenario", "disturbance", "sensors")
-_REGISTRIES = {"guidance": GUIDANCE, "controller": CONTROLLERS, "estimator": ESTIMATORS}
+MATRIX_RESOLVER = "depthbench.matrix"
+"""OmegaConf resolver: ``${depthbench.matrix:controller}`` is the comma-separated
+``CONTROLLERS.matrix_names()`` (used by ``conf/experiment/matrix.yaml``)."""
+
+
+def register_resolvers() -> None:
+    """Register depthbench's OmegaConf resolvers (done when this module is imported)."""
+    if not OmegaConf.has_resolver(MATRIX_RESOLVER):
+        OmegaConf.register_new_resolver(MATRIX_RESOLVER, matrix_list)
+
+
+register_resolvers()
 
 
 def compose_config(overrides: Sequence[str] = ()) -> DictConfig:
@@ -35,24 +46,24 @@ def compose_config(overrides: Sequence[str] = ()) -> DictConfig:
 
 def build(cfg: DictConfig) -> dict[str, Any]:
     """Instantiate every group of a composed configuration."""
+    load_all()  # plug-ins from other packages get their registered names (and any clash is reported)
     parts = {g: instantiate(cfg[g]) for g in GROUPS}
     parts["envelope"] = instantiate(cfg.envelope)
     return parts
 
 
 def execute(parts: dict[str, Any], seeds, h: float = 0.05, log_every: int = 1, log: str = "all"):
-    """Simulate built parts and score them: returns ``(trajectory, metrics table)``.
+    """Simulate built parts and score them: returns ``(trajectory, compute_metrics(trajectory))``.
 
     ``log="metrics"`` keeps only the signals the indices need (large batches).
+    The trajectory's ``meta`` holds everything the metrics read, so the table
+    is a function of the trajectory alone.
     """
     traj = simulate(
         parts["plant"], parts["guidance"], parts["controller"], parts["estimator"],
         parts["scenario"], sensors=parts["sensors"], disturbance=parts["disturbance"],
         seeds=seeds, h=h, log_every=log_every, envelope=parts["envelope"], log=log,
     )
-    dist = parts["disturbance"].pack(parts["plant"].params)
-    traj.meta["disturbance_vector"] = dist.tolist()
-    traj.meta["disturbance_onset"] = float(dist[0]) if dist[2] > 0 else None
     return traj, compute_metrics(traj)
 
 
@@ -85,24 +96,23 @@ def run(
                          ("estimator", estimator), ("scenario", scenario),
                          ("disturbance", disturbance), ("sensors", sensors)):
         if isinstance(value, str):
-            if group in _REGISTRIES:
-                _REGISTRIES[group].get(value)  # clear error listing valid names
+            if group in REGISTRIES:
+                REGISTRIES[group].get(value)  # clear error listing valid names
             names.append(f"{group}={value}")
         elif isinstance(value, type):
             objects[group] = value()
         else:
             objects[group] = value
     cfg = compose_config([*names, *overrides])
-    if isinstance(seeds, int):
-        cfg.seeds = seeds
+    seed_list = range(seeds) if isinstance(seeds, int) else list(seeds)
+    cfg.seeds = seeds if isinstance(seeds, int) else len(seed_list)  # checked as a count
     if h is not None:
         cfg.h = h
-    batch = check_top_level(cfg) if isinstance(seeds, int) else len(list(seeds))
+    batch = check_top_level(cfg)
     parts = build_checked(cfg)
     parts.update(objects)
     check_parts(parts, batch=batch, h=float(cfg.h))
-    return execute(parts, seeds=seeds if not isinstance(seeds, int) else range(seeds),
-                   h=cfg.h, log_every=cfg.log_every, log=cfg.log)
+    return execute(parts, seeds=seed_list, h=cfg.h, log_every=cfg.log_every, log=cfg.log)
 
 
 def resolved_yaml(cfg: DictConfig) -> str:

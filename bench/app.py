@@ -29,6 +29,7 @@ from bench.api import build, compose_config, execute, resolved_yaml
 from bench.config_check import ConfigError, check_config
 from bench.jobstore import MARKER, is_finished, job_key, publish, staging, withdraw
 from bench.metrics import summarise
+from bench.registry import PluginError, load_all
 from bench.results import write_table, write_text, write_versions
 
 log = logging.getLogger("depthbench")
@@ -248,7 +249,13 @@ def main(argv: Sequence[str] | None = None) -> None:
     first one starts.  Usage errors (an unknown config option or key, a value
     out of range, a malformed file) print ``depthbench: error: ...`` and exit
     with code 2; ``--debug`` or ``HYDRA_FULL_ERROR=1`` shows the traceback.
+    A broken or clashing installed plug-in is reported in one line naming its
+    package, with exit code 1 (the installation, not the command, is wrong).
     """
+    try:
+        load_all()
+    except PluginError as exc:
+        sys.exit(f"depthbench: {exc}")
     args = list(sys.argv[1:] if argv is None else argv)
     debug = "--debug" in args or os.environ.get("HYDRA_FULL_ERROR") == "1"
     args = [a for a in args if a != "--debug"]

@@ -36,9 +36,6 @@ EST_TOL_DEPTH = 0.01
 EST_TOL_PITCH_DEG = 1.0
 """Estimator convergence tolerance on the pitch error (deg), twice the IMU noise."""
 
-ERROR_INDICES = ("AAE", "SDE", "MAE")
-INPUT_INDICES = ("IACI", "SDCI")
-
 
 def error_indices(e: np.ndarray) -> dict[str, np.ndarray]:
     """AAE, SDE and MAE of errors ``e`` of shape ``(B, n)`` along the last axis."""
@@ -90,15 +87,22 @@ def transient_horizon(traj: Trajectory) -> np.ndarray:
     return traj.t < onset
 
 
+TABLE_COLUMNS = ("run", "seed", "status", "message", "t_fail", "signal", "metric", "unit", "value", "plant",
+                 "guidance", "controller", "estimator", "scenario", "verdict")
+"""The columns :func:`compute_metrics` always writes (extra labels follow)."""
+
+
 def compute_metrics(traj: Trajectory) -> pd.DataFrame:
     """The tidy long table of indices: one row per run, signal and metric.
 
     Columns: ``run, seed, status, message, t_fail, signal, metric, unit, value``
     plus the labels in ``traj.meta`` (plant, guidance, controller, estimator,
-    scenario).  Diverged runs keep their rows with ``NaN`` values.  A
-    trajectory logged without the signals the indices need (``log="none"``)
-    gives one status row per run (signal ``run``, metric ``status``, value
-    ``NaN``): status, message and failure time are all it holds.
+    scenario), ``verdict``, and one column per extra label the simulation
+    recorded (``simulate(labels=...)``, ``meta["labels"]``).  Diverged runs keep
+    their rows with ``NaN`` values.  A trajectory logged without the signals
+    the indices need (``log="none"``) gives one status row per run (signal
+    ``run``, metric ``status``, value ``NaN``, verdict ``unscored`` or
+    ``diverged``): status, message and failure time are all it holds.
     """
     if not set(NEEDED_SIGNALS) <= traj.signals.keys():
         return _table(traj, {("run", "status", ""): np.full(traj.batch, np.nan)})
@@ -143,6 +147,8 @@ def _table(traj: Trajectory, rows: dict[tuple[str, str, str], np.ndarray]) -> pd
     scored = set(NEEDED_SIGNALS) <= traj.signals.keys()
     verdict = verdicts(traj) if scored else np.where(status == "ok", "unscored", "diverged")
     columns["verdict"] = np.tile(verdict, k)
+    for key, label in traj.meta.get("labels", {}).items():
+        columns[key] = label
     return pd.DataFrame(columns)
 
 

@@ -20,7 +20,7 @@ plot: true              # write figure.png (Fig. 3 style)
 results_dir: results    # where runs and sweeps are written (relative to the working directory)
 force: false            # recompute jobs whose folder already holds a finished result (docs/scaling.md)
 envelope:
-  _target_: bench.simulate.Envelope
+  _target_: bench.envelope.Envelope
   max_pitch_deg: 80.0
   max_depth_error: 50.0
 

@@ -19,7 +19,8 @@ class ILOS(Guidance):
         \\theta_G = \\arctan\\frac{z_e + \\kappa z_{int}}{\\Delta}, \\qquad
         \\dot z_{int} = \\frac{\\Delta z_e}{\\Delta^2 + (z_e + \\kappa z_{int})^2}
 
-    (REFERENCES.md section 4, by analogy with Fossen's MSS ``ILOSpsi``).
+    (by analogy with the horizontal law of Fossen 2021 and the MSS toolbox's ``ILOSpsi``,
+    Fossen & Perez 2004; ``docs/references.md``).
     Sign decision: with ``z_e = z - z_ref`` the formula is used as written; a
     persistent ``z_e > 0`` (too deep) grows ``z_int`` and so raises
     ``theta_G`` (more nose-up), the direction that removes the error, and at
@@ -85,3 +86,18 @@ class ILOS(Guidance):
 
     def internals(self) -> dict[str, np.ndarray]:
         return {"z_int": self.z_int_}
+
+    def linearise(self):
+        """The law at ``z_e = z_int = 0`` (after :meth:`reset`), continuous time.
+
+        ``theta_G = (z_e + kappa z_int) / Delta`` and ``d z_int / dt = z_e / Delta``.
+
+        Returns
+        -------
+        control.StateSpace
+            State ``z_int``; inputs ``z_e, z_e_dot``; output ``theta_G`` (see :mod:`bench.linear`).
+        """
+        from bench.linear import guidance_system
+
+        d = self.lookahead
+        return guidance_system([[0.0]], [[1.0 / d, 0.0]], [[self.kappa_ / d]], 1.0 / d, ["z_int"])
