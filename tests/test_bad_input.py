@@ -266,16 +266,16 @@ BAD_REPLAY_FILES = {
 }
 CATALOGUE = [
     # wrong names: the valid ones are listed
-    ("guidance=nosuchlaw", r"guidance=nosuchlaw: no such option .*'alos', 'ilos', 'los', 'proposed'"),
-    ("plant=nosuch", r"plant=nosuch: no such option .*'qu_prototype', 'remus100'"),
+    ("guidance=nosuchlaw", r"guidance=nosuchlaw: no such option .*'alos'.*'ilos'.*'los'.*'proposed'"),
+    ("plant=nosuch", r"plant=nosuch: no such option .*'qu_prototype'.*'remus100'"),
     ("controller=nosuch", r"controller=nosuch: no such option .*'adrc'.*'tsmc'"),
-    ("estimator=nosuch", r"estimator=nosuch: no such option .*'plain', 'proposed', 'truth'"),
+    ("estimator=nosuch", r"estimator=nosuch: no such option .*'plain'.*'proposed'.*'truth'"),
     ("scenario=nosuch", r"scenario=nosuch: no such option .*'qu2025_step'"),
-    ("disturbance=nosuch", r"disturbance=nosuch: no such option .*'ballast', 'none'"),
-    ("sensors=nosuch", r"sensors=nosuch: no such option .*'ideal', 'noisy'"),
+    ("disturbance=nosuch", r"disturbance=nosuch: no such option .*'ballast'.*'none'"),
+    ("sensors=nosuch", r"sensors=nosuch: no such option .*'ideal'.*'noisy'"),
     ("guidance.tff=3", r"guidance.tff: no such key"),
     ("log=some", r"log='some' is not a valid choice; valid ones are \['all', 'metrics', 'none'\]"),
-    ("+experiment=nosuch", r"experiment=nosuch: no such option .*'matrix', 'table2'"),
+    ("+experiment=nosuch", r"experiment=nosuch: no such option .*'matrix'.*'table2'"),
     ("guidance.tf=[1,", r"cannot parse the override 'guidance.tf=\[1,': no viable alternative"),
     # impossible values and wrong types
     ("seeds=0", r"seeds must be an integer >= 1 .*got 0"),

@@ -27,7 +27,7 @@ from bench.plugin import Controller
 from bench.registry import CONTROLLERS, GUIDANCE, PluginError, Registry, check_config_packages, matrix_list
 from hydra_plugins.depthbench_searchpath.depthbench_searchpath import DepthbenchSearchPathPlugin
 
-SHORT = ["scenario.duration=12", "scenario.final_window=6", "plot=false"]
+SHORT = ["scenario.duration=12", "scenario.final_window=6", "disturbance=none", "plot=false"]
 # load the real registries now, before any test puts a fake distribution on the path
 CONTROLLERS.names()
 
