@@ -176,8 +176,9 @@ def check_parts(parts: Mapping[str, Any], batch: int, h: float) -> None:
     _check_replay(parts["controller"], duration, h)
     with warnings.catch_warnings(record=True) as trim_warnings:
         warnings.simplefilter("always")
+        # the trim warns once per plant and process: recorded, and passed on below if all is well
         try:
-            plant.trim(scenario.z0)  # warns once per plant and process: passed on below if all is well
+            plant.trim(scenario.z0)
         except (ValueError, RuntimeError) as exc:
             raise ConfigError(f"plant: {_one_line(exc)}") from exc
     with warnings.catch_warnings():
