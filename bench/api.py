@@ -14,6 +14,7 @@ from hydra.core.global_hydra import GlobalHydra
 from hydra.utils import instantiate
 from omegaconf import DictConfig, OmegaConf
 
+from bench.config_check import build_checked, check_parts, check_top_level
 from bench.metrics import compute_metrics
 from bench.registry import REGISTRIES, load_all, matrix_list
 from bench.simulate import simulate
@@ -103,10 +104,15 @@ def run(
         else:
             objects[group] = value
     cfg = compose_config([*names, *overrides])
-    parts = build(cfg)
+    seed_list = range(seeds) if isinstance(seeds, int) else list(seeds)
+    cfg.seeds = seeds if isinstance(seeds, int) else len(seed_list)  # checked as a count
+    if h is not None:
+        cfg.h = h
+    batch = check_top_level(cfg)
+    parts = build_checked(cfg)
     parts.update(objects)
-    return execute(parts, seeds=seeds if not isinstance(seeds, int) else range(seeds),
-                   h=cfg.h if h is None else h, log_every=cfg.log_every, log=cfg.log)
+    check_parts(parts, batch=batch, h=float(cfg.h))
+    return execute(parts, seeds=seed_list, h=cfg.h, log_every=cfg.log_every, log=cfg.log)
 
 
 def resolved_yaml(cfg: DictConfig) -> str:

@@ -19,6 +19,7 @@ save_trajectory: false  # also write trajectory.parquet (SI units, radians)
 plot: true              # write figure.png (Fig. 3 style)
 report_figures: true    # a sweep's report (bench.report, <sweep>/report/) draws its figures
 results_dir: results    # where runs and sweeps are written (relative to the working directory)
+force: false            # recompute jobs whose folder already holds a finished result (docs/scaling.md)
 envelope:
   _target_: bench.envelope.Envelope
   max_pitch_deg: 80.0
@@ -34,7 +35,7 @@ hydra:
     chdir: false
     config:
       override_dirname:
-        exclude_keys: [experiment, seeds, plot, report_figures, save_trajectory, results_dir]
+        exclude_keys: [experiment, seeds, plot, report_figures, save_trajectory, results_dir, force]
   callbacks:
     aggregate_sweep:
       _target_: bench.callbacks.AggregateSweep

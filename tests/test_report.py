@@ -17,6 +17,7 @@ import pytest
 import yaml
 from _support import cli
 
+from bench.jobstore import MARKER
 from bench.metrics import HEADLINE
 from bench.report import NoResults, build_report
 from bench.report.data import load_jobs, results_table, row_keys
@@ -44,6 +45,7 @@ def write_job(folder: Path, guidance: str, controller: str, base: float, *, dive
                          "estimator": "proposed", "scenario": "qu2025_step",
                          "verdict": "diverged" if bad else verdict, "job": ",".join(overrides) or "default"})
     pd.DataFrame(rows).to_parquet(folder / "metrics.parquet", index=False)
+    (folder / MARKER).write_text('{"status": "ok"}\n')  # published, as bench.jobstore leaves it
     config = {"plant": {"_target_": "plants.make_plant", "params": {"name": plant}},
               "guidance": {"_target_": f"guidance.{guidance}", "tf": tf},
               "controller": {"_target_": f"controllers.{controller}", "tc": 9.0},
@@ -189,7 +191,7 @@ def test_no_results_is_a_one_line_exit_2(tmp_path):
     proc = subprocess.run([sys.executable, "-m", "bench.report.cli", str(tmp_path)], capture_output=True,
                           text=True, timeout=60)
     assert proc.returncode == 2
-    assert proc.stderr.strip().count("\n") == 0 and "no metrics.parquet" in proc.stderr
+    assert proc.stderr.strip().count("\n") == 0 and "no finished job" in proc.stderr
 
 
 def test_real_sweep_report(tmp_path):

@@ -21,6 +21,8 @@ import numpy as np
 import pandas as pd
 import yaml
 
+from bench.jobstore import MARKER
+
 METHOD_KEYS = ("guidance", "controller")
 """Row columns every report has."""
 GROUP_ORDER = ("plant", "estimator", "disturbance", "sensors", "scenario", "gains")
@@ -94,12 +96,20 @@ def find_jobs(folders: Sequence[str | Path]) -> list[Path]:
         if not folder.is_dir():
             raise NoResults(f"{folder} is not a folder")
         jobs = sorted((p.parent for p in folder.rglob("metrics.parquet")
-                       if REPORT_DIR not in p.relative_to(folder).parts[:-1]), key=_job_key)
+                       if _is_finished_job(p.parent, folder)), key=_job_key)
         if not jobs:
-            raise NoResults(f"no results in {folder}: no metrics.parquet at or below it "
-                            "(give a run or sweep folder written by depthbench)")
+            raise NoResults(f"no results in {folder}: no finished job (metrics.parquet with its "
+                            f"{MARKER} marker) at or below it (give a run or sweep folder written by "
+                            "depthbench)")
         found.extend(j for j in jobs if j not in found)
     return found
+
+
+def _is_finished_job(job: Path, folder: Path) -> bool:
+    """Whether ``job`` is a published job folder: it holds the completion marker, and neither it nor
+    a folder between it and ``folder`` is hidden (staging folders of unfinished jobs) or a report."""
+    parts = job.relative_to(folder).parts
+    return (job / MARKER).exists() and REPORT_DIR not in parts and not any(s.startswith(".") for s in parts)
 
 
 def load_jobs(folders: Sequence[str | Path]) -> list[Job]:
