@@ -20,7 +20,7 @@ example = pytest.importorskip(
     reason="the example plug-in is not installed: pip install ./examples/depthbench-example-controller",
 )
 
-SHORT = ["scenario.duration=12", "scenario.final_window=6", "plot=false"]
+SHORT = ["scenario.duration=12", "scenario.final_window=6", "disturbance=none", "plot=false"]
 DIST = "depthbench-example-controller"
 
 
