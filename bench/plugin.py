@@ -80,6 +80,10 @@ class Plugin:
     name: ClassVar[str] = "?"
     #: names of internal signals exposed through :meth:`internals` (logged per step)
     internal_names: ClassVar[tuple[str, ...]] = ()
+    #: hyper-parameters that accept one value per run (an array of shape ``(B,)``, see
+    #: :mod:`bench.perrun`), each with a typical valid value that changes the closed loop
+    #: (used by :func:`bench.tune.checks.check_per_run_params`)
+    tunable: ClassVar[dict[str, float]] = {}
 
     @classmethod
     def param_names(cls) -> list[str]:

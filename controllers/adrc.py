@@ -7,6 +7,7 @@ import math
 import numpy as np
 from scipy import linalg
 
+from bench.perrun import per_run
 from bench.plugin import Controller, Observation, check_positive
 from bench.registry import CONTROLLERS
 from controllers.proposed import initial_elevator
@@ -54,9 +55,9 @@ class ADRC(Controller):
 
     Parameters
     ----------
-    wc : float or None, default None
+    wc : float, array of shape (B,) or None, default None
         Controller bandwidth (rad/s); ``None``: rule.
-    wo_ratio : float, default 5.0
+    wo_ratio : float or array of shape (B,), default 5.0
         ``omega_o / omega_c``; 5 lies in the 3-10 range of the ADRC
         literature (REFERENCES.md section 4), ASSUMED.
     d0 : {"trim"} or float, default "trim"
@@ -75,6 +76,7 @@ class ADRC(Controller):
     """
 
     internal_names = ("z1", "z2", "z3")
+    tunable = {"wc": 1.0, "wo_ratio": 4.0}
 
     def __init__(
         self,
@@ -91,26 +93,23 @@ class ADRC(Controller):
         self.bandwidth_sigma = bandwidth_sigma
 
     def reset(self, plant, h: float, batch: int) -> None:
-        check_positive("adrc controller", h=h, wo_ratio=self.wo_ratio)
+        check_positive("adrc controller", h=h)
+        wo_ratio = per_run("adrc controller", "wo_ratio", self.wo_ratio, batch)
         b0 = plant.params.pitch_input_gain()
         if not (math.isfinite(b0) and b0 != 0):
             raise ValueError(f"adrc controller: plant pitch input gain must be nonzero, got {b0!r}")
         self.b0_ = b0
         wc = rule_frequency("adrc", self.bandwidth_tc, self.bandwidth_sigma) if self.wc is None \
-            else float(self.wc)
-        check_positive("adrc controller", wc=wc)
-        wo = self.wo_ratio * wc
+            else self.wc
+        wc = per_run("adrc controller", "wc", wc, batch)
+        wo = wo_ratio * wc
         self.wc_, self.wo_ = wc, wo
-        gains = np.array([3.0 * wo, 3.0 * wo**2, wo**3])
-        a = np.array([[0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [0.0, 0.0, 0.0]])
-        a_o = a - np.outer(gains, [1.0, 0.0, 0.0])
-        b_o = np.column_stack([[0.0, b0, 0.0], gains])
-        aug = np.zeros((5, 5))
-        aug[:3, :3] = a_o * h
-        aug[:3, 3:] = b_o * h
-        e = linalg.expm(aug)
-        self.phi_ = e[:3, :3].copy()
-        self.gamma_ = e[:3, 3:].copy()
+        if np.ndim(wo) == 0:
+            self.phi_, self.gamma_ = eso_discretisation(wo, b0, h)
+        else:  # one discretisation per run, (3, 3, B) and (3, 2, B): entries [i, j] are (B,) arrays
+            pairs = [eso_discretisation(float(w), b0, h) for w in wo]
+            self.phi_ = np.stack([f for f, _ in pairs], axis=-1)
+            self.gamma_ = np.stack([g for _, g in pairs], axis=-1)
         self.h_ = float(h)
         self.delta_max_ = plant.delta_max
         d0 = initial_elevator(plant, self.d0)
@@ -140,3 +139,16 @@ class ADRC(Controller):
 
     def internals(self) -> dict[str, np.ndarray]:
         return {"z1": self.z1_, "z2": self.z2_, "z3": self.z3_}
+
+
+def eso_discretisation(wo: float, b0: float, h: float) -> tuple[np.ndarray, np.ndarray]:
+    """ZOH-exact ``(Phi, Gamma)`` of the ESO with all poles at ``-wo`` (one matrix exponential)."""
+    gains = np.array([3.0 * wo, 3.0 * wo**2, wo**3])
+    a = np.array([[0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [0.0, 0.0, 0.0]])
+    a_o = a - np.outer(gains, [1.0, 0.0, 0.0])
+    b_o = np.column_stack([[0.0, b0, 0.0], gains])
+    aug = np.zeros((5, 5))
+    aug[:3, :3] = a_o * h
+    aug[:3, 3:] = b_o * h
+    e = linalg.expm(aug)
+    return e[:3, :3].copy(), e[:3, 3:].copy()

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from bench.perrun import per_run
 from bench.plugin import Controller, Observation, check_positive
 from bench.registry import CONTROLLERS
 from controllers.proposed import initial_elevator
@@ -32,10 +33,10 @@ class PD(Controller):
 
     Parameters
     ----------
-    kp : float or None, default None
+    kp : float, array of shape (B,) or None, default None
         Proportional gain (rad/rad); ``None`` uses the bandwidth rule.
         Prestero (2001) gives ``kp = 10.3`` for REMUS.
-    kd : float or None, default None
+    kd : float, array of shape (B,) or None, default None
         Derivative gain (rad s/rad); ``None`` uses the bandwidth rule.
         Prestero (2001): ``kd / kp = 0.21 s``.
     bias : {"trim"} or float, default "trim"
@@ -56,6 +57,8 @@ class PD(Controller):
     tuning. Proc. American Control Conference (pole placement at ``-omega``).
     """
 
+    tunable = {"kp": 0.5, "kd": 0.4}
+
     def __init__(
         self,
         kp: float | None = None,
@@ -75,11 +78,10 @@ class PD(Controller):
         b = plant.params.pitch_input_gain()
         omega = rule_frequency("pd", self.bandwidth_tc, self.bandwidth_sigma)
         self.omega_ = omega
-        self.kp_ = -omega**2 / b if self.kp is None else float(self.kp)
-        self.kd_ = -2.0 * omega / b if self.kd is None else float(self.kd)
-        check_positive("pd controller", kp=self.kp_)
-        if not (np.isfinite(self.kd_) and self.kd_ >= 0):
-            raise ValueError(f"pd controller: kd must be a finite number >= 0, got {self.kd!r}")
+        kp = -omega**2 / b if self.kp is None else self.kp
+        kd = -2.0 * omega / b if self.kd is None else self.kd
+        self.kp_ = per_run("pd controller", "kp", kp, batch)
+        self.kd_ = per_run("pd controller", "kd", kd, batch, inclusive=True)
         self.bias_ = initial_elevator(plant, self.bias)
         self.delta_max_ = plant.delta_max
         self.batch_ = batch

@@ -6,6 +6,7 @@ import math
 
 import numpy as np
 
+from bench.perrun import elementwise, per_run
 from bench.plugin import Controller, Observation, check_positive
 from bench.registry import CONTROLLERS
 from controllers.proposed import initial_elevator
@@ -43,9 +44,9 @@ class PID(Controller):
 
     Parameters
     ----------
-    kp, ki, kd : float or None, default None
+    kp, ki, kd : float, array of shape (B,) or None, default None
         Gains (rad/rad, rad/(rad s), rad s/rad); ``None`` uses the rule.
-    tt : float or None, default None
+    tt : float, array of shape (B,) or None, default None
         Tracking time constant (s); ``None`` uses ``sqrt(T_i T_d)``.
     d0 : {"trim"} or float, default "trim"
         Initial integral (rad).
@@ -62,6 +63,7 @@ class PID(Controller):
     """
 
     internal_names = ("integral",)
+    tunable = {"kp": 0.5, "ki": 0.1, "kd": 0.4, "tt": 1.0}
 
     def __init__(
         self,
@@ -86,20 +88,18 @@ class PID(Controller):
         b = plant.params.pitch_input_gain()
         omega = rule_frequency("pid", self.bandwidth_tc, self.bandwidth_sigma)
         self.omega_ = omega
-        self.kp_ = -3.0 * omega**2 / b if self.kp is None else float(self.kp)
-        self.ki_ = -(omega**3) / b if self.ki is None else float(self.ki)
-        self.kd_ = -3.0 * omega / b if self.kd is None else float(self.kd)
-        check_positive("pid controller", kp=self.kp_, ki=self.ki_)
-        if not (math.isfinite(self.kd_) and self.kd_ >= 0):
-            raise ValueError(f"pid controller: kd must be a finite number >= 0, got {self.kd!r}")
+        owner = "pid controller"
+        self.kp_ = per_run(owner, "kp", -3.0 * omega**2 / b if self.kp is None else self.kp, batch)
+        self.ki_ = per_run(owner, "ki", -(omega**3) / b if self.ki is None else self.ki, batch)
+        self.kd_ = per_run(owner, "kd", -3.0 * omega / b if self.kd is None else self.kd, batch,
+                           inclusive=True)
         if self.tt is None:
             ti = self.kp_ / self.ki_
             td = self.kd_ / self.kp_
-            self.tt_ = math.sqrt(ti * td) if td > 0 else ti
+            self.tt_ = per_run(owner, "tt", np.where(td > 0, np.sqrt(ti * td), ti), batch)
         else:
-            self.tt_ = float(self.tt)
-        check_positive("pid controller", tt=self.tt_)
-        self.track_ = -math.expm1(-h / self.tt_)
+            self.tt_ = per_run(owner, "tt", self.tt, batch)
+        self.track_ = elementwise(lambda tt: -math.expm1(-h / tt), self.tt_)
         self.h_ = float(h)
         self.delta_max_ = plant.delta_max
         self.integral_ = np.full(batch, initial_elevator(plant, self.d0))

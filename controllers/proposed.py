@@ -6,6 +6,7 @@ import math
 
 import numpy as np
 
+from bench.perrun import per_run
 from bench.plugin import Controller, Observation, check_positive
 from bench.registry import CONTROLLERS
 
@@ -29,9 +30,9 @@ class ProposedController(Controller):
 
     Parameters
     ----------
-    tc : float, default 9.0
+    tc : float or array of shape (B,), default 9.0
         Planning window (s); the paper's value.
-    sigma : float or None, default None
+    sigma : float, array of shape (B,) or None, default None
         Adaptation gain (1/s).  Not given in the paper; ``None`` uses the
         documented choice ``sigma = 1 / tc`` (adaptation on the planning scale).
     anti_windup : bool, default True
@@ -48,6 +49,7 @@ class ProposedController(Controller):
     """
 
     internal_names = ("D_hat", "theta_dd_des")
+    tunable = {"tc": 3.0, "sigma": 0.2}
 
     def __init__(
         self,
@@ -62,22 +64,18 @@ class ProposedController(Controller):
         self.d0 = d0
 
     def reset(self, plant, h: float, batch: int) -> None:
-        check_positive("proposed controller", tc=self.tc, h=h)
-        if self.sigma is None:
-            self.sigma_ = 1.0 / self.tc
-        elif np.ndim(self.sigma) == 0:
-            self.sigma_ = float(self.sigma)
-        else:  # one value per run, shape (B,)
-            self.sigma_ = np.asarray(self.sigma, dtype=float)
-        check_positive("proposed controller", sigma=self.sigma_)
+        check_positive("proposed controller", h=h)
+        tc = self.tc_ = per_run("proposed controller", "tc", self.tc, batch)
+        self.sigma_ = per_run("proposed controller", "sigma", 1.0 / tc if self.sigma is None
+                              else self.sigma, batch)
         self.m_theta_ = plant.params.pitch_control_inertia()
         self.delta_max_ = plant.delta_max
         self.h_ = float(h)
         d0 = initial_elevator(plant, self.d0)
         self.d_hat_ = np.full(batch, d0)
         self.acc_ = np.zeros(batch)
-        self.c6_ = 6.0 / self.tc**2
-        self.c4_ = 4.0 / self.tc
+        self.c6_ = 6.0 / (tc * tc)
+        self.c4_ = 4.0 / tc
         self.gain_ = self.h_ * self.sigma_ * self.m_theta_
 
     def step(self, t: float, obs: Observation) -> np.ndarray:

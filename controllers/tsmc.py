@@ -6,6 +6,7 @@ import math
 
 import numpy as np
 
+from bench.perrun import per_run
 from bench.plugin import Controller, Observation, check_positive
 from bench.registry import CONTROLLERS
 from controllers.proposed import initial_elevator
@@ -56,11 +57,11 @@ class TSMC(Controller):
     p, q : int, default 5, 3
         Odd integers with ``1 < p/q < 2``; ``5/3`` is the smallest odd pair
         inside the range (ASSUMED).
-    beta : float or None, default None
+    beta : float, array of shape (B,) or None, default None
         Surface gain (rad^(1 - p/q) s^(-p/q) in SI); ``None``: rule.
-    k : float or None, default None
+    k : float, array of shape (B,) or None, default None
         Switching gain (rad/s^2); ``None``: ``|b| (delta_max + |delta_0|)``.
-    phi : float or None, default None
+    phi : float, array of shape (B,) or None, default None
         Boundary-layer half width on ``s`` (rad); ``None``: ``K / omega^2``.
     bias : {"trim"} or float, default "trim"
         Elevator equivalent of ``f_hat`` (rad); ``"trim"`` is the trim elevator.
@@ -77,6 +78,7 @@ class TSMC(Controller):
     """
 
     internal_names = ("s",)
+    tunable = {"beta": 0.5, "k": 0.3, "phi": 0.5}
 
     def __init__(
         self,
@@ -112,10 +114,11 @@ class TSMC(Controller):
         omega = rule_frequency("pd", self.bandwidth_tc, self.bandwidth_sigma)
         self.omega_ = omega
         self.bias_ = initial_elevator(plant, self.bias)
-        self.k_ = abs(b) * (plant.delta_max + abs(self.bias_)) if self.k is None else float(self.k)
-        self.phi_ = self.k_ / omega**2 if self.phi is None else float(self.phi)
-        self.beta_ = omega**self.ratio_ if self.beta is None else float(self.beta)
-        check_positive("tsmc controller", k=self.k_, phi=self.phi_, beta=self.beta_)
+        owner = "tsmc controller"
+        self.k_ = per_run(owner, "k", abs(b) * (plant.delta_max + abs(self.bias_)) if self.k is None
+                          else self.k, batch)
+        self.phi_ = per_run(owner, "phi", self.k_ / omega**2 if self.phi is None else self.phi, batch)
+        self.beta_ = per_run(owner, "beta", omega**self.ratio_ if self.beta is None else self.beta, batch)
         self.delta_max_ = plant.delta_max
         self.s_ = np.zeros(batch)
 

@@ -6,6 +6,7 @@ import math
 
 import numpy as np
 
+from bench.perrun import per_run
 from bench.plugin import ChannelSample, Estimator, check_positive
 from bench.registry import ESTIMATORS
 
@@ -51,7 +52,7 @@ class Differentiator(Estimator):
 
     Parameters
     ----------
-    td : float, default 2.0
+    td : float or array of shape (B,), default 2.0
         Planning window (s); the paper's value.
     k : int, default 10
         Samples in the quadratic fit (the paper gives none; ASSUMED: 10 samples,
@@ -67,6 +68,7 @@ class Differentiator(Estimator):
     """
 
     internal_names = ("y_hat", "y_hat_dot", "a_f")
+    tunable = {"td": 1.5}
 
     def __init__(self, td: float = 2.0, k: int = 10, n_filter: int = 10) -> None:
         self.td = td
@@ -74,7 +76,8 @@ class Differentiator(Estimator):
         self.n_filter = n_filter
 
     def reset(self, plant, h: float, batch: int) -> None:
-        check_positive("differentiator", td=self.td, h=h)
+        check_positive("differentiator", h=h)
+        td = per_run("differentiator", "td", self.td, batch)
         for name in ("k", "n_filter"):
             v = getattr(self, name)
             if int(v) != v:
@@ -84,7 +87,6 @@ class Differentiator(Estimator):
         if self.n_filter < 2:
             raise ValueError(f"differentiator: n_filter must be at least 2, got {self.n_filter}")
         k, n = int(self.k), int(self.n_filter)
-        td = float(self.td)
         h = float(h)
         p = fit_weights(k, h, 2)
         # The filter is linear, and each step is computed as three weighted sums (numpy
@@ -96,7 +98,7 @@ class Differentiator(Estimator):
         #   step 4      [a_f, y_hat, y_hat_dot]_next = T [a_f, y_hat, y_hat_dot],
         #               T = [[1, 0, 0], [h^2 / 2, 1, h], [h, 0, 1]].
         # The state block X = [a_f; y_hat; y_hat_dot] (3, width) feeds steps 1-2 and 4.
-        g_a, g_v = 6.0 / td**2, 4.0 / td
+        g_a, g_v = 6.0 / (td * td), 4.0 / td
         self.h_ = h
         self.batch_ = batch
         self.k_, self.n_ = k, n
@@ -112,13 +114,18 @@ class Differentiator(Estimator):
         self.atmp_ = np.zeros((n, width))
         self.ttmp_ = np.zeros((3, 3, width))
         self.x_ = np.zeros((3, width))
-        acc_w = (2.0 * p[2] + g_a * p[0] + g_v * p[1])[:, None]
-        state_w = np.array([[-g_a], [-g_v]])
         line_w = fit_weights(n, h, 1)[0][:, None]
         taylor = np.array([[1.0, 0.0, 0.0], [0.5 * h * h, 1.0, h], [h, 0.0, 1.0]])[:, :, None]
-        if width <= FULL_WEIGHTS_MAX:  # weights repeated over the runs: numpy multiplies two
-            # plain arrays 2x faster than it broadcasts a column (identical products)
-            acc_w, state_w, line_w, taylor = (np.repeat(w, width, axis=-1)
+        if np.ndim(td) == 0:
+            acc_w = (2.0 * p[2] + g_a * p[0] + g_v * p[1])[:, None]
+            state_w = np.array([[-g_a], [-g_v]])
+        else:  # one td per run: one weight column per run (the spare column of a batch of one: run 0's)
+            g_a, g_v = (np.resize(g, width) for g in (g_a, g_v))
+            acc_w = 2.0 * p[2][:, None] + g_a * p[0][:, None] + g_v * p[1][:, None]
+            state_w = np.stack([-g_a, -g_v])
+        if width <= FULL_WEIGHTS_MAX or np.ndim(td) != 0:  # weights repeated over the runs: numpy
+            # multiplies two plain arrays 2x faster than it broadcasts a column (identical products)
+            acc_w, state_w, line_w, taylor = (np.broadcast_to(w, w.shape[:-1] + (width,)).copy()
                                               for w in (acc_w, state_w, line_w, taylor))
         # per step: the ring rows to write and the windows to read, cycling with the step count
         period = k * n // math.gcd(k, n)

@@ -6,6 +6,7 @@ import math
 
 import numpy as np
 
+from bench.perrun import elementwise, per_run
 from bench.plugin import ChannelSample, Estimator, check_positive
 from bench.registry import ESTIMATORS
 
@@ -32,7 +33,7 @@ class Plain(Estimator):
 
     Parameters
     ----------
-    tau : float, default 0.5
+    tau : float or array of shape (B,), default 0.5
         Low-pass time constant (s).  ASSUMED: about the span of the proposed
         differentiator's quadratic fit (10 samples, 0.45 s at h = 0.05 s), so
         both estimators average the depth noise over a similar window.
@@ -44,13 +45,16 @@ class Plain(Estimator):
     discretisation of a first-order low-pass).
     """
 
+    tunable = {"tau": 0.3}
+
     def __init__(self, tau: float = 0.5) -> None:
         self.tau = tau
 
     def reset(self, plant, h: float, batch: int) -> None:
-        check_positive("plain estimator", tau=self.tau, h=h)
+        check_positive("plain estimator", h=h)
+        tau = per_run("plain estimator", "tau", self.tau, batch)
         self.h_ = float(h)
-        self.alpha_ = -math.expm1(-h / self.tau)
+        self.alpha_ = elementwise(lambda v: -math.expm1(-h / v), tau)
         self.prev_ = np.zeros(batch)
         self.rate_ = np.zeros(batch)
         self.started_ = False

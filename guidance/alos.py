@@ -2,10 +2,9 @@
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
+from bench.perrun import per_run, radians
 from bench.plugin import Guidance, Observation, check_positive
 from bench.registry import GUIDANCE
 from guidance.los import pitch_limit
@@ -43,14 +42,14 @@ class ALOS(Guidance):
 
     Parameters
     ----------
-    lookahead : float, default 3.0
+    lookahead : float or array of shape (B,), default 3.0
         Look-ahead ``Delta`` (m); the shared rule for every LOS-type law.
-    gamma : float, default 0.01
+    gamma : float or array of shape (B,), default 0.01
         Adaptation gain (1/(m s)); the public REMUS ALOS depth example's value
         with ``Delta = 3 m`` (MSS's long-path REMUS example: 0.001 with 20 m).
-    alpha_max_deg : float, default 20.0
+    alpha_max_deg : float or array of shape (B,), default 20.0
         Projection bound ``M_alpha`` (deg); MSS's REMUS ALOS example.
-    theta_max_deg : float or None, default None
+    theta_max_deg : float, array of shape (B,) or None, default None
         Optional limit on ``|theta_G|`` (deg), by clipping.
 
     References
@@ -66,6 +65,7 @@ class ALOS(Guidance):
     """
 
     internal_names = ("alpha_hat",)
+    tunable = {"lookahead": 3.0, "gamma": 0.05, "alpha_max_deg": 3.0, "theta_max_deg": 25.0}
 
     def __init__(
         self,
@@ -80,18 +80,20 @@ class ALOS(Guidance):
         self.theta_max_deg = theta_max_deg
 
     def reset(self, plant, h: float, batch: int) -> None:
-        check_positive("alos guidance", lookahead=self.lookahead, gamma=self.gamma,
-                       alpha_max_deg=self.alpha_max_deg, h=h)
-        self.alpha_max_ = math.radians(self.alpha_max_deg)
-        self.theta_max_ = pitch_limit("alos guidance", self.theta_max_deg)
+        owner = "alos guidance"
+        check_positive(owner, h=h)
+        self.lookahead_ = per_run(owner, "lookahead", self.lookahead, batch)
+        self.gamma_ = per_run(owner, "gamma", self.gamma, batch)
+        self.alpha_max_ = radians(owner, "alpha_max_deg", self.alpha_max_deg, batch)
+        self.theta_max_ = pitch_limit(owner, self.theta_max_deg, batch)
         self.h_ = float(h)
         self.alpha_hat_ = np.zeros(batch)
 
     def step(self, t: float, obs: Observation) -> np.ndarray:
-        ze, d = obs.z_e, self.lookahead
+        ze, d = obs.z_e, self.lookahead_
         a = self.alpha_hat_
         theta_g = np.clip(a + np.arctan(ze / d), -self.theta_max_, self.theta_max_)
-        tau = self.gamma * d * ze / np.sqrt(d * d + ze * ze)
+        tau = self.gamma_ * d * ze / np.sqrt(d * d + ze * ze)
         m = self.alpha_max_
         tau = np.where((np.abs(a) >= m) & (a * tau > 0.0), 0.0, tau)
         self.alpha_hat_ = np.clip(a + self.h_ * tau, -m, m)

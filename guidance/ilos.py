@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from bench.perrun import per_run
 from bench.plugin import Guidance, Observation, check_positive
 from bench.registry import GUIDANCE
 from guidance.alos import REMUS_EXAMPLE_GAMMA
@@ -39,11 +40,11 @@ class ILOS(Guidance):
 
     Parameters
     ----------
-    lookahead : float, default 3.0
+    lookahead : float or array of shape (B,), default 3.0
         Look-ahead ``Delta`` (m); the shared rule for every LOS-type law.
-    kappa : float or None, default None
+    kappa : float, array of shape (B,) or None, default None
         Integral gain (dimensionless); ``None``: ``0.01 Delta^2``.
-    theta_max_deg : float or None, default None
+    theta_max_deg : float, array of shape (B,) or None, default None
         Optional limit on ``|theta_G|`` (deg), by clipping.
 
     References
@@ -56,6 +57,7 @@ class ILOS(Guidance):
     """
 
     internal_names = ("z_int",)
+    tunable = {"lookahead": 3.0, "kappa": 0.5, "theta_max_deg": 25.0}
 
     def __init__(
         self,
@@ -68,16 +70,16 @@ class ILOS(Guidance):
         self.theta_max_deg = theta_max_deg
 
     def reset(self, plant, h: float, batch: int) -> None:
-        check_positive("ilos guidance", lookahead=self.lookahead, h=h)
-        self.kappa_ = (REMUS_EXAMPLE_GAMMA * self.lookahead**2 if self.kappa is None
-                       else float(self.kappa))
-        check_positive("ilos guidance", kappa=self.kappa_)
-        self.theta_max_ = pitch_limit("ilos guidance", self.theta_max_deg)
+        check_positive("ilos guidance", h=h)
+        d = self.lookahead_ = per_run("ilos guidance", "lookahead", self.lookahead, batch)
+        self.kappa_ = per_run("ilos guidance", "kappa", REMUS_EXAMPLE_GAMMA * (d * d) if self.kappa is None
+                              else self.kappa, batch)
+        self.theta_max_ = pitch_limit("ilos guidance", self.theta_max_deg, batch)
         self.h_ = float(h)
         self.z_int_ = np.zeros(batch)
 
     def step(self, t: float, obs: Observation) -> np.ndarray:
-        ze, d = obs.z_e, self.lookahead
+        ze, d = obs.z_e, self.lookahead_
         arg = ze + self.kappa_ * self.z_int_
         theta_g = np.clip(np.arctan(arg / d), -self.theta_max_, self.theta_max_)
         self.z_int_ = self.z_int_ + self.h_ * d * ze / (d * d + arg * arg)

@@ -2,20 +2,16 @@
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
+from bench.perrun import per_run, radians
 from bench.plugin import Guidance, Observation, check_positive
 from bench.registry import GUIDANCE
 
 
-def pitch_limit(owner: str, theta_max_deg: float | None) -> float:
-    """Resolve an optional pitch-reference limit (deg) to radians (``inf`` when ``None``)."""
-    if theta_max_deg is None:
-        return math.inf
-    check_positive(owner, theta_max_deg=theta_max_deg)
-    return math.radians(theta_max_deg)
+def pitch_limit(owner: str, theta_max_deg, batch: int = 1):
+    """Resolve an optional pitch-reference limit (deg, scalar or ``(B,)``) to radians (``inf``: none)."""
+    return radians(owner, "theta_max_deg", theta_max_deg, batch)
 
 
 @GUIDANCE.register("los")
@@ -30,10 +26,10 @@ class LOS(Guidance):
 
     Parameters
     ----------
-    lookahead : float, default 3.0
+    lookahead : float or array of shape (B,), default 3.0
         Look-ahead distance ``Delta`` (m); the shared rule for every LOS-type
         law (the public REMUS ALOS depth example's 3 m).
-    theta_max_deg : float or None, default None
+    theta_max_deg : float, array of shape (B,) or None, default None
         Optional limit on ``|theta_G|`` (deg), by clipping.
 
     References
@@ -42,15 +38,18 @@ class LOS(Guidance):
     Control, 2nd ed., Wiley, Sec. 12.4 (LOS guidance for path following).
     """
 
+    tunable = {"lookahead": 3.0, "theta_max_deg": 25.0}
+
     def __init__(self, lookahead: float = 3.0, theta_max_deg: float | None = None) -> None:
         self.lookahead = lookahead
         self.theta_max_deg = theta_max_deg
 
     def reset(self, plant, h: float, batch: int) -> None:
-        check_positive("los guidance", lookahead=self.lookahead, h=h)
-        self.theta_max_ = pitch_limit("los guidance", self.theta_max_deg)
+        check_positive("los guidance", h=h)
+        self.lookahead_ = per_run("los guidance", "lookahead", self.lookahead, batch)
+        self.theta_max_ = pitch_limit("los guidance", self.theta_max_deg, batch)
         self.batch_ = batch
 
     def step(self, t: float, obs: Observation) -> np.ndarray:
-        theta_g = np.arctan(obs.z_e / self.lookahead)
+        theta_g = np.arctan(obs.z_e / self.lookahead_)
         return np.clip(theta_g, -self.theta_max_, self.theta_max_)

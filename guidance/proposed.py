@@ -2,10 +2,9 @@
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
+from bench.perrun import per_run, radians
 from bench.plugin import Guidance, Observation, check_positive
 from bench.registry import GUIDANCE
 
@@ -26,15 +25,15 @@ class ProposedGuidance(Guidance):
 
     Parameters
     ----------
-    tf : float, default 10.0
+    tf : float or array of shape (B,), default 10.0
         Planning window (s); the paper's value (Fig. 3 also uses 6 and 13).
-    lookahead : float, default 3.0
+    lookahead : float or array of shape (B,), default 3.0
         Look-ahead distance ``L`` (m).  Not given in the paper; the shared
         rule for every LOS-type law here is the look-ahead of the public
         REMUS ALOS depth example (3 m).
-    alpha_max_deg : float or None, default None
+    alpha_max_deg : float, array of shape (B,) or None, default None
         Optional bound on ``|alpha_hat|`` (deg), by clipping after each update.
-    theta_max_deg : float or None, default None
+    theta_max_deg : float, array of shape (B,) or None, default None
         Optional limit on the pitch reference (deg).
 
     References
@@ -45,6 +44,7 @@ class ProposedGuidance(Guidance):
     """
 
     internal_names = ("alpha_hat",)
+    tunable = {"tf": 8.0, "lookahead": 3.0, "alpha_max_deg": 3.0, "theta_max_deg": 25.0}
 
     def __init__(
         self,
@@ -59,25 +59,23 @@ class ProposedGuidance(Guidance):
         self.theta_max_deg = theta_max_deg
 
     def reset(self, plant, h: float, batch: int) -> None:
-        check_positive("proposed guidance", tf=self.tf, lookahead=self.lookahead, h=h)
-        if self.alpha_max_deg is not None:
-            check_positive("proposed guidance", alpha_max_deg=self.alpha_max_deg)
-        if self.theta_max_deg is not None:
-            check_positive("proposed guidance", theta_max_deg=self.theta_max_deg)
+        owner = "proposed guidance"
+        check_positive(owner, h=h)
+        tf = self.tf_ = per_run(owner, "tf", self.tf, batch)
+        lookahead = self.lookahead_ = per_run(owner, "lookahead", self.lookahead, batch)
         self.h_ = float(h)
         self.speed_ = float(plant.u)
-        # np.radians: a limit may be one value per run, shape (B,)
-        self.alpha_max_ = math.inf if self.alpha_max_deg is None else np.radians(self.alpha_max_deg)
-        self.theta_max_ = math.inf if self.theta_max_deg is None else np.radians(self.theta_max_deg)
+        self.alpha_max_ = radians(owner, "alpha_max_deg", self.alpha_max_deg, batch)
+        self.theta_max_ = radians(owner, "theta_max_deg", self.theta_max_deg, batch)
         self.alpha_hat_ = np.zeros(batch)
-        self.c6_ = 6.0 / self.tf**2
-        self.c4_ = 4.0 / self.tf
-        self.l2_ = self.lookahead**2
-        self.gain_ = -self.h_ / (self.speed_ * self.lookahead)
+        self.c6_ = 6.0 / (tf * tf)
+        self.c4_ = 4.0 / tf
+        self.l2_ = lookahead * lookahead
+        self.gain_ = -self.h_ / (self.speed_ * lookahead)
 
     def step(self, t: float, obs: Observation) -> np.ndarray:
         ze, ze_dot = obs.z_e, obs.z_e_dot
-        theta_g = np.arctan(ze / self.lookahead) + self.alpha_hat_
+        theta_g = np.arctan(ze / self.lookahead_) + self.alpha_hat_
         if self.theta_max_deg is not None:
             theta_g = np.clip(theta_g, -self.theta_max_, self.theta_max_)
         # h * M_z * acc with M_z = -sqrt(ze^2 + L^2) / (U L)
