@@ -14,6 +14,7 @@ from hydra.core.global_hydra import GlobalHydra
 from hydra.utils import instantiate
 from omegaconf import DictConfig, OmegaConf
 
+from bench.gains import apply_gain_set, hydra_overrides
 from bench.metrics import compute_metrics
 from bench.registry import CONTROLLERS, ESTIMATORS, GUIDANCE
 from bench.simulate import simulate
@@ -24,18 +25,31 @@ _REGISTRIES = {"guidance": GUIDANCE, "controller": CONTROLLERS, "estimator": EST
 
 
 def compose_config(overrides: Sequence[str] = ()) -> DictConfig:
-    """Compose ``conf/config.yaml`` with Hydra overrides, outside a Hydra app."""
+    """Compose ``conf/config.yaml`` with Hydra overrides, outside a Hydra app.
+
+    The gain set ``gains`` selects is merged in (:func:`bench.gains.apply_gain_set`);
+    parameters set explicitly in ``overrides`` keep their values.
+    """
     gh = GlobalHydra.instance()
     if gh.is_initialized():
-        return compose(config_name="config", overrides=list(overrides))
-    with initialize_config_module(config_module="conf", version_base="1.3"):
-        return compose(config_name="config", overrides=list(overrides))
+        cfg = compose(config_name="config", overrides=list(overrides))
+    else:
+        with initialize_config_module(config_module="conf", version_base="1.3"):
+            cfg = compose(config_name="config", overrides=list(overrides))
+    return apply_gain_set(cfg, overrides)
 
 
 def build(cfg: DictConfig) -> dict[str, Any]:
-    """Instantiate every group of a composed configuration."""
+    """Instantiate every group of a composed configuration.
+
+    A configuration straight from a Hydra app gets its gain set merged here
+    (in place, the running job's overrides winning); one from
+    :func:`compose_config` already has it.
+    """
+    apply_gain_set(cfg, hydra_overrides())
     parts = {g: instantiate(cfg[g]) for g in GROUPS}
     parts["envelope"] = instantiate(cfg.envelope)
+    parts["gains"] = str(cfg.get("gains", "paper"))
     return parts
 
 
@@ -52,7 +66,10 @@ def execute(parts: dict[str, Any], seeds, h: float = 0.05, log_every: int = 1, l
     dist = parts["disturbance"].pack(parts["plant"].params)
     traj.meta["disturbance_vector"] = dist.tolist()
     traj.meta["disturbance_onset"] = float(dist[0]) if dist[2] > 0 else None
-    return traj, compute_metrics(traj)
+    traj.meta["gains"] = parts.get("gains", "paper")
+    table = compute_metrics(traj)
+    table["gains"] = traj.meta["gains"]
+    return traj, table
 
 
 def run(
@@ -63,6 +80,7 @@ def run(
     scenario: str = "qu2025_step",
     disturbance: str = "ballast",
     sensors: str = "noisy",
+    gains: str = "paper",
     seeds: int | Sequence[int] = 10,
     overrides: Sequence[str] = (),
     h: float | None = None,
@@ -72,7 +90,9 @@ def run(
     Each of ``guidance``, ``controller`` and ``estimator`` may be a registered
     name (its config file's defaults are used), a plug-in class (built with
     its constructor defaults) or an instance.  ``overrides`` are Hydra
-    override strings such as ``"guidance.tf=6"``.
+    override strings such as ``"guidance.tf=6"``.  ``gains`` selects the gain
+    set of named plug-ins: ``"paper"`` (documented defaults) or ``"tuned"``
+    (``conf/gains/tuned/<plant>/<guidance>-<controller>.yaml``; overrides win).
 
     Examples
     --------
@@ -91,7 +111,7 @@ def run(
             objects[group] = value()
         else:
             objects[group] = value
-    cfg = compose_config([*names, *overrides])
+    cfg = compose_config([*names, f"gains={gains}", *overrides])
     parts = build(cfg)
     parts.update(objects)
     return execute(parts, seeds=seeds if not isinstance(seeds, int) else range(seeds),

@@ -38,9 +38,9 @@ def job_label(hc) -> str:
 
 def run_job(cfg: DictConfig, out: Path, label: str) -> tuple[pd.DataFrame, pd.DataFrame]:
     """Run one configured job, write its files under ``out``; return its metrics table and summary."""
+    parts = build(cfg)  # first: it merges the gain set into cfg
     write_text(out / "config_resolved.yaml", resolved_yaml(cfg))
     write_versions(out / "versions.json")
-    parts = build(cfg)
     traj, table = execute(parts, seeds=range(int(cfg.seeds)), h=float(cfg.h),
                           log_every=int(cfg.log_every), log=str(cfg.log))
     table["job"] = label

@@ -8,6 +8,7 @@ defaults:
   - scenario: qu2025_step
   - disturbance: ballast
   - sensors: noisy
+  - gains: paper        # gain set: paper (documented defaults) | tuned (conf/gains/tuned/, docs/tuning.md)
   - override hydra/sweeper: depthbench  # the basic sweeper, composing each job once
   - _self_
 

@@ -1,0 +1,218 @@
+"""The optimiser driver: a seeded differential evolution, one batched simulation per generation.
+
+SciPy's :func:`scipy.optimize.differential_evolution` with ``vectorized=True``
+hands over a whole population; :class:`Problem` runs it as one
+:func:`bench.simulate.simulate` call, the candidates' parameters as per-run
+arrays (``bench.perrun``), every candidate on every tuning seed.  The budget
+is counted in closed-loop simulations (one run of one candidate on one
+seed) and is the same for every pair: ``population x generations x seeds``,
+with ``tol = atol = 0`` so that no pair stops early.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import time
+import warnings
+from collections.abc import Sequence
+from typing import Any
+
+import numpy as np
+from scipy import optimize
+from scipy.stats import qmc
+
+from bench.api import build, compose_config
+from bench.gains import plugin_name
+from bench.simulate import simulate
+from bench.tune import cost
+from bench.tune.space import Box, boxes_for
+
+TUNING_SCENARIO = ("scenario=tuning_step", "disturbance=ballast_tuning")
+"""Config overrides selecting the tuning scenario (conf/scenario/tuning_step.yaml and its disturbance)."""
+
+TUNING_SEEDS = (1000, 1001)
+"""Seed indices of the tuning runs; the evaluation uses 0-9."""
+
+POPULATION = 64
+"""Candidates per generation, the same for every pair whatever its number of parameters."""
+
+GENERATIONS = 40
+"""Generations at the full budget."""
+
+BUDGET = POPULATION * GENERATIONS * len(TUNING_SEEDS)
+"""Closed-loop simulations per pair at the full budget (5120)."""
+
+MAX_BATCH = 1024
+"""Largest batch per simulate call: below the engine's block split (2048), whose blocks would each
+receive the whole batch's per-run arrays."""
+
+DE_SETTINGS = {"strategy": "best1bin", "mutation": (0.5, 1.0), "recombination": 0.7, "tol": 0.0,
+               "atol": 0.0, "polish": False, "updating": "deferred", "vectorized": True}
+"""Differential-evolution settings (SciPy's defaults, except no early stop and no polishing)."""
+
+
+@dataclasses.dataclass
+class Problem:
+    """One plant and guidance x controller pair on one scenario, evaluated in batches.
+
+    Build it with :meth:`from_config`.  :meth:`__call__` takes unit-cube
+    coordinates of shape ``(n_params, S)`` (SciPy's vectorised layout) and
+    returns the ``S`` candidate costs; it counts simulations and the time
+    spent simulating, and records the best cost after each call.
+    """
+
+    parts: dict[str, Any]
+    boxes: tuple[Box, ...]
+    seeds: tuple[int, ...]
+    h: float
+    sims: int = 0
+    sim_seconds: float = 0.0
+    history: list[tuple[int, float]] = dataclasses.field(default_factory=list)
+    best_cost: float = np.inf
+    best_u: np.ndarray | None = None
+    snapshots: list[tuple[int, float, np.ndarray]] = dataclasses.field(default_factory=list)
+
+    @classmethod
+    def from_config(cls, plant: str, guidance: str, controller: str, overrides: Sequence[str] = (),
+                    seeds: Sequence[int] = TUNING_SEEDS) -> Problem:
+        """The pair with its paper defaults on ``plant``; ``overrides`` choose the scenario."""
+        cfg = compose_config([f"plant={plant}", f"guidance={guidance}", f"controller={controller}",
+                              "gains=paper", *overrides])
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", UserWarning)  # trim note of REMUS
+            parts = build(cfg)
+        names = (plugin_name(cfg.guidance), plugin_name(cfg.controller))
+        return cls(parts, boxes_for(*names), tuple(int(s) for s in seeds), float(cfg.h))
+
+    @property
+    def names(self) -> list[str]:
+        """``group.parameter`` of every searched parameter."""
+        return [f"{b.group}.{b.name}" for b in self.boxes]
+
+    def values(self, u: np.ndarray) -> dict[str, dict[str, np.ndarray]]:
+        """Per-group parameter values of unit coordinates ``u`` (``(n_params,)`` or ``(n_params, S)``)."""
+        out: dict[str, dict[str, np.ndarray]] = {"guidance": {}, "controller": {}}
+        for b, ui in zip(self.boxes, np.asarray(u, dtype=float), strict=True):
+            out[b.group][b.name] = b.value(ui)
+        return out
+
+    def paper_unit(self) -> np.ndarray:
+        """Unit coordinates of the paper defaults (as resolved by ``reset``; clipped to the boxes)."""
+        u = []
+        for b in self.boxes:
+            layer = self.parts[b.group]
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore", UserWarning)
+                layer.reset(self.parts["plant"], self.h, 1)
+            resolved = getattr(layer, f"{b.name}_", None)
+            u.append(b.unit_coordinate(float(getattr(layer, b.name) if resolved is None else resolved)))
+        return np.array(u)
+
+    def costs(self, values: dict[str, dict[str, np.ndarray]], n: int, seeds: Sequence[int] | None = None,
+              overrides: dict[str, Any] | None = None) -> np.ndarray:
+        """Run costs ``(n, n_seeds)`` of ``n`` candidates given as per-group arrays of length ``n``."""
+        seeds = self.seeds if seeds is None else tuple(seeds)
+        parts = self.parts if overrides is None else {**self.parts, **overrides}
+        k = len(seeds)
+        per_batch = max(1, MAX_BATCH // k)
+        out = np.empty((n, k))
+        for lo in range(0, n, per_batch):
+            hi = min(n, lo + per_batch)
+            layers = {}
+            for group in ("guidance", "controller"):
+                base = parts[group]
+                params = {name: np.repeat(np.broadcast_to(v, (n,))[lo:hi], k)
+                          for name, v in values[group].items()}
+                layers[group] = type(base)(**(base.get_params() | params))
+            start = time.perf_counter()
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore", UserWarning)  # window-order notes of some candidates
+                traj = simulate(parts["plant"], layers["guidance"], layers["controller"], parts["estimator"],
+                                parts["scenario"], sensors=parts["sensors"], disturbance=parts["disturbance"],
+                                seeds=np.tile(seeds, hi - lo), h=self.h, envelope=parts["envelope"],
+                                log=cost.SIGNALS)
+            self.sim_seconds += time.perf_counter() - start
+            out[lo:hi] = cost.run_costs(traj, parts["plant"].delta_max).reshape(hi - lo, k)
+        return out
+
+    def __call__(self, u: np.ndarray) -> np.ndarray:
+        u = np.atleast_2d(np.asarray(u, dtype=float))
+        if u.shape[0] != len(self.boxes):
+            u = u.T
+        n = u.shape[1]
+        j = self.costs(self.values(u), n).mean(axis=1)
+        self.sims += n * len(self.seeds)
+        i = int(np.argmin(j))
+        if j[i] < self.best_cost:
+            self.best_cost, self.best_u = float(j[i]), u[:, i].copy()
+        self.history.append((self.sims, self.best_cost))
+        self.snapshots.append((self.sims, self.best_cost, self.best_u.copy()))
+        return j
+
+
+@dataclasses.dataclass
+class TuneResult:
+    """The outcome of one tuning run."""
+
+    problem: Problem
+    best_u: np.ndarray
+    best_cost: float
+    paper_cost: float
+    wall_seconds: float
+    sim_seconds: float
+    seed: int
+    population: int
+    generations: int
+
+    @property
+    def sims(self) -> int:
+        return self.problem.sims
+
+    def best_values(self, digits: int = 4) -> dict[str, dict[str, float]]:
+        """The best parameters, rounded to ``digits`` significant digits (the frozen set)."""
+        vals = self.problem.values(self.best_u)
+        return {g: {k: float(f"{float(v):.{digits}g}") for k, v in d.items()} for g, d in vals.items()}
+
+    def snapshot_at(self, sims: int) -> tuple[float, np.ndarray]:
+        """Best cost and coordinates after at most ``sims`` simulations."""
+        done = [s for s in self.problem.snapshots if s[0] <= sims]
+        if not done:
+            raise ValueError(f"no generation finished within {sims} simulations")
+        return done[-1][1], done[-1][2]
+
+
+def initial_population(problem: Problem, population: int, seed: int) -> np.ndarray:
+    """A seeded Latin hypercube in the unit cube, its first member the paper defaults."""
+    init = qmc.LatinHypercube(d=len(problem.boxes), seed=seed).random(population)
+    init[0] = problem.paper_unit()
+    return init
+
+
+def tune(problem: Problem, seed: int = 0, population: int = POPULATION, generations: int = GENERATIONS,
+         progress=None) -> TuneResult:
+    """Run the seeded differential evolution on ``problem`` for ``population x generations`` candidates.
+
+    ``progress`` is an optional callable receiving ``(generation, best_cost)``
+    after every generation (the CLI's progress bar).
+    """
+    if population < 5 or generations < 1:
+        raise ValueError(f"population must be >= 5 and generations >= 1, got {population}, {generations}")
+    start = time.perf_counter()
+    problem.sim_seconds = 0.0
+    paper_cost = float(problem(problem.paper_unit()[:, None])[0])
+    problem.sims, problem.history, problem.snapshots = 0, [], []  # the paper point is not budget
+    problem.best_cost, problem.best_u = np.inf, None
+    generation = [0]
+
+    def callback(*args, **kwargs) -> None:
+        generation[0] += 1
+        if progress is not None:
+            progress(generation[0], problem.best_cost)
+
+    result = optimize.differential_evolution(
+        problem, [(0.0, 1.0)] * len(problem.boxes), maxiter=generations - 1,
+        init=initial_population(problem, population, seed), rng=np.random.default_rng(seed),
+        callback=callback, **DE_SETTINGS)
+    best_u = problem.best_u if problem.best_u is not None else result.x
+    return TuneResult(problem, best_u, problem.best_cost, paper_cost, time.perf_counter() - start,
+                      problem.sim_seconds, seed, population, generations)
