@@ -97,7 +97,7 @@ def apply_gain_set(cfg: DictConfig, overrides: Sequence[str] = ()) -> DictConfig
                     raise ValueError(f"tuned set {path}: {group} has no parameter {key!r}")
                 if f"{group}.{key}" not in keep:
                     cfg[group][key] = value
-        cfg.gain_set = {"file": str(path.relative_to(TUNED_DIR.parents[1])),
+        cfg.gain_set = {"file": str(path.relative_to(TUNED_DIR.parents[2])),
                         "provenance": data.get("provenance", {})}
     return cfg
 

@@ -102,12 +102,12 @@ BOXES: dict[tuple[str, str], tuple[Box, ...]] = {
         Box("controller", "kp", 1e-3, 100.0, True, "rad/rad",
             "the rule's 0.02-0.05 and Prestero's REMUS 10.3 are inside, a decade of margin on each side"),
         Box("controller", "kd", 1e-3, 30.0, True, "rad s/rad",
-            "the rule's 0.18-0.33 s and Prestero's 2.2 s are inside, a decade of margin"),
+            "the rule's 0.17-0.33 s and Prestero's 2.2 s are inside, a decade of margin"),
     ),
     ("controller", "pid"): (
         Box("controller", "kp", 1e-3, 100.0, True, "rad/rad", "as PD's kp"),
         Box("controller", "ki", 1e-5, 100.0, True, "rad/(rad s)",
-            "the rule's 0.0017-0.0031 and a decade-faster-than-kp integral are inside"),
+            "the rule's 0.0017-0.0031 is inside, with two decades below and four above"),
         Box("controller", "kd", 1e-3, 30.0, True, "rad s/rad", "as PD's kd"),
     ),
     ("controller", "tsmc"): (
@@ -120,11 +120,11 @@ BOXES: dict[tuple[str, str], tuple[Box, ...]] = {
     ),
     ("controller", "adrc"): (
         Box("controller", "wc", 0.1, 10.0, True, "rad/s",
-            "controller bandwidth: a decade either side of the rule's 1.06 rad/s; 10 rad/s is half "
-            "the 20 Hz control rate in rad/s"),
+            "controller bandwidth: a decade either side of the rule's 1.06 rad/s; 10 rad/s is a sixth "
+            "of the 63 rad/s Nyquist frequency of the 0.05 s control period"),
         Box("controller", "wo_ratio", 2.0, 20.0, True, "1",
-            "observer / controller bandwidth: the literature's 3-10 (Gao 2003) widened by a third "
-            "either side"),
+            "observer / controller bandwidth: the literature's 3-10 (Gao 2003) widened; the "
+            "ZOH-exact observer is stable at any wo"),
     ),
 }
 """Search boxes per (group, registered plug-in name)."""

@@ -1,0 +1,248 @@
+"""Honesty checks of the tuned sets (``depthbench-tune --study``; ``docs/tuning.md``).
+
+* over-fitting: each set's cost on the tuning scenario against its cost on
+  the evaluation scenario (qu2025_step with ballast, seeds 0-9), paper and tuned;
+* optimiser seeds: the final cost of the ``table2`` pairs tuned with optimiser
+  seeds 0, 1 and 2 (seed 0 is the committed run of ``--all``), on both plants;
+* budget curve: the ``table2`` pairs on REMUS 100 ranked at 10 %, 30 % and
+  100 % of the budget, by tuning cost and by evaluation cost.
+
+Needs the histories ``--all`` wrote (``history.csv`` in the figures folder).
+Writes CSV tables, PNG figures and Markdown tables (included in
+``docs/tuning.md``, where ``tests/test_tune.py`` checks they match).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from bench.gains import load_tuned, tuned_path
+from bench.results import atomic_write, write_table, write_text
+from bench.tune.cli import PLANTS, history_frame, matrix_pairs, plot_convergence, tune_pair
+from bench.tune.search import TUNING_SCENARIO, Problem
+
+TABLE2_PAIRS = (("proposed", "proposed"), ("proposed", "pd"), ("alos", "tsmc"), ("alos", "adrc"))
+"""The guidance x controller pairs of the paper's Table 2."""
+
+OPTIMISER_SEEDS = (0, 1, 2)
+"""Optimiser seeds of the seed study (0 is the committed run)."""
+
+FRACTIONS = (0.1, 0.3, 1.0)
+"""Budget fractions of the budget curve."""
+
+EVAL_SEEDS = tuple(range(10))
+"""The evaluation seeds (every depthbench job's default)."""
+
+BUDGET_PLANT = "remus100"
+"""The plant of the budget curve."""
+
+
+def _problems(plant: str, g: str, c: str) -> tuple[Problem, Problem]:
+    return (Problem.from_config(plant, g, c, TUNING_SCENARIO),
+            Problem.from_config(plant, g, c, (), seeds=EVAL_SEEDS))
+
+
+def _cost(problem: Problem, values: dict[str, dict[str, float]]) -> float:
+    """Mean cost of one parameter set (``{}`` = the paper defaults) over the problem's seeds."""
+    return float(problem.costs({g: {k: np.array([v]) for k, v in d.items()} for g, d in values.items()},
+                               1).mean())
+
+
+def overfitting(pairs, plants) -> pd.DataFrame:
+    """Tuning-scenario and evaluation-scenario cost of the paper and the tuned set of every pair."""
+    rows = []
+    for plant in plants:
+        for g, c in pairs:
+            tuned = load_tuned(tuned_path(plant, g, c))
+            tuned_values = {"guidance": tuned["guidance"], "controller": tuned["controller"]}
+            tuning, evaluation = _problems(plant, g, c)
+            empty = {"guidance": {}, "controller": {}}
+            rows.append({"plant": plant, "guidance": g, "controller": c,
+                         "paper_tuning": _cost(tuning, empty), "paper_eval": _cost(evaluation, empty),
+                         "tuned_tuning": _cost(tuning, tuned_values),
+                         "tuned_eval": _cost(evaluation, tuned_values)})
+    return pd.DataFrame(rows)
+
+
+def seed_histories(figures: Path, population: int, generations: int) -> pd.DataFrame:
+    """Histories of the table2 pairs for every optimiser seed (seed 0 from ``--all``'s history)."""
+    base = pd.read_parquet(figures / "history.parquet")
+    frames = [base[(base["seed"] == 0) & base.apply(lambda r: (r["guidance"], r["controller"])
+                                                     in TABLE2_PAIRS, axis=1)]]
+    for plant in PLANTS:
+        for g, c in TABLE2_PAIRS:
+            for seed in OPTIMISER_SEEDS[1:]:
+                result = tune_pair(plant, g, c, seed=seed, population=population, generations=generations,
+                                   leave=False)
+                frames.append(history_frame(result, plant, g, c))
+                print(f"{plant} {g}-{c} seed {seed}: best cost {result.best_cost:.4f}", flush=True)
+    return pd.concat(frames, ignore_index=True)
+
+
+def _row_values(row: pd.Series) -> dict[str, dict[str, float]]:
+    out: dict[str, dict[str, float]] = {"guidance": {}, "controller": {}}
+    for key, value in row.items():
+        if "." in str(key) and pd.notna(value):
+            group, name = str(key).split(".", 1)
+            out[group][name] = float(value)
+    return out
+
+
+def at_fractions(history: pd.DataFrame, plants) -> pd.DataFrame:
+    """Best tuning cost and its evaluation cost at every budget fraction, per pair and seed."""
+    rows = []
+    for (plant, g, c, seed), h in history.groupby(["plant", "guidance", "controller", "seed"]):
+        if plant not in plants:
+            continue
+        evaluation = Problem.from_config(plant, g, c, (), seeds=EVAL_SEEDS)
+        for f in FRACTIONS:
+            row = h[h["budget_fraction"] <= f + 1e-9].iloc[-1]
+            rows.append({"plant": plant, "guidance": g, "controller": c, "seed": seed, "fraction": f,
+                         "sims": int(row["sims"]), "tuning_cost": float(row["best_cost"]),
+                         "eval_cost": _cost(evaluation, _row_values(row))})
+    return pd.DataFrame(rows)
+
+
+def _fmt(v: float) -> str:
+    return f"{v:.4f}" if v < 99 else "diverged"
+
+
+def overfitting_markdown(table: pd.DataFrame) -> str:
+    lines = ["| plant | guidance | controller | paper: tuning | paper: evaluation | tuned: tuning | "
+             "tuned: evaluation | tuned eval / tuning |", "|---|---|---|---|---|---|---|---|"]
+    for r in table.itertuples():
+        lines.append(f"| {r.plant} | {r.guidance} | {r.controller} | {_fmt(r.paper_tuning)} | "
+                     f"{_fmt(r.paper_eval)} | {_fmt(r.tuned_tuning)} | {_fmt(r.tuned_eval)} | "
+                     f"{r.tuned_eval / r.tuned_tuning:.2f} |")
+    return "\n".join(lines)
+
+
+def seeds_markdown(final: pd.DataFrame) -> str:
+    lines = ["| plant | pair | final tuning cost, seeds 0 / 1 / 2 | spread (max - min) / min | "
+             "evaluation cost, seeds 0 / 1 / 2 |", "|---|---|---|---|---|"]
+    for (plant, g, c), f in final.groupby(["plant", "guidance", "controller"], sort=False):
+        t, e = f["tuning_cost"].to_numpy(), f["eval_cost"].to_numpy()
+        lines.append(f"| {plant} | {g}-{c} | {' / '.join(map(_fmt, t))} | "
+                     f"{100 * (t.max() - t.min()) / t.min():.1f} % | {' / '.join(map(_fmt, e))} |")
+    return "\n".join(lines)
+
+
+def budget_markdown(table: pd.DataFrame) -> str:
+    lines = ["| budget | simulations | ranking by tuning cost (mean of 3 seeds) | "
+             "ranking by evaluation cost (mean of 3 seeds) |", "|---|---|---|---|"]
+    for f, sub in table.groupby("fraction"):
+        mean = sub.groupby(["guidance", "controller"])[["tuning_cost", "eval_cost"]].mean()
+        rank = [" < ".join(f"{g}-{c} ({v:.3f})" for (g, c), v in mean[col].sort_values().items())
+                for col in ("tuning_cost", "eval_cost")]
+        lines.append(f"| {100 * f:.0f} % | {int(sub['sims'].max())} | {rank[0]} | {rank[1]} |")
+    return "\n".join(lines)
+
+
+def _plot_overfit(table: pd.DataFrame, path: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(6, 5))
+    for plant, marker in zip(PLANTS, ("o", "s"), strict=True):
+        sub = table[table["plant"] == plant]
+        ax.scatter(sub["paper_tuning"], sub["paper_eval"], marker=marker, facecolors="none",
+                   edgecolors="tab:gray", label=f"{plant}, paper gains")
+        ax.scatter(sub["tuned_tuning"], sub["tuned_eval"], marker=marker, color="tab:blue",
+                   label=f"{plant}, tuned gains")
+    lim = [0.05, 150]
+    ax.plot(lim, lim, "k--", lw=0.8, label="equal cost")
+    ax.set(xscale="log", yscale="log", xlim=lim, ylim=lim, xlabel="cost on the tuning scenario (m)",
+           ylabel="cost on the evaluation scenario (m)",
+           title="over-fitting check: 40 pairs (100 m = diverged)")
+    ax.legend(fontsize=7)
+    ax.grid(True, which="both", alpha=0.3)
+    fig.tight_layout()
+    atomic_write(path, lambda p: fig.savefig(p, format="png", dpi=110))
+    plt.close(fig)
+
+
+def _plot_seeds(final: pd.DataFrame, path: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(1, len(PLANTS), figsize=(10, 3.8), sharey=True)
+    for ax, plant in zip(axes, PLANTS, strict=True):
+        sub = final[final["plant"] == plant]
+        labels = [f"{g}-{c}" for g, c in TABLE2_PAIRS]
+        for i, (g, c) in enumerate(TABLE2_PAIRS):
+            f = sub[(sub["guidance"] == g) & (sub["controller"] == c)]
+            ax.scatter(np.full(len(f), i) - 0.08, f["tuning_cost"], color="tab:blue",
+                       label="tuning cost" if i == 0 else None)
+            ax.scatter(np.full(len(f), i) + 0.08, f["eval_cost"], color="tab:orange", marker="^",
+                       label="evaluation cost" if i == 0 else None)
+        ax.set_xticks(range(len(labels)), labels, rotation=15, fontsize=8)
+        ax.set(yscale="log", title=f"{plant}: optimiser seeds 0, 1, 2")
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(fontsize=7)
+    axes[0].set_ylabel("cost of the final set (m)")
+    fig.tight_layout()
+    atomic_write(path, lambda p: fig.savefig(p, format="png", dpi=110))
+    plt.close(fig)
+
+
+def _plot_budget(history: pd.DataFrame, table: pd.DataFrame, path: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, (a, b) = plt.subplots(1, 2, figsize=(11, 4))
+    h = history[history["plant"] == BUDGET_PLANT]
+    for g, c in TABLE2_PAIRS:
+        sub = h[(h["guidance"] == g) & (h["controller"] == c)]
+        stats = sub.groupby("sims")["best_cost"].agg(["mean", "min", "max"])
+        line, = a.plot(stats.index, stats["mean"], label=f"{g}-{c}")
+        a.fill_between(stats.index, stats["min"], stats["max"], color=line.get_color(), alpha=0.2)
+        t = table[(table["guidance"] == g) & (table["controller"] == c)].groupby("fraction")["eval_cost"]
+        b.errorbar(100 * np.array(FRACTIONS), t.mean(), yerr=[t.mean() - t.min(), t.max() - t.mean()],
+                   marker="o", capsize=3, label=f"{g}-{c}")
+    budget = h["sims"].max()
+    for f in FRACTIONS:
+        a.axvline(f * budget, color="k", lw=0.6, ls=":")
+    a.set(yscale="log", xlabel="closed-loop simulations spent", ylabel="best tuning cost (m)",
+          title=f"{BUDGET_PLANT}: tuning cost (mean, range of 3 optimiser seeds)")
+    b.set(yscale="log", xlabel="budget spent (%)", ylabel="evaluation cost of the best set (m)",
+          title="the same sets on the evaluation scenario")
+    for ax in (a, b):
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(fontsize=7)
+    fig.tight_layout()
+    atomic_write(path, lambda p: fig.savefig(p, format="png", dpi=110))
+    plt.close(fig)
+
+
+def run_study(figures: Path, population: int, generations: int) -> None:
+    """Run the three checks; write their tables (CSV, Markdown) and figures under ``figures``."""
+    over = overfitting(matrix_pairs(), PLANTS)
+    write_table(over, figures / "overfitting")
+    write_text(figures / "overfitting.md", overfitting_markdown(over) + "\n")
+    _plot_overfit(over, figures / "overfitting.png")
+    print(overfitting_markdown(over), flush=True)
+
+    history = seed_histories(figures, population, generations)
+    write_table(history, figures / "seed_history")
+    for plant in PLANTS:
+        plot_convergence(history[history["plant"] == plant], figures / f"seeds_convergence_{plant}.png",
+                         f"{plant}: table2 pairs, optimiser seeds 0, 1, 2")
+    points = at_fractions(history, PLANTS)
+    write_table(points, figures / "budget_points")
+    final = points[points["fraction"] == 1.0]
+    write_text(figures / "seeds.md", seeds_markdown(final) + "\n")
+    _plot_seeds(final, figures / "seeds.png")
+    print(seeds_markdown(final))
+    budget = points[points["plant"] == BUDGET_PLANT]
+    write_text(figures / "budget.md", budget_markdown(budget) + "\n")
+    _plot_budget(history, budget, figures / "budget_curve.png")
+    print(budget_markdown(budget))

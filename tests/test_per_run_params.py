@@ -1,0 +1,79 @@
+"""Per-run hyper-parameters: every tunable parameter of every built-in takes one value per run."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from _support import assert_same_run, trimmed_plant
+
+from bench.perrun import per_run
+from bench.registry import CONTROLLERS, ESTIMATORS, GUIDANCE
+from bench.scenario import Scenario
+from bench.simulate import simulate
+from bench.tune.checks import check_per_run_params
+from controllers.adrc import ADRC
+from controllers.pd import PD
+from estimators.plain import Plain
+from guidance.alos import ALOS
+from guidance.los import LOS
+
+BUILT_INS = ([GUIDANCE.get(n) for n in GUIDANCE.names()] + [CONTROLLERS.get(n) for n in CONTROLLERS.names()]
+             + [ESTIMATORS.get(n) for n in ESTIMATORS.names()])
+
+
+@pytest.fixture(scope="module")
+def plant():
+    return trimmed_plant()
+
+
+@pytest.mark.parametrize("cls", BUILT_INS, ids=[f"{c.__module__}.{c.__name__}" for c in BUILT_INS])
+def test_every_builtin_passes(cls, plant):
+    assert check_per_run_params(cls, plant) == list(cls.tunable)
+
+
+def test_closed_loop_plugins_have_tunable_parameters():
+    for registry in (GUIDANCE, CONTROLLERS):
+        for name in registry.names():
+            if name != "replay":  # open-loop playback has nothing to tune
+                assert registry.get(name).tunable, name
+
+
+class FirstValuePD(PD):
+    """A plug-in that accepts an array but uses only its first value."""
+
+    def reset(self, plant, h, batch):
+        super().reset(plant, h, batch)
+        self.kp_ = float(np.ravel(self.kp_)[0])
+
+
+def test_check_fails_on_a_plugin_that_ignores_array_values(plant):
+    with pytest.raises(AssertionError, match=r"run 1 of a batch with kp=.* differs"):
+        check_per_run_params(FirstValuePD, plant)
+
+
+class UnusedLimitLOS(LOS):
+    """An example value that never reaches the loop (the limit is never hit)."""
+
+    tunable = {"theta_max_deg": 89.0}
+
+
+def test_check_refuses_an_example_value_without_effect(plant):
+    with pytest.raises(AssertionError, match="give identical runs"):
+        check_per_run_params(UnusedLimitLOS, plant)
+
+
+def test_wrong_length_names_the_parameter(plant):
+    with pytest.raises(ValueError, match=r"pd controller: kd must be a number or an array of shape \(4,\)"):
+        PD(kd=np.ones(3)).reset(plant, 0.05, 4)
+    with pytest.raises(ValueError, match=r"gamma must be a positive finite number, got -1.0 \(run 1\)"):
+        ALOS(gamma=np.array([0.1, -1.0])).reset(plant, 0.05, 2)
+    assert per_run("x", "y", 2, 5) == 2.0 and isinstance(per_run("x", "y", 2, 5), float)
+
+
+def test_repeated_seed_indices_give_identical_runs(plant):
+    scenario = Scenario(duration=10.0, final_window=5.0)
+    both = simulate(plant, ALOS(), ADRC(), Plain(), scenario, seeds=[2, 2, 4])
+    alone = simulate(plant, ALOS(), ADRC(), Plain(), scenario, seeds=[2])
+    assert_same_run(both, 0, both, 1)
+    assert_same_run(both, 0, alone, 0)
+    assert not np.array_equal(both["z"][0], both["z"][2])  # another seed, other noise

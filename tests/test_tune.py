@@ -1,0 +1,207 @@
+"""depthbench-tune: boxes, cost, the batched search, frozen sets and gains=paper|tuned."""
+
+from __future__ import annotations
+
+import json
+import math
+import warnings
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+from _support import cli
+
+import bench
+from bench.api import compose_config
+from bench.gains import TUNED_DIR, load_tuned, tuned_path
+from bench.registry import CONTROLLERS, GUIDANCE
+from bench.trajectory import Trajectory
+from bench.tune import cost
+from bench.tune.cli import PLANTS, main, matrix_pairs
+from bench.tune.search import Problem, tune
+from bench.tune.space import BOXES, boxes_for, markdown_table
+
+ROOT = Path(__file__).resolve().parents[1]
+DOC = ROOT / "docs" / "tuning.md"
+FIGURES = ROOT / "results" / "reference" / "tuning"
+SHORT = ("scenario=tuning_step", "disturbance=ballast_tuning", "scenario.duration=20",
+         "scenario.final_window=10")
+
+pytestmark = pytest.mark.filterwarnings("ignore::UserWarning")
+
+
+# -- search boxes ----------------------------------------------------------------------------------
+
+def test_every_matrix_plugin_has_boxes_for_declared_tunable_parameters():
+    assert len(matrix_pairs()) == 20
+    for group, registry in (("guidance", GUIDANCE), ("controller", CONTROLLERS)):
+        for name in registry.names():
+            if name == "replay":
+                continue
+            for box in BOXES[(group, name)]:
+                assert box.name in registry.get(name).tunable, (name, box.name)
+                assert 0 < box.low < box.high and box.reason
+
+
+@pytest.mark.parametrize("plant", PLANTS)
+def test_paper_defaults_lie_inside_every_box(plant):
+    for g, c in (("proposed", "proposed"), ("ilos", "pid"), ("alos", "tsmc"), ("los", "adrc"), ("los", "pd")):
+        u = Problem.from_config(plant, g, c, SHORT).paper_unit()
+        assert np.all((u > 0) & (u < 1)), (g, c, u)
+
+
+def test_box_maps_the_unit_interval_on_a_log_scale():
+    box = boxes_for("alos", "adrc")[1]  # gamma, 1e-4 .. 1
+    np.testing.assert_allclose(box.value(np.array([0.0, 0.5, 1.0])), [1e-4, 1e-2, 1.0])
+    assert math.isclose(box.unit_coordinate(1e-2), 0.5)
+
+
+def test_unknown_plugin_has_no_box():
+    with pytest.raises(ValueError, match="no search box for controller 'replay'"):
+        boxes_for("alos", "replay")
+
+
+def test_docs_show_the_box_table():
+    assert markdown_table() in DOC.read_text()
+
+
+# -- cost ------------------------------------------------------------------------------------------
+
+def _traj(z_err, delta, status=("ok",)):
+    n = len(z_err[0])
+    sig = {"z": np.asarray(z_err, float) + 2.0, "z_ref": np.full((len(z_err), n), 2.0),
+           "delta_s": np.asarray(delta, float)}
+    return Trajectory(0.05 * np.arange(n), sig, np.arange(len(z_err)), np.array(status), [""] * len(z_err),
+                      np.full(len(z_err), np.nan), {"h": 0.05, "log_every": 1})
+
+
+def test_cost_terms():
+    n = 100
+    err = np.full((1, n), -0.1)
+    assert math.isclose(cost.run_costs(_traj(err, np.zeros((1, n))), 0.2)[0], 0.1)
+    # elevator stepping 0 -> 0.2 once: mean rate 0.2 / (n h), at the limit half the time
+    delta = np.where(np.arange(n) >= n // 2, 0.2, 0.0)[None]
+    expected = 0.1 + cost.W_RATE * 0.2 / (n * 0.05) + cost.W_SAT * 0.5
+    assert math.isclose(cost.run_costs(_traj(err, delta), 0.2)[0], expected)
+    diverged = cost.run_costs(_traj(np.vstack([err, err]), np.zeros((2, n)), ("ok", "diverged")), 0.2)
+    assert diverged[1] == cost.DIVERGED_COST and diverged[0] < 1
+
+
+# -- the batched search ----------------------------------------------------------------------------
+
+def test_tune_spends_exactly_the_budget_and_is_reproducible():
+    runs = []
+    for _ in range(2):
+        problem = Problem.from_config("remus100", "los", "pd", SHORT)
+        runs.append(tune(problem, seed=3, population=6, generations=3))
+    a, b = runs
+    assert a.sims == 6 * 3 * 2
+    assert [h[0] for h in a.problem.history] == [12, 24, 36]
+    best = [h[1] for h in a.problem.history]
+    assert best == sorted(best, reverse=True)  # the best cost never rises
+    assert a.best_cost <= a.paper_cost  # the paper set is member 0 of the first population
+    assert a.best_cost == b.best_cost and np.array_equal(a.best_u, b.best_u)
+
+
+def test_population_cost_equals_candidates_run_alone():
+    problem = Problem.from_config("qu_prototype", "alos", "adrc", SHORT)
+    u = np.array([[0.2, 0.7, 0.5], [0.4, 0.4, 0.9], [0.5, 0.1, 0.3], [0.6, 0.5, 0.2]])
+    together = problem(u)
+    alone = [problem(u[:, [i]])[0] for i in range(3)]
+    assert together.tolist() == alone
+
+
+# -- frozen sets -----------------------------------------------------------------------------------
+
+def test_a_tuned_set_for_every_pair_on_both_plants():
+    for plant in PLANTS:
+        for g, c in matrix_pairs():
+            data = load_tuned(tuned_path(plant, g, c))
+            prov = data["provenance"]
+            for key in ("cost", "budget_simulations", "optimiser", "optimiser_seed", "tuning_scenario",
+                        "final_cost", "code_version", "date", "wall_seconds"):
+                assert key in prov, (plant, g, c, key)
+            assert prov["simulations"] == prov["budget_simulations"] == 5120
+            names = [f"{b.group}.{b.name}" for b in boxes_for(g, c)]
+            got = [f"{grp}.{k}" for grp in ("guidance", "controller") for k in data[grp]]
+            assert got == names
+            for box in boxes_for(g, c):
+                assert box.low <= data[box.group][box.name] <= box.high
+
+
+def test_recorded_final_cost_is_reproduced():
+    data = load_tuned(tuned_path("remus100", "alos", "adrc"))
+    problem = Problem.from_config("remus100", "alos", "adrc", ("scenario=tuning_step",
+                                                                "disturbance=ballast_tuning"))
+    values = {g: {k: np.array([v]) for k, v in data[g].items()} for g in ("guidance", "controller")}
+    assert round(float(problem.costs(values, 1).mean()), 6) == data["provenance"]["final_cost"]
+
+
+# -- gains=paper|tuned -----------------------------------------------------------------------------
+
+def test_gains_tuned_applies_the_set_and_overrides_win():
+    data = load_tuned(tuned_path("remus100", "alos", "adrc"))
+    cfg = compose_config(["gains=tuned", "guidance=alos", "controller=adrc"])
+    assert cfg.controller.wc == data["controller"]["wc"] and cfg.guidance.gamma == data["guidance"]["gamma"]
+    assert cfg.gain_set.file == "conf/gains/tuned/remus100/alos-adrc.yaml"
+    cfg = compose_config(["gains=tuned", "guidance=alos", "controller=adrc", "controller.wc=7"])
+    assert cfg.controller.wc == 7 and cfg.guidance.gamma == data["guidance"]["gamma"]
+    paper = compose_config(["guidance=alos", "controller=adrc"])
+    assert paper.gains == "paper" and paper.controller.wc is None and "gain_set" not in paper
+
+
+def test_missing_set_names_the_file():
+    with pytest.raises(FileNotFoundError, match=r"looked for .*conf/gains/tuned/nowhere/alos-adrc\.yaml"):
+        compose_config(["gains=tuned", "guidance=alos", "controller=adrc", "plant.params.name=nowhere"])
+
+
+def test_run_records_the_gain_set():
+    traj, table = bench.run(guidance="alos", controller="adrc", gains="tuned", seeds=1,
+                            overrides=["scenario.duration=10", "scenario.final_window=5"])
+    assert traj.meta["gains"] == "tuned" and set(table["gains"]) == {"tuned"}
+    wc = load_tuned(tuned_path("remus100", "alos", "adrc"))["controller"]["wc"]
+    assert f"wc={wc}" in traj.meta["controller"]
+
+
+def test_cli_sweep_over_gain_sets(tmp_path):
+    cli(["-m", "gains=paper,tuned", "guidance=alos", "controller=adrc", "seeds=1", "plot=false",
+         "scenario.duration=2", "scenario.final_window=1", f"results_dir={tmp_path}"], ROOT)
+    metas = sorted((tmp_path / "multirun").glob("*/*/meta.json"))
+    assert [json.loads(m.read_text())["gains"] for m in metas] == ["paper", "tuned"]
+    resolved = yaml.safe_load((metas[1].parent / "config_resolved.yaml").read_text())
+    wc = load_tuned(tuned_path("remus100", "alos", "adrc"))["controller"]["wc"]
+    assert resolved["controller"]["wc"] == wc
+
+
+# -- command line ----------------------------------------------------------------------------------
+
+def test_cli_usage_errors(capsys):
+    assert main(["--guidance", "alos", "--controller", "nope"]) == 2
+    assert "unknown controller 'nope'; valid ones are" in capsys.readouterr().err
+    with pytest.raises(SystemExit):
+        main(["--guidance", "alos"])
+
+
+def test_cli_tunes_one_pair(tmp_path, capsys):
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        assert main(["--plant", "remus100", "--guidance", "los", "--controller", "pd", "--population", "6",
+                     "--generations", "2", "--out", str(tmp_path / "sets"),
+                     "--figures", str(tmp_path / "fig")]) == 0
+    out = capsys.readouterr().out
+    assert "after 24 simulations" in out
+    assert (tmp_path / "fig" / "convergence_remus100_los-pd.png").stat().st_size > 0
+    saved = yaml.safe_load((tmp_path / "sets" / "remus100" / "los-pd.yaml").read_text())
+    assert saved["provenance"]["budget_simulations"] == 24
+
+
+# -- the report ------------------------------------------------------------------------------------
+
+@pytest.mark.parametrize("name", ["overfitting.md", "seeds.md", "budget.md"])
+def test_docs_hold_the_study_tables(name):
+    assert (FIGURES / name).read_text().strip() in DOC.read_text()
+
+
+def test_tuned_dir_is_inside_conf():
+    assert TUNED_DIR == ROOT / "conf" / "gains" / "tuned"
