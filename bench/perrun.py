@@ -70,7 +70,8 @@ def per_run(owner: str, name: str, value: Any, batch: int, *, minimum: float = 0
     if np.any(bad):
         wanted = ("a positive finite number" if minimum == 0 and not inclusive
                   else f"a finite number {'>=' if inclusive else '>'} {minimum:g}")
-        shown = repr(value) if arr.ndim == 0 else f"{float(arr[bad][0])!r} (run {int(np.flatnonzero(bad)[0])})"
+        first = int(np.flatnonzero(bad)[0]) if arr.ndim else 0
+        shown = repr(value) if arr.ndim == 0 else f"{float(arr[first])!r} (run {first})"
         raise ValueError(f"{owner}: {name} must be {wanted}, got {shown}")
     return float(arr) if arr.ndim == 0 else arr
 

@@ -99,7 +99,8 @@ def at_fractions(history: pd.DataFrame, plants) -> pd.DataFrame:
             continue
         evaluation = Problem.from_config(plant, g, c, (), seeds=EVAL_SEEDS)
         for f in FRACTIONS:
-            row = h[h["budget_fraction"] <= f + 1e-9].iloc[-1]
+            done = h[h["budget_fraction"] <= f + 1e-9]
+            row = (done if len(done) else h).iloc[-1 if len(done) else 0]
             rows.append({"plant": plant, "guidance": g, "controller": c, "seed": seed, "fraction": f,
                          "sims": int(row["sims"]), "tuning_cost": float(row["best_cost"]),
                          "eval_cost": _cost(evaluation, _row_values(row))})
@@ -111,12 +112,13 @@ def _fmt(v: float) -> str:
 
 
 def overfitting_markdown(table: pd.DataFrame) -> str:
-    lines = ["| plant | guidance | controller | paper: tuning | paper: evaluation | tuned: tuning | "
-             "tuned: evaluation | tuned eval / tuning |", "|---|---|---|---|---|---|---|---|"]
+    lines = ["| plant | guidance | controller | paper: tuning | tuned: tuning | paper: evaluation | "
+             "tuned: evaluation | paper / tuned, tuning | paper / tuned, evaluation |",
+             "|---|---|---|---|---|---|---|---|---|"]
     for r in table.itertuples():
         lines.append(f"| {r.plant} | {r.guidance} | {r.controller} | {_fmt(r.paper_tuning)} | "
-                     f"{_fmt(r.paper_eval)} | {_fmt(r.tuned_tuning)} | {_fmt(r.tuned_eval)} | "
-                     f"{r.tuned_eval / r.tuned_tuning:.2f} |")
+                     f"{_fmt(r.tuned_tuning)} | {_fmt(r.paper_eval)} | {_fmt(r.tuned_eval)} | "
+                     f"{r.paper_tuning / r.tuned_tuning:.2f} | {r.paper_eval / r.tuned_eval:.2f} |")
     return "\n".join(lines)
 
 
@@ -131,8 +133,9 @@ def seeds_markdown(final: pd.DataFrame) -> str:
 
 
 def budget_markdown(table: pd.DataFrame) -> str:
-    lines = ["| budget | simulations | ranking by tuning cost (mean of 3 seeds) | "
-             "ranking by evaluation cost (mean of 3 seeds) |", "|---|---|---|---|"]
+    n = table["seed"].nunique()
+    lines = [f"| budget | simulations | ranking by tuning cost (mean of {n} seeds) | "
+             f"ranking by evaluation cost (mean of {n} seeds) |", "|---|---|---|---|"]
     for f, sub in table.groupby("fraction"):
         mean = sub.groupby(["guidance", "controller"])[["tuning_cost", "eval_cost"]].mean()
         rank = [" < ".join(f"{g}-{c} ({v:.3f})" for (g, c), v in mean[col].sort_values().items())
