@@ -198,7 +198,7 @@ def test_cli_tunes_one_pair(tmp_path, capsys):
 
 # -- the report ------------------------------------------------------------------------------------
 
-@pytest.mark.parametrize("name", ["overfitting.md", "seeds.md", "budget.md"])
+@pytest.mark.parametrize("name", ["overfitting.md", "seeds.md", "budget.md", "table2_paper_vs_tuned.md"])
 def test_docs_hold_the_study_tables(name):
     assert (FIGURES / name).read_text().strip() in DOC.read_text()
 

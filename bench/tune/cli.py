@@ -153,6 +153,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--all", action="store_true", help="tune every matrix pair on both plants")
     parser.add_argument("--study", action="store_true",
                         help="honesty checks: over-fitting, optimiser seeds, budget curve (docs/tuning.md)")
+    parser.add_argument("--compare", type=Path, metavar="SWEEP_DIR",
+                        help="tabulate a gains=paper,tuned sweep folder side by side (docs/tuning.md)")
     parser.add_argument("--seed", type=int, default=0, help="optimiser seed (default 0)")
     parser.add_argument("--population", type=int, default=POPULATION)
     parser.add_argument("--generations", type=int, default=GENERATIONS)
@@ -164,6 +166,10 @@ def main(argv: list[str] | None = None) -> int:
     try:
         if args.all:
             run_all(PLANTS, args.out, args.figures, args.population, args.generations, command)
+        elif args.compare:
+            from bench.tune.study import write_comparison
+
+            print(write_comparison(args.compare, args.figures))
         elif args.study:
             from bench.tune.study import run_study
 

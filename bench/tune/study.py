@@ -226,6 +226,34 @@ def _plot_budget(history: pd.DataFrame, table: pd.DataFrame, path: Path) -> None
     plt.close(fig)
 
 
+COMPARE_COLUMNS = ("depth AAE [cm]", "depth MAE [cm]", "pitch AAE [deg]", "elevator SDCI [deg]", "verdict")
+"""The sweep-table columns of the paper-against-tuned comparison."""
+
+
+def compare_markdown(sweep_table: pd.DataFrame) -> str:
+    """Paper and tuned gains side by side, one row per job pair of a ``gains=paper,tuned`` sweep table."""
+    t = sweep_table.copy()
+    t["gains"] = t["job"].str.extract(r"gains=(\w+)", expand=False)
+    t["row"] = (t["job"].str.replace(r",?(gains|plant)=\w+", "", regex=True)
+                .str.replace(r"^\+table2=", "", regex=True))
+    head = " | ".join(f"{c}: paper / tuned" for c in COMPARE_COLUMNS)
+    lines = [f"| plant | row | {head} |", "|---|---|" + "---|" * len(COMPARE_COLUMNS)]
+    for (plant, row), sub in t.groupby(["plant", "row"], sort=False):
+        by = sub.set_index("gains")
+        cells = " | ".join(f"{by.loc['paper', c]} / {by.loc['tuned', c]}" for c in COMPARE_COLUMNS)
+        lines.append(f"| {plant} | {row} | {cells} |")
+    return "\n".join(lines)
+
+
+def write_comparison(sweep_dir: Path, figures: Path) -> str:
+    """Write ``table2_paper_vs_tuned.{csv,md}`` from a sweep folder; returns the Markdown."""
+    table = pd.read_csv(sweep_dir / "sweep_table.csv")
+    write_table(table, figures / "table2_paper_vs_tuned")
+    text = compare_markdown(table)
+    write_text(figures / "table2_paper_vs_tuned.md", text + "\n")
+    return text
+
+
 def run_study(figures: Path, population: int, generations: int) -> None:
     """Run the three checks; write their tables (CSV, Markdown) and figures under ``figures``."""
     over = overfitting(matrix_pairs(), PLANTS)
