@@ -205,3 +205,28 @@ def test_docs_hold_the_study_tables(name):
 
 def test_tuned_dir_is_inside_conf():
     assert TUNED_DIR == ROOT / "conf" / "gains" / "tuned"
+
+
+def test_docs_numbers_come_from_the_committed_tables():
+    import pandas as pd
+
+    text = " ".join(DOC.read_text().split())
+    s = pd.read_csv(FIGURES / "summary.csv")
+    assert f"median {s.wall_s.median():.1f} s, from {s.wall_s.min():.1f} s to {s.wall_s.max():.1f} s" in text
+    assert s.wall_s.sum() <= 896 and "40 sets in 896 s wall time" in text
+    lo, hi = s.final_cost.min(), s.final_cost.max()
+    assert f"cost of all 40 tuned sets lies within {lo:.2f}-{hi:.2f} m" in text
+    o = pd.read_csv(FIGURES / "overfitting.csv")
+    bounded = o[o.paper_eval < 99]
+    ev, tu = bounded.paper_eval / bounded.tuned_eval, bounded.paper_tuning / bounded.tuned_tuning
+    assert f"by a factor of {ev.min():.1f}-{ev.max():.1f}" in text
+    assert f"on the tuning scenario ({tu.min():.1f}-{tu.max():.1f})" in text
+    p = pd.read_csv(FIGURES / "budget_points.csv")
+    g = p[p.fraction == 1.0].groupby(["plant", "guidance", "controller"])
+    spread = [((g[c].max() - g[c].min()) / g[c].min()).max() for c in ("tuning_cost", "eval_cost")]
+    assert f"within {100 * spread[0]:.1f} % of each other on the tuning cost, and within " \
+           f"{100 * spread[1]:.1f} % on the evaluation cost" in text
+    full = p[(p.fraction == 1.0) & (p.plant == "remus100")].groupby(["guidance", "controller"]).mean(
+        numeric_only=True)
+    rel = [100 * (full[c].max() - full[c].min()) / full[c].min() for c in ("tuning_cost", "eval_cost")]
+    assert f"within {rel[0]:.0f} % of each other on the tuning cost and within {rel[1]:.1f} %" in text
