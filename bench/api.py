@@ -16,12 +16,23 @@ from omegaconf import DictConfig, OmegaConf
 
 from bench.gains import apply_gain_set, hydra_overrides
 from bench.metrics import compute_metrics
-from bench.registry import CONTROLLERS, ESTIMATORS, GUIDANCE
+from bench.registry import REGISTRIES, load_all, matrix_list
 from bench.simulate import simulate
 from bench.trajectory import Trajectory
 
 GROUPS = ("plant", "guidance", "controller", "estimator", "scenario", "disturbance", "sensors")
-_REGISTRIES = {"guidance": GUIDANCE, "controller": CONTROLLERS, "estimator": ESTIMATORS}
+MATRIX_RESOLVER = "depthbench.matrix"
+"""OmegaConf resolver: ``${depthbench.matrix:controller}`` is the comma-separated
+``CONTROLLERS.matrix_names()`` (used by ``conf/experiment/matrix.yaml``)."""
+
+
+def register_resolvers() -> None:
+    """Register depthbench's OmegaConf resolvers (done when this module is imported)."""
+    if not OmegaConf.has_resolver(MATRIX_RESOLVER):
+        OmegaConf.register_new_resolver(MATRIX_RESOLVER, matrix_list)
+
+
+register_resolvers()
 
 
 def compose_config(overrides: Sequence[str] = ()) -> DictConfig:
@@ -47,6 +58,7 @@ def build(cfg: DictConfig) -> dict[str, Any]:
     :func:`compose_config` already has it.
     """
     apply_gain_set(cfg, hydra_overrides())
+    load_all()  # plug-ins from other packages get their registered names (and any clash is reported)
     parts = {g: instantiate(cfg[g]) for g in GROUPS}
     parts["envelope"] = instantiate(cfg.envelope)
     parts["gains"] = str(cfg.get("gains", "paper"))
@@ -54,22 +66,20 @@ def build(cfg: DictConfig) -> dict[str, Any]:
 
 
 def execute(parts: dict[str, Any], seeds, h: float = 0.05, log_every: int = 1, log: str = "all"):
-    """Simulate built parts and score them: returns ``(trajectory, metrics table)``.
+    """Simulate built parts and score them: returns ``(trajectory, compute_metrics(trajectory))``.
 
     ``log="metrics"`` keeps only the signals the indices need (large batches).
+    The trajectory's ``meta`` holds everything the metrics read, so the table
+    is a function of the trajectory alone.
     """
     traj = simulate(
         parts["plant"], parts["guidance"], parts["controller"], parts["estimator"],
         parts["scenario"], sensors=parts["sensors"], disturbance=parts["disturbance"],
         seeds=seeds, h=h, log_every=log_every, envelope=parts["envelope"], log=log,
+        labels={"gains": parts.get("gains", "paper")},
     )
-    dist = parts["disturbance"].pack(parts["plant"].params)
-    traj.meta["disturbance_vector"] = dist.tolist()
-    traj.meta["disturbance_onset"] = float(dist[0]) if dist[2] > 0 else None
-    traj.meta["gains"] = parts.get("gains", "paper")
-    table = compute_metrics(traj)
-    table["gains"] = traj.meta["gains"]
-    return traj, table
+    traj.meta["gains"] = traj.meta["labels"]["gains"]
+    return traj, compute_metrics(traj)
 
 
 def run(
@@ -104,8 +114,8 @@ def run(
                          ("estimator", estimator), ("scenario", scenario),
                          ("disturbance", disturbance), ("sensors", sensors)):
         if isinstance(value, str):
-            if group in _REGISTRIES:
-                _REGISTRIES[group].get(value)  # clear error listing valid names
+            if group in REGISTRIES:
+                REGISTRIES[group].get(value)  # clear error listing valid names
             names.append(f"{group}={value}")
         elif isinstance(value, type):
             objects[group] = value()

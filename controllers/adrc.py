@@ -59,7 +59,7 @@ class ADRC(Controller):
         Controller bandwidth (rad/s); ``None``: rule.
     wo_ratio : float or array of shape (B,), default 5.0
         ``omega_o / omega_c``; 5 lies in the 3-10 range of the ADRC
-        literature (REFERENCES.md section 4), ASSUMED.
+        literature (Gao 2003; ``docs/references.md``), ASSUMED.
     d0 : {"trim"} or float, default "trim"
         Elevator (rad) whose disturbance ``-b0 d0`` initialises ``z_3``.
     bandwidth_tc, bandwidth_sigma : float, float or None
@@ -77,6 +77,7 @@ class ADRC(Controller):
 
     internal_names = ("z1", "z2", "z3")
     tunable = {"wc": 1.0, "wo_ratio": 4.0}
+    signed_params = ("d0",)  # an elevator offset (rad): negative values are valid
 
     def __init__(
         self,

@@ -79,6 +79,7 @@ class TSMC(Controller):
 
     internal_names = ("s",)
     tunable = {"beta": 0.5, "k": 0.3, "phi": 0.5}
+    signed_params = ("bias",)  # an elevator offset (rad): negative values are valid
 
     def __init__(
         self,
@@ -103,7 +104,8 @@ class TSMC(Controller):
     def reset(self, plant, h: float, batch: int) -> None:
         check_positive("tsmc controller", h=h)
         p, q = self.p, self.q
-        if not (int(p) == p and int(q) == q and p % 2 == 1 and q % 2 == 1 and 1 < p / q < 2):
+        if not (math.isfinite(p) and math.isfinite(q) and int(p) == p and int(q) == q
+                and p % 2 == 1 and q % 2 == 1 and 1 < p / q < 2):
             raise ValueError(f"tsmc controller: p and q must be odd integers with 1 < p/q < 2, "
                              f"got p={p!r}, q={q!r}")
         self.ratio_ = p / q
@@ -112,8 +114,7 @@ class TSMC(Controller):
             raise ValueError(f"tsmc controller: plant pitch input gain must be nonzero, got {b!r}")
         self.b_ = b
         omega = rule_frequency("pd", self.bandwidth_tc, self.bandwidth_sigma)
-        self.omega_ = omega
-        self.bias_ = initial_elevator(plant, self.bias)
+        self.bias_ = initial_elevator(plant, self.bias, name="bias")
         owner = "tsmc controller"
         self.k_ = per_run(owner, "k", abs(b) * (plant.delta_max + abs(self.bias_)) if self.k is None
                           else self.k, batch)

@@ -48,8 +48,19 @@ class LOS(Guidance):
         check_positive("los guidance", h=h)
         self.lookahead_ = per_run("los guidance", "lookahead", self.lookahead, batch)
         self.theta_max_ = pitch_limit("los guidance", self.theta_max_deg, batch)
-        self.batch_ = batch
 
     def step(self, t: float, obs: Observation) -> np.ndarray:
         theta_g = np.arctan(obs.z_e / self.lookahead_)
         return np.clip(theta_g, -self.theta_max_, self.theta_max_)
+
+    def linearise(self):
+        """The law at ``z_e = 0`` (after :meth:`reset`): the static gain ``theta_G = z_e / Delta``.
+
+        Returns
+        -------
+        control.StateSpace
+            No state; inputs ``z_e, z_e_dot``; output ``theta_G`` (see :mod:`bench.linear`).
+        """
+        from bench.linear import guidance_system
+
+        return guidance_system(None, None, None, 1.0 / self.lookahead, [])

@@ -11,7 +11,7 @@ the centre of buoyancy and the surge speed ``u`` held constant:
     \\begin{bmatrix} Z \\\\ M \\end{bmatrix},
     \\quad \\dot z = -u \\sin\\theta + w \\cos\\theta, \\quad \\dot\\theta = q
 
-with ``Z`` and ``M`` as in ``REFERENCES.md`` section 2 (including the small
+with ``Z`` and ``M`` as in ``docs/references.md`` (the model; including the small
 ``m zg q^2`` and ``-m zg w q`` terms that Qu et al. 2025, Eqs. 5-6, omit).
 Decision on the hydrostatic FLAG: everything is derived about the CB, so the
 restoring moment is ``-(zg W - zb B) sin(theta) - (xg W - xb B) cos(theta)``.
@@ -31,9 +31,7 @@ import warnings
 import numpy as np
 from scipy import optimize
 
-from plants.params import FIELDS, G, PlantParams
-
-IDX = {name: i for i, name in enumerate(FIELDS)}
+from plants.params import G, PlantParams
 
 _WARNED_TRIM: set = set()
 
@@ -179,7 +177,9 @@ class VerticalPlane:
             raise ValueError(
                 f"elevator rate limit must be positive (deg/s) or None, got {rate_limit_deg!r}"
             )
-        if backend not in ("auto", "numba", "numpy"):
+        from plants.backend import BACKENDS
+
+        if backend not in BACKENDS:
             raise ValueError(f"unknown backend {backend!r}; valid ones are 'auto', 'numba', 'numpy'")
         self.params = params
         self.dt = float(dt)
@@ -215,16 +215,10 @@ class VerticalPlane:
         return n
 
     def kernel(self):
-        """The RK4 advance function chosen by ``backend``."""
-        if self.backend == "numpy":
-            return rk4_advance_numpy
-        try:
-            from plants.kernels import rk4_advance
-        except ImportError:
-            if self.backend == "numba":
-                raise
-            return rk4_advance_numpy
-        return rk4_advance
+        """The RK4 advance function chosen by ``backend`` (:func:`plants.backend.rk4_kernel`)."""
+        from plants.backend import rk4_kernel
+
+        return rk4_kernel(self.backend)
 
     def derivatives(self, x: np.ndarray, delta, t: float = 0.0, dist: np.ndarray | None = None):
         """Evaluate the model derivatives for states ``x`` of shape ``(4, ...)``."""
