@@ -155,9 +155,15 @@ def plant_jacobian(plant: VerticalPlane) -> tuple[np.ndarray, np.ndarray]:
 
 
 def _reset(plugin, plant: VerticalPlane, h: float):
-    """A reset copy (the caller's object is not modified)."""
+    """A reset copy (the caller's object is not modified).
+
+    A plug-in given per-run hyper-parameters (arrays, ``bench.perrun``) is reset for
+    that many runs, so that :func:`linearisation` reports them as such.
+    """
     obj = copy.deepcopy(plugin)
-    obj.reset(plant, h, 1)
+    sizes = [np.size(getattr(obj, name)) for name in getattr(obj, "tunable", {})
+             if getattr(obj, name, None) is not None]
+    obj.reset(plant, h, max(sizes, default=1))
     return obj
 
 

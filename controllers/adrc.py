@@ -141,6 +141,33 @@ class ADRC(Controller):
     def internals(self) -> dict[str, np.ndarray]:
         return {"z1": self.z1_, "z2": self.z2_, "z3": self.z3_}
 
+    def linearise(self):
+        """The law and its continuous-time ESO about trim, unsaturated (after :meth:`reset`).
+
+        ESO ``dz/dt = A z + b0 e2 delta + L (theta - z1)`` with ``L = (3 wo, 3 wo^2, wo^3)``
+        and the command ``delta = (wc^2 (theta_ref - z1) - 2 wc z2 - z3) / b0`` fed
+        back to the ESO inside the controller (applied = commanded when unsaturated).
+        ADRC does not act on the pitch error alone, so its inputs are the reference
+        and the measured pitch.
+
+        Returns
+        -------
+        control.StateSpace
+            States ``z1, z2, z3``; inputs ``theta_ref, theta``; output ``delta``
+            (see :mod:`bench.linear`).
+        """
+        from bench.linear import state_space
+
+        wc, wo, b0 = self.wc_, self.wo_, self.b0_
+        gains = np.array([3.0 * wo, 3.0 * wo**2, wo**3])
+        k = np.array([-wc * wc, -2.0 * wc, -1.0]) / b0  # delta = k z + (wc^2 / b0) theta_ref
+        b = np.array([0.0, b0, 0.0])
+        a = np.array([[0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [0.0, 0.0, 0.0]])
+        a = a - np.outer(gains, [1.0, 0.0, 0.0]) + np.outer(b, k)
+        bb = np.column_stack([b * wc * wc / b0, gains])
+        return state_space(a, bb, k[None, :], [[wc * wc / b0, 0.0]], ["z1", "z2", "z3"],
+                           ["theta_ref", "theta"], ["delta"])
+
 
 def eso_discretisation(wo: float, b0: float, h: float) -> tuple[np.ndarray, np.ndarray]:
     """ZOH-exact ``(Phi, Gamma)`` of the ESO with all poles at ``-wo`` (one matrix exponential)."""

@@ -25,7 +25,7 @@ def default_job_by_hand():
     traj = simulate(parts["plant"], parts["guidance"], parts["controller"], parts["estimator"],
                     parts["scenario"], sensors=parts["sensors"], disturbance=parts["disturbance"],
                     seeds=range(cfg.seeds), h=cfg.h, log_every=cfg.log_every, envelope=parts["envelope"],
-                    log=cfg.log)
+                    log=cfg.log, labels={"gains": parts["gains"]})
     assert traj.meta["disturbance_onset"] == parts["disturbance"].onset  # recorded by simulate itself
     return traj, compute_metrics(traj)
 
