@@ -30,6 +30,10 @@ TUNED_GROUPS = ("guidance", "controller")
 """The configuration groups a gain set changes."""
 
 
+class MissingGainSet(ValueError):
+    """``gains=tuned`` for a plant and pair that has no tuned set (a usage error, like a bad value)."""
+
+
 def plugin_name(node: DictConfig) -> str:
     """The registered name of the plug-in a config node instantiates (``_target_`` class)."""
     return get_class(node._target_).name
@@ -48,7 +52,7 @@ def pair_path(cfg: DictConfig) -> Path:
 def load_tuned(path: Path) -> dict[str, Any]:
     """Read a tuned set, with a clear error when it is missing or malformed."""
     if not path.is_file():
-        raise FileNotFoundError(
+        raise MissingGainSet(
             f"gains=tuned: no tuned set for this plant and pair; looked for {path} "
             "(regenerate with depthbench-tune, see docs/tuning.md)")
     data = OmegaConf.to_container(OmegaConf.load(path))
@@ -79,8 +83,8 @@ def apply_gain_set(cfg: DictConfig, overrides: Sequence[str] = ()) -> DictConfig
     ------
     ValueError
         For a ``gains`` value other than ``paper`` or ``tuned``.
-    FileNotFoundError
-        Naming the file looked for when the tuned set does not exist.
+    MissingGainSet
+        A ``ValueError`` naming the file looked for when the tuned set does not exist.
     """
     choice = str(cfg.get("gains", "paper"))
     if choice not in GAIN_SETS:

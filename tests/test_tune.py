@@ -152,7 +152,7 @@ def test_gains_tuned_applies_the_set_and_overrides_win():
 
 
 def test_missing_set_names_the_file():
-    with pytest.raises(FileNotFoundError, match=r"looked for .*conf/gains/tuned/nowhere/alos-adrc\.yaml"):
+    with pytest.raises(ValueError, match=r"looked for .*conf/gains/tuned/nowhere/alos-adrc\.yaml"):
         compose_config(["gains=tuned", "guidance=alos", "controller=adrc", "plant.params.name=nowhere"])
 
 

@@ -196,7 +196,7 @@ def main(argv: list[str] | None = None) -> int:
                 path, final = write_set(result, args.plant, args.guidance, args.controller, command,
                                         root=args.out)
                 print(f"frozen set (rounded, cost {final:.4f}): {path}")
-    except (ValueError, FileNotFoundError) as err:
+    except (ValueError, OSError) as err:
         print(f"depthbench-tune: {err}", file=sys.stderr)
         return 2
     return 0
