@@ -15,6 +15,7 @@ from hydra.utils import instantiate
 from omegaconf import DictConfig, OmegaConf
 
 from bench.config_check import build_checked, check_parts, check_top_level
+from bench.gains import apply_gain_set, hydra_overrides
 from bench.metrics import compute_metrics
 from bench.registry import REGISTRIES, load_all, matrix_list
 from bench.simulate import simulate
@@ -36,19 +37,32 @@ register_resolvers()
 
 
 def compose_config(overrides: Sequence[str] = ()) -> DictConfig:
-    """Compose ``conf/config.yaml`` with Hydra overrides, outside a Hydra app."""
+    """Compose ``conf/config.yaml`` with Hydra overrides, outside a Hydra app.
+
+    The gain set ``gains`` selects is merged in (:func:`bench.gains.apply_gain_set`);
+    parameters set explicitly in ``overrides`` keep their values.
+    """
     gh = GlobalHydra.instance()
     if gh.is_initialized():
-        return compose(config_name="config", overrides=list(overrides))
-    with initialize_config_module(config_module="conf", version_base="1.3"):
-        return compose(config_name="config", overrides=list(overrides))
+        cfg = compose(config_name="config", overrides=list(overrides))
+    else:
+        with initialize_config_module(config_module="conf", version_base="1.3"):
+            cfg = compose(config_name="config", overrides=list(overrides))
+    return apply_gain_set(cfg, overrides)
 
 
 def build(cfg: DictConfig) -> dict[str, Any]:
-    """Instantiate every group of a composed configuration."""
+    """Instantiate every group of a composed configuration.
+
+    A configuration straight from a Hydra app gets its gain set merged here
+    (in place, the running job's overrides winning); one from
+    :func:`compose_config` already has it.
+    """
+    apply_gain_set(cfg, hydra_overrides())
     load_all()  # plug-ins from other packages get their registered names (and any clash is reported)
     parts = {g: instantiate(cfg[g]) for g in GROUPS}
     parts["envelope"] = instantiate(cfg.envelope)
+    parts["gains"] = str(cfg.get("gains", "paper"))
     return parts
 
 
@@ -63,7 +77,9 @@ def execute(parts: dict[str, Any], seeds, h: float = 0.05, log_every: int = 1, l
         parts["plant"], parts["guidance"], parts["controller"], parts["estimator"],
         parts["scenario"], sensors=parts["sensors"], disturbance=parts["disturbance"],
         seeds=seeds, h=h, log_every=log_every, envelope=parts["envelope"], log=log,
+        labels={"gains": parts.get("gains", "paper")},
     )
+    traj.meta["gains"] = traj.meta["labels"]["gains"]
     return traj, compute_metrics(traj)
 
 
@@ -75,6 +91,7 @@ def run(
     scenario: str = "qu2025_step",
     disturbance: str = "ballast",
     sensors: str = "noisy",
+    gains: str = "paper",
     seeds: int | Sequence[int] = 10,
     overrides: Sequence[str] = (),
     h: float | None = None,
@@ -84,7 +101,9 @@ def run(
     Each of ``guidance``, ``controller`` and ``estimator`` may be a registered
     name (its config file's defaults are used), a plug-in class (built with
     its constructor defaults) or an instance.  ``overrides`` are Hydra
-    override strings such as ``"guidance.tf=6"``.
+    override strings such as ``"guidance.tf=6"``.  ``gains`` selects the gain
+    set of named plug-ins: ``"paper"`` (documented defaults) or ``"tuned"``
+    (``conf/gains/tuned/<plant>/<guidance>-<controller>.yaml``; overrides win).
 
     Examples
     --------
@@ -103,13 +122,14 @@ def run(
             objects[group] = value()
         else:
             objects[group] = value
-    cfg = compose_config([*names, *overrides])
+    cfg = compose_config([*names, f"gains={gains}", *overrides])
     seed_list = range(seeds) if isinstance(seeds, int) else list(seeds)
     cfg.seeds = seeds if isinstance(seeds, int) else len(seed_list)  # checked as a count
     if h is not None:
         cfg.h = h
     batch = check_top_level(cfg)
     parts = build_checked(cfg)
+    parts["gains"] = str(cfg.get("gains", "paper"))
     parts.update(objects)
     check_parts(parts, batch=batch, h=float(cfg.h))
     return execute(parts, seeds=seed_list, h=cfg.h, log_every=cfg.log_every, log=cfg.log)

@@ -52,9 +52,9 @@ def run_job(cfg: DictConfig, out: Path, label: str) -> tuple[pd.DataFrame, pd.Da
     ``out`` is a staging folder (:func:`bench.jobstore.staging`): the caller
     publishes its files when the job is done.
     """
+    parts = build(cfg)  # first: it merges the gain set into cfg
     write_text(out / "config_resolved.yaml", resolved_yaml(cfg))
     write_versions(out / "versions.json")
-    parts = build(cfg)
     traj, table = execute(parts, seeds=range(int(cfg.seeds)), h=float(cfg.h),
                           log_every=int(cfg.log_every), log=str(cfg.log))
     table["job"] = label

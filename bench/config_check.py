@@ -50,7 +50,11 @@ def check_config(cfg: DictConfig) -> None:
     ConfigError
         On the first usage error found, naming the field.
     """
+    from bench.gains import apply_gain_set
+
     seeds = check_top_level(cfg)
+    overrides = list(cfg.hydra.overrides.task) if "hydra" in cfg else []
+    cfg = apply_gain_set(copy.deepcopy(cfg), overrides)  # a missing tuned set is a usage error
     check_parts(build_checked(cfg), batch=seeds, h=float(cfg.h))
 
 
