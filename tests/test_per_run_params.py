@@ -32,10 +32,13 @@ def test_every_builtin_passes(cls, plant):
 
 
 def test_closed_loop_plugins_have_tunable_parameters():
+    """Every built-in closed-loop law declares what the tuner may change (an installed plug-in
+    without ``tunable`` is left out of ``depthbench-tune --all``)."""
     for registry in (GUIDANCE, CONTROLLERS):
         for name in registry.names():
-            if name != "replay":  # open-loop playback has nothing to tune
-                assert registry.get(name).tunable, name
+            cls = registry.get(name)
+            if name != "replay" and cls.__module__.split(".")[0] == registry.package:
+                assert cls.tunable, name
 
 
 class FirstValuePD(PD):
