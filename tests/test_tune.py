@@ -37,8 +37,8 @@ def test_every_matrix_plugin_has_boxes_for_declared_tunable_parameters():
     assert len(matrix_pairs()) == 20
     for group, registry in (("guidance", GUIDANCE), ("controller", CONTROLLERS)):
         for name in registry.names():
-            if name == "replay":
-                continue
+            if name == "replay" or registry.get(name).__module__.split(".")[0] != registry.package:
+                continue  # installed plug-ins (the example) bring no boxes: tune --all leaves them out
             for box in BOXES[(group, name)]:
                 assert box.name in registry.get(name).tunable, (name, box.name)
                 assert 0 < box.low < box.high and box.reason
@@ -158,7 +158,8 @@ def test_missing_set_names_the_file():
 
 def test_run_records_the_gain_set():
     traj, table = bench.run(guidance="alos", controller="adrc", gains="tuned", seeds=1,
-                            overrides=["scenario.duration=10", "scenario.final_window=5"])
+                            overrides=["scenario.duration=10", "scenario.final_window=5",
+                                                       "disturbance=none"])
     assert traj.meta["gains"] == "tuned" and set(table["gains"]) == {"tuned"}
     wc = load_tuned(tuned_path("remus100", "alos", "adrc"))["controller"]["wc"]
     assert f"wc={wc}" in traj.meta["controller"]
@@ -166,7 +167,8 @@ def test_run_records_the_gain_set():
 
 def test_cli_sweep_over_gain_sets(tmp_path):
     cli(["-m", "gains=paper,tuned", "guidance=alos", "controller=adrc", "seeds=1", "plot=false",
-         "scenario.duration=2", "scenario.final_window=1", f"results_dir={tmp_path}"], ROOT)
+         "scenario.duration=2", "scenario.final_window=1", "disturbance=none", f"results_dir={tmp_path}"],
+        ROOT)
     metas = sorted((tmp_path / "multirun").glob("*/*/meta.json"))
     assert [json.loads(m.read_text())["gains"] for m in metas] == ["paper", "tuned"]
     resolved = yaml.safe_load((metas[1].parent / "config_resolved.yaml").read_text())
