@@ -539,6 +539,24 @@ def check_closed_loop(ctx: Context) -> None:
                         Scenario(duration=20.0, final_window=10.0), sensors=Sensors(ideal=True), seeds=2)
     assert traj.status.shape == (2,), f"status has shape {traj.status.shape}"
     assert set(traj.status) <= {STATUS_OK, STATUS_DIVERGED}, f"status {sorted(set(traj.status))}"
+    # ideal sensors and no disturbance: the seed must not matter (no hidden randomness)
+    assert traj.status[0] == traj.status[1], f"the two seeds end differently: {list(traj.status)}"
+    for name, values in traj.signals.items():
+        assert np.array_equal(values[0], values[1], equal_nan=True), (
+            f"signal {name!r} differs between two seeds with ideal sensors (hidden randomness?)")
+        if traj.status[0] == STATUS_OK:
+            assert np.all(np.isfinite(values)), f"signal {name!r} is not finite in a run that ended ok"
+
+
+@check("per_run_params")
+def check_per_run(ctx: Context) -> None:
+    """Each parameter in ``cls.tunable`` accepts one value per run: run ``i`` of an array-parameter
+    batch equals the scalar run alone, bit for bit (:func:`bench.tune.checks.check_per_run_params`)."""
+    if not getattr(ctx.cls, "tunable", None):
+        raise CheckSkipped("the class declares no tunable parameters (Plugin.tunable)")
+    from bench.tune.checks import check_per_run_params
+
+    check_per_run_params(ctx.cls, ctx.plant)
 
 
 # -- running them --------------------------------------------------------------------------------

@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 from bench import testing
+from bench.perrun import per_run
 from bench.plugin import ChannelSample, Controller, Estimator, Guidance, Observation, check_positive
 from bench.testing import CHECKS, Context, PluginCheckError, check_plugin, default_plant
 
@@ -19,16 +20,25 @@ REFERENCES = """
 
 class Proportional(Controller):
     __doc__ = "Saturated proportional elevator law (a conforming test plug-in)." + REFERENCES
+    tunable = {"gain": 0.5}
 
     def __init__(self, gain: float = 0.5) -> None:
         self.gain = gain
 
     def reset(self, plant, h: float, batch: int) -> None:
-        check_positive("proportional", gain=self.gain)
+        self.gain_ = per_run("proportional", "gain", self.gain, batch)
         self.delta_max_ = plant.delta_max
 
     def step(self, t: float, obs: Observation) -> np.ndarray:
-        return np.clip(self.gain * obs.theta_e, -self.delta_max_, self.delta_max_)
+        return np.clip(self.gain_ * obs.theta_e, -self.delta_max_, self.delta_max_)
+
+
+class FirstGainOnly(Proportional):
+    __doc__ = Proportional.__doc__
+
+    def step(self, t: float, obs: Observation) -> np.ndarray:  # an array gain: only its first value
+        gain = float(np.ravel(self.gain_)[0])
+        return np.clip(gain * obs.theta_e, -self.delta_max_, self.delta_max_)
 
 
 class WrongShape(Proportional):
@@ -45,7 +55,8 @@ class NoReferences(Proportional):
 class AcceptsBadGain(Proportional):
     __doc__ = Proportional.__doc__
 
-    def reset(self, plant, h, batch):
+    def reset(self, plant, h, batch):  # no validation
+        self.gain_ = self.gain
         self.delta_max_ = plant.delta_max
 
 
@@ -161,6 +172,7 @@ def test_a_conforming_plugin_passes_every_check(plant):
     (GuidanceUpsideDown, "sign_convention", r"too deep \(z_e > 0\) must give nose up"),
     (EstimatorOneOutput, "output_shapes", "must return a tuple"),
     (NotAPlugin, "contract", "not a subclass of bench.plugin.Guidance"),
+    (FirstGainOnly, "per_run_params", "differs"),
 ], ids=lambda v: v.__name__ if isinstance(v, type) else None)
 def test_a_broken_plugin_fails_naming_the_check(plant, cls, check, reason):
     with pytest.raises(PluginCheckError, match=rf"failed check '{check}': .*{reason}") as info:

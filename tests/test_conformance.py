@@ -64,8 +64,10 @@ def test_check_plugin(plant, group, name):
     results = check_plugin(build(group, name), plant)
     assert results, "no check ran"
     skipped = {k: v for k, v in results.items() if v != "passed"}
-    if name == "replay":  # open loop: its command ignores the error
-        assert set(skipped) == {"sign_convention", "no_windup"}
+    if name == "replay":  # open loop: its command ignores the error, and it has nothing to tune
+        assert set(skipped) == {"sign_convention", "no_windup", "per_run_params"}
+    elif name == "truth":  # the exact signal has no hyper-parameters
+        assert set(skipped) == {"per_run_params"}
     else:
         assert not skipped, skipped
 

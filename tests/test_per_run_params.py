@@ -7,7 +7,7 @@ import pytest
 from _support import assert_same_run, trimmed_plant
 
 from bench.perrun import per_run
-from bench.registry import CONTROLLERS, ESTIMATORS, GUIDANCE
+from bench.registry import CONTROLLERS, GUIDANCE
 from bench.scenario import Scenario
 from bench.simulate import simulate
 from bench.tune.checks import check_per_run_params
@@ -17,18 +17,14 @@ from estimators.plain import Plain
 from guidance.alos import ALOS
 from guidance.los import LOS
 
-BUILT_INS = ([GUIDANCE.get(n) for n in GUIDANCE.names()] + [CONTROLLERS.get(n) for n in CONTROLLERS.names()]
-             + [ESTIMATORS.get(n) for n in ESTIMATORS.names()])
-
 
 @pytest.fixture(scope="module")
 def plant():
     return trimmed_plant()
 
 
-@pytest.mark.parametrize("cls", BUILT_INS, ids=[f"{c.__module__}.{c.__name__}" for c in BUILT_INS])
-def test_every_builtin_passes(cls, plant):
-    assert check_per_run_params(cls, plant) == list(cls.tunable)
+# Every registered plug-in (built-in or installed) passes check_per_run_params through
+# bench.testing.check_plugin's "per_run_params" check: see tests/test_conformance.py.
 
 
 def test_closed_loop_plugins_have_tunable_parameters():

@@ -75,6 +75,8 @@ class FilteredPID(Controller):
 
     internal_names = ("integral", "derivative")
     signed_params = ("d0",)  # an elevator offset (rad): negative values are valid
+    #: parameters that accept one value per run, with an example value for bench.testing's check
+    tunable = {"omega": 0.3, "n_filter": 10.0}
 
     def __init__(
         self,
