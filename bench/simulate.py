@@ -83,9 +83,19 @@ def check_windows(
             )
 
 
-def _clone(plugin):
-    """A fresh, unfitted copy with the same hyper-parameters."""
-    return copy.deepcopy(plugin)
+def _clone(plugin, runs: slice | None = None, batch: int | None = None):
+    """A fresh, unfitted copy with the same hyper-parameters.
+
+    With ``runs``, a hyper-parameter given per run (an array of shape
+    ``(batch,)``) is cut to the block of runs ``runs``, so each block's copy
+    gets its own runs' values.
+    """
+    clone = copy.deepcopy(plugin)
+    if runs is not None:
+        for name, value in clone.get_params().items():
+            if isinstance(value, np.ndarray) and value.shape == (batch,):
+                setattr(clone, name, value[runs].copy())
+    return clone
 
 
 def available_threads() -> int:
@@ -217,8 +227,9 @@ def simulate(
     pair = estimator if isinstance(estimator, Sequence) else (estimator, estimator)
     layers = []
     for i in range(n_blocks):
-        est_z, est_th = _clone(pair[0]), _clone(pair[1])
-        guid, ctrl = _clone(guidance), _clone(controller)
+        runs = slice(bounds[i], bounds[i + 1])
+        est_z, est_th = _clone(pair[0], runs, batch), _clone(pair[1], runs, batch)
+        guid, ctrl = _clone(guidance, runs, batch), _clone(controller, runs, batch)
         if i == 0:
             check_windows((est_z, est_th), ctrl, guid)
         n = bounds[i + 1] - bounds[i]
@@ -280,9 +291,9 @@ def simulate(
 
     meta = {
         "plant": plant.params.name,
-        "guidance": guid.label(),
-        "controller": ctrl.label(),
-        "estimator": est_z.label(),
+        "guidance": guidance.label(),  # the caller's plug-ins: every run's parameters
+        "controller": controller.label(),
+        "estimator": pair[0].label(),
         "scenario": scenario.name,
         "h": h,
         "dt": plant.dt,

@@ -176,6 +176,25 @@ def test_blocks_of_runs_in_threads_change_nothing(monkeypatch):
         assert_same_run(split, i, whole, i)
 
 
+def test_blocks_get_their_own_runs_per_run_parameters(monkeypatch):
+    """With per-run hyper-parameters, each thread block gets its own runs' values: a split batch
+    equals the unsplit one, and each run equals its scalar run alone."""
+    monkeypatch.setattr(engine, "BLOCK_MIN_RUNS", 128)
+    n = 2 * engine.BLOCK_MIN_RUNS + 3
+    tf = np.linspace(8.0, 14.0, n)
+    args = (make_plant(), ProposedGuidance(tf=tf), ProposedController(), Differentiator(),
+            Scenario(duration=4.0, final_window=2.0), plants.Sensors())
+    monkeypatch.setenv("DEPTHBENCH_THREADS", "2")
+    split = simulate(*args, seeds=n)
+    monkeypatch.setenv("DEPTHBENCH_THREADS", "1")
+    whole = simulate(*args, seeds=n)
+    for i in (0, n // 2, n - 1):
+        assert_same_run(split, i, whole, i)
+        alone = simulate(make_plant(), ProposedGuidance(tf=float(tf[i])), ProposedController(),
+                         Differentiator(), args[4], plants.Sensors(), seeds=[i])
+        assert_same_run(split, i, alone, 0)
+
+
 class FailingController(ProposedController):
     def step(self, t, obs):
         if t >= 0.5:

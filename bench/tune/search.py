@@ -43,8 +43,8 @@ BUDGET = POPULATION * GENERATIONS * len(TUNING_SEEDS)
 """Closed-loop simulations per pair at the full budget (5120)."""
 
 MAX_BATCH = 1024
-"""Largest batch per simulate call: below the engine's block split (2048), whose blocks would each
-receive the whole batch's per-run arrays."""
+"""Largest batch per simulate call (bounds the memory of one call's logs; results do not depend on it,
+since a run never depends on the rest of its batch)."""
 
 DE_SETTINGS = {"strategy": "best1bin", "mutation": (0.5, 1.0), "recombination": 0.7, "tol": 0.0,
                "atol": 0.0, "polish": False, "updating": "deferred", "vectorized": True}
