@@ -30,19 +30,44 @@ ROOT = Path(__file__).resolve().parents[2]
 REFERENCE = ROOT / "results" / "reference"
 README = ROOT / "README.md"
 
+def builtin_matrix(group: str) -> str:
+    """The built-in matrix members of ``group`` (comma-separated): installed plug-ins, such as the
+    example package, do not change the committed reference."""
+    from bench.registry import CONTROLLERS, GUIDANCE
+
+    registry = {"guidance": GUIDANCE, "controller": CONTROLLERS}[group]
+    return ",".join(n for n in registry.matrix_names()
+                    if registry.get(n).__module__.split(".")[0] == registry.package)
+
+
+MATRIX = ["-m", "+experiment=matrix", f"guidance={builtin_matrix('guidance')}",
+          f"controller={builtin_matrix('controller')}", "plant=remus100,qu_prototype"]
+
 EXPERIMENTS: dict[str, list[str]] = {
-    "table2": ["-m", "+experiment=table2", "plant=remus100,qu_prototype"],
-    "matrix": ["-m", "+experiment=matrix", "plant=remus100,qu_prototype"],
+    "table2": ["-m", "+experiment=table2", "plant=remus100,qu_prototype", "gains=paper,tuned"],
+    "matrix": [*MATRIX, "gains=paper"],
+    "matrix_tuned": [*MATRIX, "gains=tuned"],
     "tf_sweep": ["-m", "guidance.tf=6,10,13", "plant=remus100,qu_prototype", "plot=false"],
 }
 """Reference sweeps: name -> ``depthbench`` arguments (every other setting is the default)."""
+
+CLAIMS = REFERENCE / "claims" / "claims.json"
+"""The stored verdicts of ``conf/claims/qu2025.yaml``, written by
+``depthbench-claims --out results/reference/claims``."""
+
+
+def linear_block() -> str:
+    """The README's pole tables (``python -m bench.linear``), computed from the configured gains."""
+    from bench.linear import pole_table
+
+    return "```text" + "".join(pole_table(name) for name in ("remus100", "qu_prototype")) + "\n```\n"
 
 
 def readme_block(name: str, results: pd.DataFrame) -> str:
     """The README's generated Markdown for reference ``name`` from its ``results.parquet``."""
     table = summary(results)
     keys = keys_of(results)
-    if name == "matrix":
+    if name.startswith("matrix"):
         return plant_grid(table, "depth AAE")
     if name == "tf_sweep":
         return to_markdown(table, keys, indices=["depth AAE", "depth MAE", "pitch AAE"], footnote=False)
@@ -63,7 +88,11 @@ def sync_readme(text: str, reference: Path = REFERENCE) -> str:
             raise ValueError(f"README has no block <!-- report:{name} --> ... <!-- /report:{name} -->")
         block = readme_block(name, pd.read_parquet(reference / name / "results.parquet"))
         text = pattern.sub(lambda m, b=block: m.group(1) + b + m.group(3), text)
-    return text
+    pattern = marker("linear")
+    if not pattern.search(text):
+        raise ValueError("README has no block <!-- report:linear --> ... <!-- /report:linear -->")
+    block = linear_block()
+    return pattern.sub(lambda m: m.group(1) + block + m.group(3), text)
 
 
 def command(name: str) -> str:
@@ -96,8 +125,21 @@ def regenerate(names: list[str], reference: Path = REFERENCE) -> None:
             staging = Path(tmp) / f"{name}-report"
             build_report(sweep, out=staging, formats=("png",),
                          command=f"python -m bench.report.reference {name} (runs: {command(name)})")
+            if name == "table2":
+                append_claims(staging / "report.md")
             replace_folder(staging, out)
             print(f"wrote {out}", flush=True)
+
+
+def append_claims(page: Path, claims: Path = CLAIMS) -> None:
+    """Add the claims ledger's verdict table (stored, nothing simulated) to the Table 2 report page."""
+    from bench.claims.table import stored_table
+
+    _, table = stored_table(claims)
+    section = ("\n## Claims of the paper, checked\n\n"
+               "The verdicts of `conf/claims/qu2025.yaml` (docs/claims.md), as stored by "
+               "`depthbench-claims --out results/reference/claims`:\n\n" + table + "\n")
+    write_text(page, page.read_text(encoding="utf-8") + section)
 
 
 def main(argv: list[str] | None = None) -> int:
