@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import logging
 import os
 import subprocess
 import sys
@@ -10,7 +9,6 @@ import warnings
 from pathlib import Path
 
 import numpy as np
-import pytest
 from omegaconf import OmegaConf
 
 import plants
@@ -53,16 +51,3 @@ def assert_same_run(a, i, b, j):
     assert a.status[i] == b.status[j] and a.message[i] == b.message[j]
     np.testing.assert_array_equal(a.t_fail[i], b.t_fail[j])
     assert a.seeds[i] == b.seeds[j]
-
-
-@pytest.fixture
-def restore_logging():
-    """Hydra's launcher configures the root logger (with a file in the sweep folder): undo it."""
-    root = logging.getLogger()
-    handlers, level = list(root.handlers), root.level
-    yield
-    for h in root.handlers:
-        if h not in handlers:
-            h.close()
-    root.handlers[:] = handlers
-    root.setLevel(level)

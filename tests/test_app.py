@@ -79,21 +79,6 @@ def test_cli_single_run_writes_results(tmp_path):
     assert not list(run_dir.glob(".*.tmp"))  # atomic writes leave no temporaries
 
 
-@pytest.fixture
-def restore_logging():
-    """Hydra configures the root logger when a sweep runs in this process: undo it."""
-    import logging
-
-    root = logging.getLogger()
-    handlers, level = list(root.handlers), root.level
-    yield
-    for h in root.handlers:
-        if h not in handlers:
-            h.close()
-    root.handlers[:] = handlers
-    root.setLevel(level)
-
-
 @pytest.mark.usefixtures("restore_logging")
 def test_cli_sweep_combined_table_and_failed_job(tmp_path, capsys):
     """A job that raises at run time records an ``error`` row, the sweep goes on, and a rerun retries it.

@@ -330,18 +330,6 @@ CATALOGUE = [
 """``(command-line arguments, expected message)``: the catalogue of ``docs/errors.md``."""
 
 
-@pytest.fixture
-def restore_logging():
-    """Hydra configures the root logger when a sweep starts in this process: undo it."""
-    import logging
-
-    root = logging.getLogger()
-    handlers, level = list(root.handlers), root.level
-    yield
-    root.handlers[:] = handlers
-    root.setLevel(level)
-
-
 def run_main(args: list[str], tmp_path: Path, monkeypatch) -> SystemExit:
     """Run ``depthbench *args`` in this process (2 seeds unless ``args`` say); return its exit."""
     from bench.app import main

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import logging
 from pathlib import Path
 
 import numpy as np
@@ -43,18 +42,6 @@ def test_faults_in_a_batch_are_recorded_and_the_other_runs_are_unchanged():
     for run in healthy:
         for key in clean_traj.signals:
             np.testing.assert_array_equal(traj[key][run], clean_traj[key][run], err_msg=key)
-
-
-@pytest.fixture
-def restore_logging():
-    root = logging.getLogger()
-    handlers, level = list(root.handlers), root.level
-    yield
-    for h in root.handlers:
-        if h not in handlers:
-            h.close()
-    root.handlers[:] = handlers
-    root.setLevel(level)
 
 
 def sweep(folder: Path, overrides: list[str]) -> pd.DataFrame:

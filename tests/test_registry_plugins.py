@@ -16,7 +16,7 @@ from pathlib import Path
 
 import pandas as pd
 import pytest
-from _support import cli, restore_logging  # noqa: F401 (a fixture)
+from _support import cli
 from hydra import compose, initialize_config_module
 from hydra.core.hydra_config import HydraConfig
 from hydra.test_utils.test_utils import SweepTaskFunction

@@ -22,21 +22,6 @@ from bench.results import write_text
 SHORT = ["scenario.duration=12", "scenario.final_window=6", "disturbance=none", "plot=false"]
 
 
-@pytest.fixture
-def restore_logging():
-    """Hydra configures the root logger when a sweep runs in this process: undo it."""
-    import logging
-
-    root = logging.getLogger()
-    handlers, level = list(root.handlers), root.level
-    yield
-    for h in root.handlers:
-        if h not in handlers:
-            h.close()
-    root.handlers[:] = handlers
-    root.setLevel(level)
-
-
 def depthbench(args: list[str], capsys) -> str:
     """Run the command line in this process (``bench.app.main``); return what it printed."""
     from bench.app import main

@@ -232,3 +232,22 @@ def test_docs_numbers_come_from_the_committed_tables():
         numeric_only=True)
     rel = [100 * (full[c].max() - full[c].min()) / full[c].min() for c in ("tuning_cost", "eval_cost")]
     assert f"within {rel[0]:.0f} % of each other on the tuning cost and within {rel[1]:.1f} %" in text
+
+
+def test_readme_tuning_numbers_come_from_the_code():
+    """The README's tuning section quotes the budget, the set count and the tuning scenario: they
+    must be what the code and the committed configs say."""
+    from bench.tune.search import BUDGET, TUNING_SEEDS
+
+    root = Path(__file__).resolve().parents[1]
+    readme = (root / "README.md").read_text()
+    section = readme[readme.index("## Equal-budget tuning"):readme.index("## Performance")]
+    scenario = yaml.safe_load((root / "conf" / "scenario" / "tuning_step.yaml").read_text())
+    ballast = yaml.safe_load((root / "conf" / "disturbance" / "ballast_tuning.yaml").read_text())
+    n_sets = len(list(TUNED_DIR.glob("*/*.yaml")))
+    assert n_sets == len(PLANTS) * len(matrix_pairs())
+    assert f"one budget of {BUDGET} closed-loop simulations" in section
+    assert f"regenerates the {n_sets} sets" in section
+    assert f"{scenario['amplitude']:g} m step" in section
+    assert f"{100 * ballast['mass_fraction']:g} % ballast at {ballast['onset']:g} s" in section
+    assert f"seeds {TUNING_SEEDS[0]}-{TUNING_SEEDS[-1]}" in section

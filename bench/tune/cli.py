@@ -32,6 +32,7 @@ from bench.tune.search import (
     TuneResult,
     tune,
 )
+from bench.tune.space import BOXES
 
 PLANTS = ("remus100", "qu_prototype")
 """The plants of the committed sets."""
@@ -41,9 +42,12 @@ FIGURES = Path("results/reference/tuning")
 
 
 def matrix_names(registry) -> list[str]:
-    """The registry's matrix plug-ins (``matrix_names()`` where available) that have parameters to tune."""
-    names = registry.matrix_names() if hasattr(registry, "matrix_names") else registry.names()
-    return [n for n in names if registry.get(n).tunable]
+    """The registry's matrix plug-ins that have search boxes (:data:`bench.tune.space.BOXES`).
+
+    An installed plug-in without boxes in that documented table (such as the example package) is
+    left out: it can be run with ``gains=paper`` but has no tuned set."""
+    group = "guidance" if registry is GUIDANCE else "controller"
+    return [n for n in registry.matrix_names() if (group, n) in BOXES]
 
 
 def matrix_pairs() -> list[tuple[str, str]]:
