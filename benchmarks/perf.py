@@ -33,6 +33,7 @@ import resource
 import subprocess
 import sys
 import time
+from collections.abc import Callable
 from importlib import resources
 from pathlib import Path
 
@@ -293,21 +294,48 @@ def run_benchmark(quick: bool = False, batches=None, duration: float | None = No
             "rounds": rounds}
 
 
+def _batch_sizes(text: str) -> tuple[int, ...]:
+    """Parse ``--batches``: comma-separated positive integers (argparse reports the error)."""
+    try:
+        sizes = tuple(int(b) for b in text.split(","))
+    except ValueError:
+        sizes = ()
+    if not sizes or min(sizes) < 1:
+        raise argparse.ArgumentTypeError(f"comma-separated batch sizes >= 1 expected, got {text!r}")
+    return sizes
+
+
+def _positive(kind: type) -> Callable[[str], float]:
+    """An argparse type: a positive ``kind`` (``int`` or ``float``)."""
+    def parse(text: str) -> float:
+        try:
+            value = kind(text)
+        except ValueError:
+            value = 0
+        if not value > 0:
+            raise argparse.ArgumentTypeError(f"a positive {kind.__name__} expected, got {text!r}")
+        return value
+
+    return parse
+
+
 def main(argv: list[str] | None = None) -> int:
     """Console entry point ``depthbench-perf``."""
     parser = argparse.ArgumentParser(prog="depthbench-perf", description=__doc__.split("\n\n")[0])
     parser.add_argument("--quick", action="store_true", help="short smoke run (B = 1, 100; 10 s)")
     parser.add_argument("--json", metavar="PATH", help="write every figure to this JSON file")
-    parser.add_argument("--batches", help="comma-separated batch sizes (default 1,10,100,1000,10000)")
-    parser.add_argument("--duration", type=float, help="scenario duration in s (default 120)")
-    parser.add_argument("--rounds", type=int, help="rounds over all configurations (default 2; quick 1)")
+    parser.add_argument("--batches", type=_batch_sizes,
+                        help="comma-separated batch sizes (default 1,10,100,1000,10000)")
+    parser.add_argument("--duration", type=_positive(float), help="scenario duration in s (default 120)")
+    parser.add_argument("--rounds", type=_positive(int),
+                        help="rounds over all configurations (default 2; quick 1)")
     parser.add_argument("--worker", help=argparse.SUPPRESS)
     args = parser.parse_args(argv)
     if args.worker:
         print(json.dumps(_worker(json.loads(args.worker))))
         return 0
-    batches = tuple(int(b) for b in args.batches.split(",")) if args.batches else None
-    figures = run_benchmark(quick=args.quick, batches=batches, duration=args.duration, rounds=args.rounds)
+    figures = run_benchmark(quick=args.quick, batches=args.batches, duration=args.duration,
+                            rounds=args.rounds)
     if args.json:
         Path(args.json).write_text(json.dumps(figures, indent=2))
         print(f"figures written to {args.json}")

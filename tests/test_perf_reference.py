@@ -341,3 +341,19 @@ def test_perf_quick(tmp_path, capsys):
     assert figures["reference"]["1"]["runs_per_s"] > 0
     assert math.isfinite(figures["time_linearity"]) and math.isfinite(figures["time_fixed_s"])
     assert "ms fixed +" in text
+
+
+@pytest.mark.parametrize("args, message", [
+    (["--batches", "abc"], "argument --batches: comma-separated batch sizes >= 1 expected, got 'abc'"),
+    (["--batches", "10,-5"], "argument --batches: comma-separated batch sizes >= 1 expected, got '10,-5'"),
+    (["--rounds", "0"], "argument --rounds: a positive int expected, got '0'"),
+    (["--duration", "x"], "argument --duration: a positive float expected, got 'x'"),
+])
+def test_perf_bad_arguments(capsys, args, message):
+    """A bad ``depthbench-perf`` argument: exit 2, its name and value in one line, before any worker."""
+    from benchmarks.perf import main
+
+    with pytest.raises(SystemExit) as info:
+        main(args)
+    assert info.value.code == 2
+    assert capsys.readouterr().err.splitlines()[-1] == f"depthbench-perf: error: {message}"
