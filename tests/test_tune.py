@@ -181,8 +181,15 @@ def test_cli_sweep_over_gain_sets(tmp_path):
 def test_cli_usage_errors(capsys):
     assert main(["--guidance", "alos", "--controller", "nope"]) == 2
     assert "unknown controller 'nope'; valid ones are" in capsys.readouterr().err
-    with pytest.raises(SystemExit):
+    with pytest.raises(SystemExit) as info:
         main(["--guidance", "alos"])
+    assert info.value.code == 2
+    assert "give --guidance and --controller" in capsys.readouterr().err
+    assert main(["--plant", "nope", "--guidance", "alos", "--controller", "pd"]) == 2
+    assert capsys.readouterr().err == ("depthbench-tune: plant=nope: no such option in config group 'plant'; "
+                                       "valid ones are ['qu_prototype', 'remus100']\n")
+    assert main(["--compare", "no_such_sweep"]) == 2
+    assert capsys.readouterr().err.startswith("depthbench-tune: no_such_sweep is not a finished sweep folder")
 
 
 def test_cli_tunes_one_pair(tmp_path, capsys):

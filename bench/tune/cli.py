@@ -201,7 +201,9 @@ def main(argv: list[str] | None = None) -> int:
                                         root=args.out)
                 print(f"frozen set (rounded, cost {final:.4f}): {path}")
     except (ValueError, OSError) as err:
-        print(f"depthbench-tune: {err}", file=sys.stderr)
+        from bench.app import usage_message
+
+        print(f"depthbench-tune: {usage_message(err) or err}", file=sys.stderr)  # Hydra's: one line
         return 2
     return 0
 

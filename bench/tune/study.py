@@ -247,6 +247,9 @@ def compare_markdown(sweep_table: pd.DataFrame) -> str:
 
 def write_comparison(sweep_dir: Path, figures: Path) -> str:
     """Write ``table2_paper_vs_tuned.{csv,md}`` from a sweep folder; returns the Markdown."""
+    if not (sweep_dir / "sweep_table.csv").is_file():
+        raise ValueError(f"{sweep_dir} is not a finished sweep folder (no sweep_table.csv; give the folder "
+                         "of a depthbench -m ... gains=paper,tuned sweep)")
     table = pd.read_csv(sweep_dir / "sweep_table.csv")
     write_table(table, figures / "table2_paper_vs_tuned")
     text = compare_markdown(table)
