@@ -173,13 +173,6 @@ class TuneResult:
         vals = self.problem.values(self.best_u)
         return {g: {k: float(f"{float(v):.{digits}g}") for k, v in d.items()} for g, d in vals.items()}
 
-    def snapshot_at(self, sims: int) -> tuple[float, np.ndarray]:
-        """Best cost and coordinates after at most ``sims`` simulations."""
-        done = [s for s in self.problem.snapshots if s[0] <= sims]
-        if not done:
-            raise ValueError(f"no generation finished within {sims} simulations")
-        return done[-1][1], done[-1][2]
-
 
 def initial_population(problem: Problem, population: int, seed: int) -> np.ndarray:
     """A seeded Latin hypercube in the unit cube, its first member the paper defaults."""
