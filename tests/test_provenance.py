@@ -168,8 +168,11 @@ def test_docs_links_in_configs_and_code_resolve():
 
 def test_nothing_cites_files_outside_the_repository():
     """Docs, configs and code cite papers and docs/ pages, never notes kept beside the repository."""
-    outside = re.compile(r"REFERENCES(?:\.md| section| \d)|\.\./shared|/work/shared")
+    outside = re.compile(r"REFERENCES(?:\.md| section| \d)|\.\./shared|/work/")
     files = [ROOT / "README.md", *(ROOT / "docs").rglob("*.md"), *CONF.rglob("*.yaml"),
+             ROOT / "results" / "README.md", *(ROOT / "results" / "reference").rglob("*.md"),
+             *(p for ext in ("*.md", "*.yaml", "*.py", "*.toml") for p in (ROOT / "examples").rglob(ext)
+               if "build" not in p.parts),
              *(p for d in (*CODE, "tests") for p in (ROOT / d).rglob("*.py") if p != Path(__file__))]
     hits = [f"{p.relative_to(ROOT)}:{i}" for p in files
             for i, line in enumerate(p.read_text().splitlines(), 1) if outside.search(line)]
