@@ -60,7 +60,7 @@ def test_run_api_names_classes_and_instances():
     traj3, _ = bench.run(guidance=ProposedGuidance(tf=10.0), seeds=[0], overrides=SHORT)
     # the class defaults equal the config defaults, so all three agree on seed 0
     assert (traj2["z"][0] == traj["z"][0]).all() and (traj3["z"][0] == traj["z"][0]).all()
-    with pytest.raises(ValueError, match="valid ones are"):
+    with pytest.raises(ValueError, match=r"^unknown guidance 'nope'; valid ones are \['alos', "):
         bench.run(guidance="nope")
 
 

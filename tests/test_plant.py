@@ -391,13 +391,13 @@ def test_substeps():
 
 @pytest.mark.parametrize("dt", [0.0, -0.01, math.nan, math.inf, "0.01", None])
 def test_bad_dt(dt):
-    with pytest.raises(ValueError, match="dt"):
+    with pytest.raises(ValueError, match=r"^plant sub-step dt must be a positive number of seconds, got "):
         make_plant("remus100", dt=dt)
 
 
 @pytest.mark.parametrize("rate", [0.0, -5.0, math.nan])
 def test_bad_rate_limit(rate):
-    with pytest.raises(ValueError, match="rate limit"):
+    with pytest.raises(ValueError, match=r"^elevator rate limit must be positive \(deg/s\) or None, got "):
         make_plant("remus100", rate_limit_deg=rate)
 
 
