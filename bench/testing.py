@@ -471,8 +471,11 @@ def check_saturation(ctx: Context) -> None:
 
 @check("sign_convention", kinds=("guidance", "controller"))
 def check_sign_convention(ctx: Context) -> None:
-    """Guidance: too deep (z_e > 0) gives nose up, compensation pushing the same way.
-    Controller: a nose-up error (theta_e > 0) commands more positive (nose-down) elevator."""
+    """Check the sign conventions of a guidance law or a controller.
+
+    Guidance: too deep (z_e > 0) gives nose up, compensation pushing the same way.
+    Controller: a nose-up error (theta_e > 0) commands more positive (nose-down) elevator.
+    """
     if ctx.kind == "guidance":
         out = guidance_on(ctx.plant, ctx.make(), np.array([[0.5] * 400, [-0.5] * 400]))
         assert out[0, 0] > 0 > out[1, 0], (
@@ -550,8 +553,11 @@ def check_closed_loop(ctx: Context) -> None:
 
 @check("per_run_params")
 def check_per_run(ctx: Context) -> None:
-    """Each parameter in ``cls.tunable`` accepts one value per run: run ``i`` of an array-parameter
-    batch equals the scalar run alone, bit for bit (:func:`bench.tune.checks.check_per_run_params`)."""
+    """Check that each parameter in ``cls.tunable`` accepts one value per run.
+
+    Run ``i`` of an array-parameter batch equals the scalar run alone, bit for bit
+    (:func:`bench.tune.checks.check_per_run_params`).
+    """
     if not getattr(ctx.cls, "tunable", None):
         raise CheckSkipped("the class declares no tunable parameters (Plugin.tunable)")
     from bench.tune.checks import check_per_run_params
@@ -637,8 +643,11 @@ def check_plugin(cls_or_instance, plant=None, checks: Iterable[str] | None = Non
 
 
 def config_file(kind: str, name: str) -> Path:
-    """The yaml config of a registered plug-in: ``conf/<kind>/<name>.yaml`` of depthbench or of
-    a plug-in package's config package (entry-point group ``depthbench.conf``)."""
+    """The yaml config file of a registered plug-in.
+
+    ``conf/<kind>/<name>.yaml`` of depthbench or of a plug-in package's config
+    package (entry-point group ``depthbench.conf``).
+    """
     packages = ["conf", *sorted(ep.value.strip() for ep in entry_points(group=CONF_GROUP))]
     for package in packages:
         try:

@@ -31,8 +31,10 @@ REFERENCE = ROOT / "results" / "reference"
 README = ROOT / "README.md"
 
 def builtin_matrix(group: str) -> str:
-    """The built-in matrix members of ``group`` (comma-separated): installed plug-ins, such as the
-    example package, do not change the committed reference."""
+    """The built-in matrix members of ``group``, comma-separated.
+
+    Installed plug-ins, such as the example package, do not change the committed reference.
+    """
     from bench.registry import CONTROLLERS, GUIDANCE
 
     registry = {"guidance": GUIDANCE, "controller": CONTROLLERS}[group]

@@ -16,12 +16,13 @@ from __future__ import annotations
 import argparse
 import sys
 import time
+from collections.abc import Sequence
 from pathlib import Path
 
 import pandas as pd
 
 from bench.gains import TUNED_DIR
-from bench.registry import CONTROLLERS, GUIDANCE
+from bench.registry import CONTROLLERS, GUIDANCE, Registry
 from bench.results import write_table
 from bench.tune.search import (
     GENERATIONS,
@@ -41,11 +42,12 @@ FIGURES = Path("results/reference/tuning")
 """Where ``--all`` and ``--study`` write their tables and figures (relative to the working directory)."""
 
 
-def matrix_names(registry) -> list[str]:
+def matrix_names(registry: Registry) -> list[str]:
     """The registry's matrix plug-ins that have search boxes (:data:`bench.tune.space.BOXES`).
 
     An installed plug-in without boxes in that documented table (such as the example package) is
-    left out: it can be run with ``gains=paper`` but has no tuned set."""
+    left out: it can be run with ``gains=paper`` but has no tuned set.
+    """
     group = "guidance" if registry is GUIDANCE else "controller"
     return [n for n in registry.matrix_names() if (group, n) in BOXES]
 
@@ -114,7 +116,8 @@ def plot_convergence(history: pd.DataFrame, path: Path, title: str) -> None:
     plt.close(fig)
 
 
-def run_all(plants, out: Path, figures: Path, population: int, generations: int, command: str) -> None:
+def run_all(plants: Sequence[str], out: Path, figures: Path, population: int, generations: int,
+            command: str) -> None:
     """Tune and freeze every matrix pair on every plant; write the histories and convergence plots."""
     from bench.tune.frozen import write_set
 

@@ -14,6 +14,7 @@ Writes CSV tables, PNG figures and Markdown tables (included in
 
 from __future__ import annotations
 
+from collections.abc import Iterable, Sequence
 from pathlib import Path
 
 import numpy as np
@@ -51,7 +52,7 @@ def _cost(problem: Problem, values: dict[str, dict[str, float]]) -> float:
                                1).mean())
 
 
-def overfitting(pairs, plants) -> pd.DataFrame:
+def overfitting(pairs: Iterable[tuple[str, str]], plants: Sequence[str]) -> pd.DataFrame:
     """Tuning-scenario and evaluation-scenario cost of the paper and the tuned set of every pair."""
     rows = []
     for plant in plants:
@@ -91,7 +92,7 @@ def _row_values(row: pd.Series) -> dict[str, dict[str, float]]:
     return out
 
 
-def at_fractions(history: pd.DataFrame, plants) -> pd.DataFrame:
+def at_fractions(history: pd.DataFrame, plants: Sequence[str]) -> pd.DataFrame:
     """Best tuning cost and its evaluation cost at every budget fraction, per pair and seed."""
     rows = []
     for (plant, g, c, seed), h in history.groupby(["plant", "guidance", "controller", "seed"]):
@@ -112,6 +113,7 @@ def _fmt(v: float) -> str:
 
 
 def overfitting_markdown(table: pd.DataFrame) -> str:
+    """Markdown table of :func:`overfitting`: paper and tuned costs on the tuning and evaluation scenarios."""
     lines = ["| plant | guidance | controller | paper: tuning | tuned: tuning | paper: evaluation | "
              "tuned: evaluation | paper / tuned, tuning | paper / tuned, evaluation |",
              "|---|---|---|---|---|---|---|---|---|"]
@@ -123,6 +125,7 @@ def overfitting_markdown(table: pd.DataFrame) -> str:
 
 
 def seeds_markdown(final: pd.DataFrame) -> str:
+    """Markdown table of the final costs per optimiser seed and their spread, one row per pair."""
     lines = ["| plant | pair | final tuning cost, seeds 0 / 1 / 2 | spread (max - min) / min | "
              "evaluation cost, seeds 0 / 1 / 2 |", "|---|---|---|---|---|"]
     for (plant, g, c), f in final.groupby(["plant", "guidance", "controller"], sort=False):
@@ -133,6 +136,7 @@ def seeds_markdown(final: pd.DataFrame) -> str:
 
 
 def budget_markdown(table: pd.DataFrame) -> str:
+    """Markdown table of the pairs' rankings by tuning and evaluation cost at each budget fraction."""
     n = table["seed"].nunique()
     lines = [f"| budget | simulations | ranking by tuning cost (mean of {n} seeds) | "
              f"ranking by evaluation cost (mean of {n} seeds) |", "|---|---|---|---|"]
