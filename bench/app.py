@@ -15,7 +15,6 @@ import re
 import shutil
 import sys
 import traceback
-import warnings
 from collections.abc import Sequence
 from pathlib import Path
 
@@ -90,14 +89,28 @@ def seed_bands(traj, signals: tuple[str, ...]) -> pd.DataFrame:
     """
     cols: dict[str, np.ndarray] = {"t": traj.t}
     for key in signals:
-        if key not in traj.signals:
-            continue
-        v = traj.signals[key]
-        with warnings.catch_warnings():  # all-NaN instants after every run diverged
-            warnings.simplefilter("ignore", RuntimeWarning)
-            lo, mid, hi = np.nanquantile(v, [0.0, 0.5, 1.0], axis=0)
-        cols[f"{key}:min"], cols[f"{key}:median"], cols[f"{key}:max"] = lo, mid, hi
+        if key in traj.signals:
+            lo, mid, hi = _min_median_max(np.asarray(traj.signals[key], dtype=float))
+            cols[f"{key}:min"], cols[f"{key}:median"], cols[f"{key}:max"] = lo, mid, hi
     return pd.DataFrame(cols)
+
+
+def _min_median_max(v: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Column-wise minimum, median and maximum of ``v`` (shape ``(B, n)``) ignoring NaN.
+
+    One sort along the runs (NaN sort last) instead of ``numpy.nanquantile``,
+    which took most of a sweep job's time; the median interpolates as numpy's
+    default (linear) quantile does.  A column of NaN only gives NaN.
+    """
+    s = np.sort(v, axis=0)
+    k = np.sum(~np.isnan(v), axis=0)
+    cols = np.arange(v.shape[1])
+    last = np.maximum(k - 1, 0)
+    below, above = s[last // 2, cols], s[np.minimum(k // 2, last), cols]  # the middle pair
+    lo, hi = s[0, cols], s[last, cols]
+    mid = above - (above - below) * 0.5
+    empty = k == 0
+    return (np.where(empty, np.nan, lo), np.where(empty, np.nan, mid), np.where(empty, np.nan, hi))
 
 
 def report_replay(cfg: DictConfig, traj, plant, out: Path) -> None:

@@ -5,6 +5,7 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 import pytest
 from _support import cli
@@ -155,3 +156,21 @@ def test_cli_replay_matches_independent_integration(tmp_path):
     table = pd.read_csv(next((tmp_path / "runs").iterdir()) / "replay_convergence.csv")
     orders = table["order_smooth"].dropna().to_numpy()
     assert len(orders) == 3 and ((orders > 3.7) & (orders < 4.3)).all()
+
+
+@pytest.mark.parametrize("batch", [1, 2, 3, 10, 11])
+def test_seed_bands_equal_nanquantile(batch):
+    """The sorted-column bands equal numpy.nanquantile's min, median and max, NaN tails included."""
+    import warnings
+
+    from bench.app import _min_median_max
+
+    rng = np.random.default_rng(batch)
+    v = np.asfortranarray(rng.normal(size=(batch, 300)))
+    v[0, 100:] = np.nan  # run 0 diverged at instant 100; with batch 1 every later instant is NaN
+    if batch > 2:
+        v[1, 200:] = np.nan
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)
+        expected = np.nanquantile(v, [0.0, 0.5, 1.0], axis=0)
+    np.testing.assert_array_equal(np.array(_min_median_max(v)), expected)
