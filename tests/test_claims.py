@@ -213,3 +213,16 @@ def test_stored_runs_are_reused(tmp_path, capsys, monkeypatch):
     assert run_cli(capsys, path, "--out", tmp_path / "out")[0] == first[0]
     with pytest.raises(AssertionError, match="simulated although"):
         run_cli(capsys, path, "--out", tmp_path / "elsewhere")
+
+
+def test_docs_tuned_verdict_counts_come_from_the_reference_output():
+    """docs/claims.md's count of tuned verdicts is the committed full-tier output's."""
+    from collections import Counter
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[1]
+    rows = json.loads((root / "results" / "reference" / "claims" / "claims.json").read_text())
+    count = Counter(r["verdict"] for r in rows if r["gains"] == "tuned")
+    text = " ".join((root / "docs" / "claims.md").read_text().split())
+    assert (f"{count['pass']} of the {sum(count.values())} tuned cases pass, {count['inconclusive']} are "
+            f"inconclusive and {count['fail']} fail") in text
