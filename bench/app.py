@@ -167,7 +167,7 @@ def print_summary(table: pd.DataFrame, label: str, summary: pd.DataFrame | None 
           "before the disturbance onset)")
 
 
-def error_row(cfg: DictConfig, label: str, exc: BaseException) -> pd.DataFrame:
+def error_row(label: str, exc: BaseException) -> pd.DataFrame:
     """A one-row table recording a failed job (the sweep goes on)."""
     return pd.DataFrame([{
         "run": 0, "seed": -1, "status": "error", "message": f"{type(exc).__name__}: {exc}",
@@ -204,7 +204,7 @@ def task(cfg: DictConfig) -> None:
         if not multirun:
             discard_run_dir(out)
             raise
-        record_failure(cfg, out, label, key, exc)
+        record_failure(out, label, key, exc)
         return
     with staging(out) as tmp:
         try:
@@ -212,19 +212,19 @@ def task(cfg: DictConfig) -> None:
         except Exception as exc:
             if not multirun:
                 raise
-            record_failure(cfg, out, label, key, exc)
+            record_failure(out, label, key, exc)
             return
         publish(tmp, out, key, "ok", label)
     print_summary(table, label, summary)
     print(f"\nresults written to {out}")
 
 
-def record_failure(cfg: DictConfig, out: Path, label: str, key: str, exc: BaseException) -> None:
+def record_failure(out: Path, label: str, key: str, exc: BaseException) -> None:
     """Publish a failed job's ``error`` row and traceback, with an ``error`` marker (never cached)."""
     log.error("job %s failed: %s", label, exc)
     with staging(out) as tmp:
         write_text(tmp / "error.txt", traceback.format_exc())
-        write_table(error_row(cfg, label, exc), tmp / "metrics")
+        write_table(error_row(label, exc), tmp / "metrics")
         publish(tmp, out, key, "error", label)
 
 

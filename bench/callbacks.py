@@ -69,7 +69,7 @@ class AggregateSweep(Callback):
     report (:func:`bench.report.build_report`) goes to ``<sweep>/report/``.
     """
 
-    def on_multirun_end(self, config: DictConfig, **kwargs: Any) -> None:
+    def on_multirun_end(self, config: DictConfig, **_kwargs: Any) -> None:
         sweep_dir = Path(config.hydra.sweep.dir)
         table = collect(sweep_dir)
         if table.empty:

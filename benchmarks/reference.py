@@ -260,7 +260,7 @@ def simulate_reference(
     n_sub = plant.substeps(h)
     n_steps = round(scenario.duration / h)
     t_grid = h * np.arange(n_steps)
-    z_ref_all, z_ref_dot_all = (v.tolist() for v in scenario.reference(t_grid))
+    z_ref_all = scenario.reference(t_grid)[0].tolist()
     x0, delta0 = plant.trim(scenario.z0)
     model = Model(plant, disturbance)
     stds = sensors.stds.tolist()
@@ -276,7 +276,7 @@ def simulate_reference(
         else:
             noise = [[0.0, 0.0, 0.0]] * n_steps
         logs, *outcome = _run(plant, model, guidance, controller, est_z, est_th, envelope,
-                              [float(v) for v in x0], float(delta0), z_ref_all, z_ref_dot_all, noise,
+                              [float(v) for v in x0], float(delta0), z_ref_all, noise,
                               n_steps, n_sub, h, log_every)
         for name in names:  # store the run's lists now, so memory does not grow with the batch
             col = logs[name]
@@ -292,7 +292,7 @@ def simulate_reference(
 
 
 def _run(plant, model, guidance, controller, est_z, est_th, envelope, state, delta0,
-         z_ref_all, z_ref_dot_all, noise, n_steps, n_sub, h, log_every):
+         z_ref_all, noise, n_steps, n_sub, h, log_every):
     """One closed-loop run; returns ``(logs, status, message, t_fail)``."""
     u = plant.u
     delta_max = plant.delta_max

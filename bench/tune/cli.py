@@ -69,7 +69,7 @@ def tune_pair(plant: str, guidance: str, controller: str, seed: int = 0, populat
     """Tune one pair on the tuning scenario with a progress bar."""
     problem = Problem.from_config(plant, guidance, controller, TUNING_SCENARIO)
     with _bar(generations, f"{plant} {guidance}-{controller} seed {seed}", leave) as bar:
-        def progress(gen: int, best: float) -> None:
+        def progress(_generation: int, best: float) -> None:
             bar.update(1)
             bar.set_postfix(best=f"{best:.4f}", sims=problem.sims)
 

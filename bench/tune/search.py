@@ -197,7 +197,7 @@ def tune(problem: Problem, seed: int = 0, population: int = POPULATION, generati
     problem.best_cost, problem.best_u = np.inf, None
     generation = [0]
 
-    def callback(*args, **kwargs) -> None:
+    def callback(*_args: object, **_kwargs: object) -> None:  # SciPy's callback signature
         generation[0] += 1
         if progress is not None:
             progress(generation[0], problem.best_cost)
