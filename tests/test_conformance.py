@@ -23,7 +23,7 @@ from bench.registry import CONTROLLERS, ESTIMATORS, GUIDANCE
 from bench.scenario import Scenario
 from bench.simulate import simulate
 from bench.testing import N_STEPS, H, check_plugin, config_file, default_plant, drive, synthetic_inputs
-from bench.trajectory import STATUS_DIVERGED, STATUS_OK, Trajectory
+from bench.trajectory import STATUS_OK, Trajectory
 from controllers import tuning
 
 pytestmark = pytest.mark.filterwarnings("ignore:.*trim elevator.*:UserWarning")
@@ -155,8 +155,10 @@ SMOKE = Scenario(duration=20.0, final_window=10.0)
 def check_trajectory(traj, runs: int) -> None:
     assert isinstance(traj, Trajectory)
     assert traj.status.shape == (runs,)
-    assert set(traj.status) <= {STATUS_OK, STATUS_DIVERGED}
+    # the engine only ever writes ok or diverged: 20 s from trim with ideal sensors must stay ok
+    assert list(traj.status) == [STATUS_OK] * runs, list(zip(traj.status, traj.message, strict=True))
     assert len(traj.message) == runs
+    assert np.isfinite(traj["z"]).all() and np.isfinite(traj["delta_s"]).all()
 
 
 @pytest.mark.parametrize("controller", CONTROLLER_NAMES)
