@@ -77,7 +77,7 @@ def test_a_job_folder_is_finished_only_with_its_marker(tmp_path):
     assert not (job / MARKER).exists() and not (job / "metrics.parquet").exists()
     assert not list(job.iterdir()) and not finished_jobs(tmp_path)
 
-    with pytest.raises(RuntimeError), staging(job) as tmp:  # a job that fails while writing
+    with pytest.raises(RuntimeError, match="^crash$"), staging(job) as tmp:  # a job that fails while writing
         write_text(tmp / "metrics.parquet", "half")
         raise RuntimeError("crash")
     assert not list(job.iterdir())
