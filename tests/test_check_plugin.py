@@ -207,3 +207,13 @@ def test_a_check_can_be_appended(plant, monkeypatch):
         testing.check("gain_is_small")(check_gain_is_small)
     with pytest.raises(ValueError, match="unknown plug-in kinds"):
         testing.check("other", kinds=("plant",))
+
+
+def test_docs_list_every_check_in_order():
+    """docs/plugins.md's table of checks is bench.testing.CHECKS, one row per check, in order."""
+    import re
+    from pathlib import Path
+
+    doc = (Path(__file__).resolve().parents[1] / "docs" / "plugins.md").read_text()
+    rows = re.findall(r"^\| `(\w+)` \| [\w ,]+ \| ", doc, flags=re.MULTILINE)
+    assert rows == [c.name for c in CHECKS]
