@@ -258,3 +258,23 @@ def test_readme_tuning_numbers_come_from_the_code():
     assert f"{scenario['amplitude']:g} m step" in section
     assert f"{100 * ballast['mass_fraction']:g} % ballast at {ballast['onset']:g} s" in section
     assert f"seeds {TUNING_SEEDS[0]}-{TUNING_SEEDS[-1]}" in section
+
+
+def test_docs_budget_and_cost_constants_are_the_codes():
+    """docs/tuning.md's optimiser budget and cost weights are bench.tune's constants."""
+    from bench.tune.cost import DIVERGED_COST, W_RATE, W_SAT
+    from bench.tune.search import BUDGET, DE_SETTINGS, GENERATIONS, POPULATION, TUNING_SEEDS
+
+    text = DOC.read_text()
+    flat = " ".join(text.split())
+    n_seeds = len(TUNING_SEEDS)
+    assert f"The population is {POPULATION} candidates for every pair" in flat
+    assert (f"{GENERATIONS} generations of {POPULATION} candidates on {n_seeds} seeds make the "
+            f"**budget of {BUDGET} closed-loop simulations per pair**") in flat
+    assert f"one `simulate` call of {POPULATION * n_seeds} runs" in flat
+    lo, hi = DE_SETTINGS["mutation"]
+    rec = DE_SETTINGS["recombination"]
+    assert f"`{DE_SETTINGS['strategy']}`, mutation {lo:g}-{hi:g}, recombination {rec:g}" in flat
+    assert f"+ {W_RATE:.3f} m s/rad * mean |d(delta)/dt|" in text
+    assert f"+ {W_SAT:g} m * (time at the elevator limit) / T" in text
+    assert f"J = {DIVERGED_COST:g} m for a run that left the envelope" in text
