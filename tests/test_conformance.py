@@ -174,3 +174,14 @@ def test_closed_loop_smoke_estimator(plant, estimator):
     traj = simulate(plant, build("guidance", "proposed"), build("controller", "proposed"),
                     build("estimator", estimator), SMOKE, sensors=plants.Sensors(ideal=True), seeds=2)
     check_trajectory(traj, 2)
+
+
+def test_readme_quotes_the_shared_gain_rule():
+    """README's "Fair baselines" numbers are what controllers.tuning computes."""
+    from pathlib import Path
+
+    text = " ".join((Path(__file__).resolve().parents[1] / "README.md").read_text().split())
+    assert f"tc = 9 s ({tuning.target_bandwidth():.3f} rad/s)" in text
+    assert f"PD poles at (s + {tuning.rule_frequency('pd'):.3f})^2" in text
+    assert f"PID at (s + {tuning.rule_frequency('pid'):.3f})^3" in text
+    assert f"ADRC with wc = {tuning.rule_frequency('adrc'):.3f} rad/s" in text
