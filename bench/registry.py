@@ -115,7 +115,7 @@ class Registry:
         self.get(name)
         return self._origins[name]
 
-    def get(self, name_or_class) -> type:
+    def get(self, name_or_class: str | type) -> type:
         """Resolve a name or a class to a class, listing valid names on failure."""
         if isinstance(name_or_class, type):
             return name_or_class

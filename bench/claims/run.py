@@ -20,6 +20,7 @@ import functools
 import hashlib
 import math
 import warnings
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -272,7 +273,7 @@ def check_experiments(spec: ClaimsFile) -> None:
 
 
 def check_file(path: str | Path, fast: bool = False, out: Path | None = None,
-               log=None) -> list[CaseResult]:
+               log: Callable[[str], None] | None = None) -> list[CaseResult]:
     """Judge every claim of a file (``fast``: only ``fast: true`` claims, fewer seeds and plants)."""
     spec = load_claims(path)
     check_experiments(spec)

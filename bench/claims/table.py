@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import math
+from collections.abc import Sequence
 from pathlib import Path
 
 import pandas as pd
@@ -125,7 +126,8 @@ def stored_table(path: str | Path) -> tuple[pd.DataFrame, str]:
     return frame, markdown_table(frame[list(SHOWN)])
 
 
-def claims_table(files=None, fast: bool = False, out=None) -> tuple[pd.DataFrame, str]:
+def claims_table(files: Sequence[str | Path] | None = None, fast: bool = False,
+                 out: Path | None = None) -> tuple[pd.DataFrame, str]:
     """Check claims files and return the verdict table as a DataFrame and as a Markdown table.
 
     For reports (e.g. the ``table2`` report).  ``files`` defaults to
