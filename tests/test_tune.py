@@ -192,6 +192,21 @@ def test_cli_usage_errors(capsys):
     assert capsys.readouterr().err.startswith("depthbench-tune: no_such_sweep is not a finished sweep folder")
 
 
+def test_compare_needs_a_paper_and_tuned_pair(tmp_path, capsys):
+    import pandas as pd
+
+    table = pd.read_csv(FIGURES / "table2_paper_vs_tuned.csv")
+    table[~table.job.str.contains("gains=tuned")].to_csv(tmp_path / "sweep_table.csv", index=False)
+    assert main(["--compare", str(tmp_path), "--figures", str(tmp_path / "fig")]) == 2
+    assert capsys.readouterr().err == (f"depthbench-tune: {tmp_path}: remus100 row1_proposed_proposed: "
+                                       "the sweep has no paper and tuned job pair (run it with "
+                                       "gains=paper,tuned)\n")
+    table[["job"]].to_csv(tmp_path / "sweep_table.csv", index=False)
+    assert main(["--compare", str(tmp_path), "--figures", str(tmp_path / "fig")]) == 2
+    assert "the sweep table has no columns ['depth AAE [cm]'" in capsys.readouterr().err
+    assert not (tmp_path / "fig").exists()
+
+
 def test_cli_tunes_one_pair(tmp_path, capsys):
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")

@@ -236,6 +236,10 @@ COMPARE_COLUMNS = ("depth AAE [cm]", "depth MAE [cm]", "pitch AAE [deg]", "eleva
 
 def compare_markdown(sweep_table: pd.DataFrame) -> str:
     """Paper and tuned gains side by side, one row per job pair of a ``gains=paper,tuned`` sweep table."""
+    missing = sorted({"job", "plant", *COMPARE_COLUMNS} - set(sweep_table.columns))
+    if missing:
+        raise ValueError(f"the sweep table has no columns {missing} (give a depthbench sweep's "
+                         "sweep_table.csv)")
     t = sweep_table.copy()
     t["gains"] = t["job"].str.extract(r"gains=(\w+)", expand=False)
     t["row"] = (t["job"].str.replace(r",?(gains|plant)=\w+", "", regex=True)
@@ -244,6 +248,9 @@ def compare_markdown(sweep_table: pd.DataFrame) -> str:
     lines = [f"| plant | row | {head} |", "|---|---|" + "---|" * len(COMPARE_COLUMNS)]
     for (plant, row), sub in t.groupby(["plant", "row"], sort=False):
         by = sub.set_index("gains")
+        if not {"paper", "tuned"} <= set(by.index):
+            raise ValueError(f"{plant} {row}: the sweep has no paper and tuned job pair (run it with "
+                             "gains=paper,tuned)")
         cells = " | ".join(f"{by.loc['paper', c]} / {by.loc['tuned', c]}" for c in COMPARE_COLUMNS)
         lines.append(f"| {plant} | {row} | {cells} |")
     return "\n".join(lines)
@@ -255,8 +262,11 @@ def write_comparison(sweep_dir: Path, figures: Path) -> str:
         raise ValueError(f"{sweep_dir} is not a finished sweep folder (no sweep_table.csv; give the folder "
                          "of a depthbench -m ... gains=paper,tuned sweep)")
     table = pd.read_csv(sweep_dir / "sweep_table.csv")
+    try:
+        text = compare_markdown(table)
+    except ValueError as err:
+        raise ValueError(f"{sweep_dir}: {err}") from None
     write_table(table, figures / "table2_paper_vs_tuned")
-    text = compare_markdown(table)
     write_text(figures / "table2_paper_vs_tuned.md", text + "\n")
     return text
 
