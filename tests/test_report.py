@@ -194,6 +194,20 @@ def test_no_results_is_a_one_line_exit_2(tmp_path):
     assert proc.stderr.strip().count("\n") == 0 and "no finished job" in proc.stderr
 
 
+def test_unreadable_results_and_unwritable_out_are_one_line_exit_2(sweep, tmp_path, capsys):
+    from bench.report.cli import main
+
+    (tmp_path / "a_file").write_text("")
+    assert main([str(sweep), "--out", str(tmp_path / "a_file" / "report"), "--no-plots"]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("depthbench-report: cannot write the report: ") and err.count("\n") == 1
+    (sweep / "1" / "metrics.parquet").write_text("not parquet")
+    assert main([str(sweep), "--no-plots"]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith(f"depthbench-report: {sweep / '1'}: cannot read its stored results (ArrowInvalid: ")
+    assert err.count("\n") == 1
+
+
 def test_real_sweep_report(tmp_path):
     """A tiny real sweep: the callback writes the report's tables, and depthbench-report the whole report.
 

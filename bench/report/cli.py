@@ -10,7 +10,8 @@ from bench.report.data import NoResults
 
 
 def main(argv: list[str] | None = None) -> int:
-    """Console-script entry point; exit 2 (one line on stderr) for a folder without results."""
+    """Console-script entry point; exit 2 (one line on stderr) for a folder without readable results
+    or an output folder that cannot be written."""
     parser = argparse.ArgumentParser(
         prog="depthbench-report",
         description="Rebuild Table 2-style tables, figures and report.md from stored depthbench "
@@ -23,6 +24,9 @@ def main(argv: list[str] | None = None) -> int:
         out = build_report(args.folders, out=args.out, plots=not args.no_plots)
     except NoResults as exc:
         print(f"depthbench-report: {exc}", file=sys.stderr)
+        return 2
+    except OSError as exc:  # e.g. --out below a file, or a folder without write permission
+        print(f"depthbench-report: cannot write the report: {exc}", file=sys.stderr)
         return 2
     for path in sorted(p for p in out.rglob("*") if p.is_file()):
         print(path)

@@ -73,7 +73,15 @@ def _job_key(path: Path) -> tuple:
 
 
 def load_job(path: Path) -> Job:
-    """Read one job folder."""
+    """Read one job folder; an unreadable file is :class:`NoResults` naming the folder."""
+    try:
+        return _load_job(path)
+    except (OSError, ValueError, yaml.YAMLError) as exc:
+        first = (str(exc).strip().splitlines() or [""])[0]
+        raise NoResults(f"{path}: cannot read its stored results ({type(exc).__name__}: {first})") from exc
+
+
+def _load_job(path: Path) -> Job:
     hydra = _read_yaml(path / ".hydra" / "hydra.yaml") or {}
     choices = {k: str(v) for k, v in (hydra.get("hydra", {}).get("runtime", {}).get("choices", {})
                                       or {}).items() if not k.startswith("hydra/") and v is not None}
