@@ -526,7 +526,11 @@ def check_pitch_limit(ctx: Context) -> None:
 
 @check("closed_loop")
 def check_closed_loop(ctx: Context) -> None:
-    """A 20 s, 2-seed closed-loop run (built-in defaults for the other layers) finishes ok or diverged."""
+    """A 20 s, 2-seed closed-loop run with ideal sensors gives the same result for both seeds.
+
+    The other layers are the built-in defaults.  Both runs must end the same way with bit-identical
+    signals (no hidden randomness), and every signal must be finite in a run that ended ``ok``.
+    """
     from bench.registry import CONTROLLERS, ESTIMATORS, GUIDANCE
     from bench.scenario import Scenario
     from bench.simulate import simulate
