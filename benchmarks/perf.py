@@ -331,6 +331,8 @@ def main(argv: list[str] | None = None) -> int:
                         help="rounds over all configurations (default 2; quick 1)")
     parser.add_argument("--worker", help=argparse.SUPPRESS)
     args = parser.parse_args(argv)
+    if args.json and not Path(args.json).resolve().parent.is_dir():  # before minutes of measuring
+        parser.error(f"argument --json: folder {str(Path(args.json).parent)!r} does not exist")
     if args.worker:
         print(json.dumps(_worker(json.loads(args.worker))))
         return 0

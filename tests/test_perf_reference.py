@@ -348,6 +348,7 @@ def test_perf_quick(tmp_path, capsys):
     (["--batches", "10,-5"], "argument --batches: comma-separated batch sizes >= 1 expected, got '10,-5'"),
     (["--rounds", "0"], "argument --rounds: a positive int expected, got '0'"),
     (["--duration", "x"], "argument --duration: a positive float expected, got 'x'"),
+    (["--json", "no_such_dir/perf.json"], "argument --json: folder 'no_such_dir' does not exist"),
 ])
 def test_perf_bad_arguments(capsys, args, message):
     """A bad ``depthbench-perf`` argument: exit 2, its name and value in one line, before any worker."""
