@@ -135,6 +135,15 @@ def test_bad_usage_exits_2_without_traceback(tmp_path):
     assert "claim 'cheap': field 'alpha'" in proc.stderr
 
 
+def test_an_out_below_a_file_exits_2_before_simulating(tmp_path, capsys):
+    (tmp_path / "a_file").write_text("")
+    path = write(tmp_path, [BASE])
+    code, _, err = run_cli(capsys, path, "--out", tmp_path / "a_file" / "claims")
+    assert code == 2
+    assert err == (f"depthbench-claims: error: --out {tmp_path / 'a_file' / 'claims'}: "
+                   f"{tmp_path / 'a_file'} is a file, not a folder\n")
+
+
 def test_wrong_expectation_exits_1_naming_it(tmp_path, capsys):
     codes = {}
     for expected in ("pass", "fail"):

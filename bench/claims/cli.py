@@ -56,6 +56,11 @@ def main(argv: list[str] | None = None) -> int:
     """Console entry point; returns the exit status."""
     args = _parser().parse_args(argv)
     files = args.files or [DEFAULT_FILE]
+    blocker = next((p for p in (args.out, *args.out.parents) if p.exists()), None)
+    if blocker is not None and not blocker.is_dir():  # found before simulating, not when writing
+        print(f"depthbench-claims: error: --out {args.out}: {blocker} is a file, not a folder",
+              file=sys.stderr)
+        return 2
     start = time.perf_counter()
     results: list[CaseResult] = []
     for path in files:
