@@ -192,6 +192,15 @@ def test_cli_usage_errors(capsys):
     assert capsys.readouterr().err.startswith("depthbench-tune: no_such_sweep is not a finished sweep folder")
 
 
+def test_an_output_folder_below_a_file_is_refused_before_tuning(tmp_path, capsys):
+    (tmp_path / "a_file").write_text("")
+    for flag in ("--out", "--figures"):
+        target = tmp_path / "a_file" / "sub"
+        assert main(["--guidance", "alos", "--controller", "pd", flag, str(target)]) == 2
+        assert capsys.readouterr().err == (f"depthbench-tune: {flag} {target}: {tmp_path / 'a_file'} is a "
+                                           "file, not a folder\n")
+
+
 def test_compare_needs_a_paper_and_tuned_pair(tmp_path, capsys):
     import pandas as pd
 

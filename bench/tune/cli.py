@@ -169,6 +169,11 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--figures", type=Path, default=FIGURES, help="folder of tables and figures")
     parser.add_argument("--no-write", action="store_true", help="tune one pair without freezing it")
     args = parser.parse_args(argv)
+    for flag, folder in (("--out", args.out), ("--figures", args.figures)):  # before minutes of tuning
+        blocker = next((p for p in (folder, *folder.parents) if p.exists()), None)
+        if blocker is not None and not blocker.is_dir():
+            print(f"depthbench-tune: {flag} {folder}: {blocker} is a file, not a folder", file=sys.stderr)
+            return 2
     command = "depthbench-tune " + " ".join(sys.argv[1:] if argv is None else argv)
     try:
         if args.all:
