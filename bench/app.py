@@ -26,7 +26,7 @@ from hydra.types import RunMode
 from omegaconf import DictConfig
 
 from bench.api import build, compose_config, execute, resolved_yaml
-from bench.config_check import ConfigError, check_config
+from bench.config_check import ConfigError, check_config, check_output_folder
 from bench.jobstore import MARKER, is_finished, job_key, publish, staging, withdraw
 from bench.metrics import summarise
 from bench.registry import PluginError, load_all
@@ -330,7 +330,9 @@ def precheck(args: Sequence[str]) -> None:
     if any(getattr(parsed, flag, None) for flag in HYDRA_FLAGS_WITHOUT_RUN):
         return
     overrides = [o for o in parsed.overrides if not re.match(r"[+~]*hydra[./]", o)]
-    check_config(compose_config(overrides))
+    cfg = compose_config(overrides)
+    check_output_folder(cfg.results_dir, "results_dir")  # before Hydra creates the run folder in it
+    check_config(cfg)
 
 
 def usage_message(exc: BaseException) -> str | None:

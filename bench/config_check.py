@@ -21,6 +21,7 @@ import math
 import numbers
 import warnings
 from collections.abc import Mapping
+from pathlib import Path
 from typing import Any
 
 from omegaconf import DictConfig, OmegaConf
@@ -34,6 +35,27 @@ BOOL_KEYS = ("save_trajectory", "plot", "force")
 
 class ConfigError(ValueError):
     """A usage error in a depthbench configuration; the message names the field and the reason."""
+
+
+def check_output_folder(folder: str | Path, key: str) -> None:
+    """Refuse an output folder that cannot be created because a file stands in its path.
+
+    Parameters
+    ----------
+    folder : str or Path
+        The folder a run or sweep will create (it may not exist yet).
+    key : str
+        The configuration key that sets it, named in the message.
+
+    Raises
+    ------
+    ConfigError
+        When ``folder`` or one of its parents is an existing file.
+    """
+    path = Path(folder).absolute()
+    blocker = next((p for p in (path, *path.parents) if p.exists()), None)
+    if blocker is not None and not blocker.is_dir():
+        raise ConfigError(f"{key}={folder}: {blocker} is a file, not a folder")
 
 
 def check_config(cfg: DictConfig) -> None:

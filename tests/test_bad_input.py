@@ -368,6 +368,27 @@ def test_the_catalogue_has_at_least_30_cases_and_docs_list_them():
     assert not missing, f"docs/errors.md does not list {missing}"
 
 
+@pytest.mark.usefixtures("restore_logging")
+@pytest.mark.parametrize("multirun", [False, True])
+def test_an_output_folder_below_a_file_is_a_usage_error(tmp_path, monkeypatch, capsys, multirun):
+    """results_dir (or the sweep folder) under a file: exit 2 and one line, not Hydra's traceback."""
+    from bench.app import main
+
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.delenv("HYDRA_FULL_ERROR", raising=False)
+    (tmp_path / "a_file").write_text("")
+    args = ["seeds=1", "scenario.duration=5", "scenario.final_window=2", "disturbance=none",
+            f"results_dir={tmp_path / 'a_file' / 'results'}"]
+    with pytest.raises(SystemExit) as info:
+        main(["-m", *args] if multirun else args)
+    err = capsys.readouterr().err
+    key = "hydra.sweep.dir" if multirun else "results_dir"
+    assert info.value.code == 2 and "Traceback" not in err
+    blocker = re.escape(str(tmp_path / "a_file"))
+    assert re.fullmatch(rf"depthbench: error: {re.escape(key)}=\S+: {blocker} is a file, not a folder\n",
+                        err[err.index("depthbench: error:"):]), err
+
+
 @pytest.mark.parametrize("how", ["--debug", "HYDRA_FULL_ERROR"])
 def test_debug_shows_the_traceback(tmp_path, monkeypatch, how):
     from bench.app import main

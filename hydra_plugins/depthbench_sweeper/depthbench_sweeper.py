@@ -145,6 +145,9 @@ class DepthbenchSweeper(BasicSweeper):
         self.jobs = []
         progress = JobProgress(sweep_dir, self)
         try:
+            from bench.config_check import check_output_folder
+
+            check_output_folder(sweep_dir, "hydra.sweep.dir")  # before Hydra creates it
             with progress:
                 return super().sweep(arguments)
         except Exception as exc:
