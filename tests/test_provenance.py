@@ -177,3 +177,18 @@ def test_nothing_cites_files_outside_the_repository():
     hits = [f"{p.relative_to(ROOT)}:{i}" for p in files
             for i, line in enumerate(p.read_text().splitlines(), 1) if outside.search(line)]
     assert hits == []
+
+
+def test_readme_conventions_quote_the_configs():
+    """README's "Conventions and decisions" numbers are the committed configs' values."""
+    text = " ".join((ROOT / "README.md").read_text().split())
+    remus = yaml.safe_load((CONF / "plant" / "remus100.yaml").read_text())["params"]
+    noisy = yaml.safe_load((CONF / "sensors" / "noisy.yaml").read_text())
+    ballast = yaml.safe_load((CONF / "disturbance" / "ballast.yaml").read_text())
+    assert (f"REMUS 100 uses B = {remus['B']:g} N, Mqq = {remus['Mqq']:g} (adjusted), the appendix fin "
+            f"derivatives and u = {remus['u']:g} m/s") in text
+    assert (f"{1000 * noisy['depth_std']:g} mm depth and {noisy['pitch_std_deg']:g} deg pitch. The gyro has "
+            f"{noisy['gyro_std_deg_s']:g} deg/s (assumed)") in text
+    assert ballast["x_fraction"] == 0.25  # "L/4"
+    assert (f"takes on {100 * ballast['mass_fraction']:g} % of the vehicle mass at a tank L/4 forward of "
+            f"the CB, filling over {ballast['fill_time']:g} s from t = {ballast['onset']:g} s") in text
