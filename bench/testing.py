@@ -32,12 +32,15 @@ import warnings
 from collections.abc import Callable, Iterable
 from importlib.metadata import entry_points
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from bench.plugin import ChannelSample, Controller, Estimator, Guidance, Observation, Plugin
 from bench.registry import CONF_GROUP
+
+if TYPE_CHECKING:
+    from plants.vertical import VerticalPlane
 
 H = 0.05
 """Control period (s) of the checks."""
@@ -593,7 +596,8 @@ def kind_of(cls: type) -> str:
                            "bench.plugin.Controller or bench.plugin.Estimator")
 
 
-def check_plugin(cls_or_instance, plant=None, checks: Iterable[str] | None = None) -> dict[str, str]:
+def check_plugin(cls_or_instance: type | Plugin, plant: VerticalPlane | None = None,
+                 checks: Iterable[str] | None = None) -> dict[str, str]:
     """Run every conformance check of :data:`CHECKS` on a plug-in class or instance.
 
     Parameters

@@ -14,7 +14,7 @@ from __future__ import annotations
 import dataclasses
 import time
 import warnings
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from typing import Any
 
 import numpy as np
@@ -182,7 +182,7 @@ def initial_population(problem: Problem, population: int, seed: int) -> np.ndarr
 
 
 def tune(problem: Problem, seed: int = 0, population: int = POPULATION, generations: int = GENERATIONS,
-         progress=None) -> TuneResult:
+         progress: Callable[[int, float], None] | None = None) -> TuneResult:
     """Run the seeded differential evolution on ``problem`` for ``population x generations`` candidates.
 
     ``progress`` is an optional callable receiving ``(generation, best_cost)``
