@@ -57,7 +57,7 @@ def load_tuned(path: Path) -> dict[str, Any]:
             f"gains=tuned: no tuned set for this plant and pair; looked for {path} "
             "(regenerate with depthbench-tune, see docs/tuning.md)")
     data = OmegaConf.to_container(OmegaConf.load(path))
-    if not isinstance(data, dict) or not set(TUNED_GROUPS) <= data.keys():
+    if not isinstance(data, dict) or not {*TUNED_GROUPS, "provenance"} <= data.keys():
         raise ValueError(f"tuned set {path} must hold the keys 'guidance', 'controller' and 'provenance'")
     return data
 

@@ -192,6 +192,14 @@ def test_cli_usage_errors(capsys):
     assert capsys.readouterr().err.startswith("depthbench-tune: no_such_sweep is not a finished sweep folder")
 
 
+@pytest.mark.parametrize("text", ["guidance: {}\ncontroller: {}\n", "- a list\n"])
+def test_a_tuned_set_without_its_provenance_is_refused(tmp_path, text):
+    path = tmp_path / "alos-pd.yaml"
+    path.write_text(text)
+    with pytest.raises(ValueError, match=r"must hold the keys 'guidance', 'controller' and 'provenance'$"):
+        load_tuned(path)
+
+
 def test_an_output_folder_below_a_file_is_refused_before_tuning(tmp_path, capsys):
     (tmp_path / "a_file").write_text("")
     for flag in ("--out", "--figures"):
