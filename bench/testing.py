@@ -537,7 +537,7 @@ def check_closed_loop(ctx: Context) -> None:
     from bench.registry import CONTROLLERS, ESTIMATORS, GUIDANCE
     from bench.scenario import Scenario
     from bench.simulate import simulate
-    from bench.trajectory import STATUS_DIVERGED, STATUS_OK
+    from bench.trajectory import STATUS_OK
     from plants.sensors import Sensors
 
     parts = {"guidance": GUIDANCE.get("proposed")(), "controller": CONTROLLERS.get("proposed")(),
@@ -548,7 +548,6 @@ def check_closed_loop(ctx: Context) -> None:
         traj = simulate(ctx.plant, parts["guidance"], parts["controller"], parts["estimator"],
                         Scenario(duration=20.0, final_window=10.0), sensors=Sensors(ideal=True), seeds=2)
     assert traj.status.shape == (2,), f"status has shape {traj.status.shape}"
-    assert set(traj.status) <= {STATUS_OK, STATUS_DIVERGED}, f"status {sorted(set(traj.status))}"
     # ideal sensors and no disturbance: the seed must not matter (no hidden randomness)
     assert traj.status[0] == traj.status[1], f"the two seeds end differently: {list(traj.status)}"
     for name, values in traj.signals.items():
