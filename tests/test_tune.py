@@ -310,3 +310,31 @@ def test_docs_budget_and_cost_constants_are_the_codes():
     assert f"+ {W_RATE:.3f} m s/rad * mean |d(delta)/dt|" in text
     assert f"+ {W_SAT:g} m * (time at the elevator limit) / T" in text
     assert f"J = {DIVERGED_COST:g} m for a run that left the envelope" in text
+
+
+def test_docs_tuning_statements_hold_for_the_committed_sets():
+    """docs/tuning.md's Results bullets: ADRC's wo_ratio and ALOS's gamma at their lower edges, the
+    proposed guidance's lookahead near its upper edge with PD and PID on REMUS 100 (each within
+    1 % of the box's log range), and every tuned cost below its paper cost on the tuning scenario."""
+    import pandas as pd
+
+    def position(group: str, name: str, key: str, value: float) -> float:
+        box = next(b for b in BOXES[(group, name)] if b.name == key)
+        return math.log(value / box.low) / math.log(box.high / box.low)  # 0 = lower, 1 = upper edge
+
+    for plant in PLANTS:
+        for guidance, controller in matrix_pairs():
+            if controller != "adrc":
+                continue
+            tuned = load_tuned(tuned_path(plant, guidance, controller))
+            assert position("controller", "adrc", "wo_ratio", tuned["controller"]["wo_ratio"]) <= 0.01
+            if guidance == "alos":
+                assert position("guidance", "alos", "gamma", tuned["guidance"]["gamma"]) <= 0.01
+            if guidance == "ilos":
+                assert position("guidance", "ilos", "kappa", tuned["guidance"]["kappa"]) <= 0.01
+    for controller in ("pd", "pid"):
+        lookahead = load_tuned(tuned_path("remus100", "proposed", controller))["guidance"]["lookahead"]
+        assert position("guidance", "proposed", "lookahead", lookahead) >= 0.99
+    summary = pd.read_csv(Path(__file__).resolve().parents[1] / "results/reference/tuning/summary.csv")
+    assert len(summary) == len(PLANTS) * len(matrix_pairs())
+    assert (summary["final_cost"] < summary["paper_cost"]).all()
