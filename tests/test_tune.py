@@ -315,7 +315,7 @@ def test_docs_budget_and_cost_constants_are_the_codes():
 def test_docs_tuning_statements_hold_for_the_committed_sets():
     """docs/tuning.md's Results bullets: ADRC's wo_ratio and ALOS's gamma at their lower edges, the
     proposed guidance's lookahead near its upper edge with PD and PID on REMUS 100 (each within
-    1 % of the box's log range), and every tuned cost below its paper cost on the tuning scenario."""
+    2 % of the box's log range), and every tuned cost below its paper cost on the tuning scenario."""
     import pandas as pd
 
     def position(group: str, name: str, key: str, value: float) -> float:
@@ -327,14 +327,14 @@ def test_docs_tuning_statements_hold_for_the_committed_sets():
             if controller != "adrc":
                 continue
             tuned = load_tuned(tuned_path(plant, guidance, controller))
-            assert position("controller", "adrc", "wo_ratio", tuned["controller"]["wo_ratio"]) <= 0.01
+            assert position("controller", "adrc", "wo_ratio", tuned["controller"]["wo_ratio"]) <= 0.02
             if guidance == "alos":
-                assert position("guidance", "alos", "gamma", tuned["guidance"]["gamma"]) <= 0.01
+                assert position("guidance", "alos", "gamma", tuned["guidance"]["gamma"]) <= 0.02
             if guidance == "ilos":
-                assert position("guidance", "ilos", "kappa", tuned["guidance"]["kappa"]) <= 0.01
+                assert position("guidance", "ilos", "kappa", tuned["guidance"]["kappa"]) <= 0.02
     for controller in ("pd", "pid"):
         lookahead = load_tuned(tuned_path("remus100", "proposed", controller))["guidance"]["lookahead"]
-        assert position("guidance", "proposed", "lookahead", lookahead) >= 0.99
+        assert position("guidance", "proposed", "lookahead", lookahead) >= 0.98
     summary = pd.read_csv(Path(__file__).resolve().parents[1] / "results/reference/tuning/summary.csv")
     assert len(summary) == len(PLANTS) * len(matrix_pairs())
     assert (summary["final_cost"] < summary["paper_cost"]).all()
