@@ -14,7 +14,7 @@ from hydra.core.global_hydra import GlobalHydra
 from hydra.utils import instantiate
 from omegaconf import DictConfig, OmegaConf
 
-from bench.config_check import build_checked, check_parts, check_top_level
+from bench.config_check import ConfigError, build_checked, check_parts, check_top_level
 from bench.gains import apply_gain_set, hydra_overrides
 from bench.metrics import compute_metrics
 from bench.registry import REGISTRIES, load_all, matrix_list
@@ -109,6 +109,9 @@ def run(
     --------
     >>> traj, table = run(guidance="proposed", controller="proposed", seeds=2)  # doctest: +SKIP
     """
+    if gains != "paper" and not (isinstance(guidance, str) and isinstance(controller, str)):
+        raise ConfigError(f"gains={gains!r}: a tuned set belongs to a named guidance x controller pair; "
+                          "pass registered names for both, or gains='paper' with plug-in objects")
     names: list[str] = []
     objects: dict[str, Any] = {}
     for group, value in (("plant", plant), ("guidance", guidance), ("controller", controller),

@@ -338,3 +338,12 @@ def test_docs_tuning_statements_hold_for_the_committed_sets():
     summary = pd.read_csv(Path(__file__).resolve().parents[1] / "results/reference/tuning/summary.csv")
     assert len(summary) == len(PLANTS) * len(matrix_pairs())
     assert (summary["final_cost"] < summary["paper_cost"]).all()
+
+
+def test_run_refuses_tuned_gains_with_plugin_objects():
+    """A tuned set belongs to a named pair: with a plug-in object it would be applied to the wrong law."""
+    from bench.config_check import ConfigError
+    from guidance.alos import ALOS
+
+    with pytest.raises(ConfigError, match="gains='tuned': a tuned set belongs to a named"):
+        bench.run(guidance=ALOS(), controller="adrc", gains="tuned", seeds=1)
