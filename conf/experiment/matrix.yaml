@@ -9,8 +9,9 @@
 # comma-separated GUIDANCE.matrix_names() (bench.registry), that is every built-in and every
 # installed plug-in (entry points, see README "Add your own method") except those whose class sets
 # in_matrix = False (the open-loop replay controller). The resolver is registered by bench.api, so
-# any sweeper sees the lists (hydra/sweeper=basic too). To sweep a subset, override the key:
-#   depthbench -m +experiment=matrix hydra.sweeper.params.controller=pd,adrc
+# any sweeper sees the lists (hydra/sweeper=basic too). To sweep a subset, give the list on the
+# command line, which wins over these params (as bench.report.reference does for the built-ins):
+#   depthbench -m +experiment=matrix controller=pd,adrc
 seeds: 10
 plot: false
 hydra:
