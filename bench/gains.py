@@ -40,9 +40,9 @@ def plugin_name(node: DictConfig) -> str:
     return get_class(node._target_).name
 
 
-def tuned_path(plant: str, guidance: str, controller: str) -> Path:
-    """The file holding the tuned set of one plant and pair."""
-    return TUNED_DIR / plant / f"{guidance}-{controller}.yaml"
+def tuned_path(plant: str, guidance: str, controller: str, root: Path = TUNED_DIR) -> Path:
+    """The file holding the tuned set of one plant and pair (under ``root``, default :data:`TUNED_DIR`)."""
+    return Path(root) / plant / f"{guidance}-{controller}.yaml"
 
 
 def pair_path(cfg: DictConfig) -> Path:

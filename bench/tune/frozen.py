@@ -62,7 +62,6 @@ def write_set(result: TuneResult, plant: str, guidance: str, controller: str, co
                   .mean())
     data = {"guidance": values["guidance"], "controller": values["controller"],
             "provenance": provenance(result, final, command)}
-    path = root / plant / f"{guidance}-{controller}.yaml" if root != TUNED_DIR else \
-        tuned_path(plant, guidance, controller)
+    path = tuned_path(plant, guidance, controller, root)
     write_text(path, HEADER + OmegaConf.to_yaml(OmegaConf.create(data)))
     return path, final
