@@ -2,22 +2,14 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
+from bench.perrun import elementwise, per_run
 from bench.plugin import Controller, Observation, check_positive
 from controllers.proposed import initial_elevator
 from controllers.tuning import rule_frequency
-
-
-def per_run(name: str, value, batch: int) -> np.ndarray:
-    """A hyper-parameter as an array of shape ``(batch,)``: a scalar is repeated, an array kept."""
-    v = np.asarray(value, dtype=float)
-    if v.ndim == 0:
-        return np.full(batch, float(v))
-    if v.shape != (batch,):
-        raise ValueError(f"pidf controller: {name} must be a scalar or an array of shape ({batch},), "
-                         f"got shape {v.shape}")
-    return v.copy()
 
 
 class FilteredPID(Controller):
@@ -91,22 +83,22 @@ class FilteredPID(Controller):
         self.d0 = d0
 
     def reset(self, plant, h: float, batch: int) -> None:
-        check_positive("pidf controller", h=h)
-        omega = per_run("omega", rule_frequency("pid") if self.omega is None else self.omega, batch)
-        n_filter = per_run("n_filter", self.n_filter, batch)
-        check_positive("pidf controller", omega=omega, n_filter=n_filter)
+        owner = "pidf controller"
+        check_positive(owner, h=h)
+        # bench.perrun: a scalar stays a float, an array of shape (B,) is one value per run
+        omega = per_run(owner, "omega", rule_frequency("pid") if self.omega is None else self.omega, batch)
+        n_filter = per_run(owner, "n_filter", self.n_filter, batch)
         b = plant.params.pitch_input_gain()
-        self.kp_ = -3.0 * omega**2 / b
-        self.ki_ = -(omega**3) / b
+        self.kp_ = -3.0 * (omega * omega) / b
+        self.ki_ = -(omega * omega * omega) / b
         kd = -3.0 * omega / b
         ti, td = 3.0 / omega, 1.0 / omega
         tt = np.sqrt(ti * td) if self.tracking_time is None else per_run(
-            "tracking_time", self.tracking_time, batch)
-        check_positive("pidf controller", tracking_time=tt)
+            owner, "tracking_time", self.tracking_time, batch)
         tf = td / n_filter
         self.d_pole_ = tf / (tf + h)
         self.d_gain_ = kd / (tf + h)
-        self.track_ = -np.expm1(-h / tt)
+        self.track_ = elementwise(lambda v: -math.expm1(-h / v), tt)  # a library function: run by run
         self.h_ = float(h)
         self.delta_max_ = plant.delta_max
         self.integral_ = np.full(batch, initial_elevator(plant, self.d0))
