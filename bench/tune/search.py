@@ -58,7 +58,8 @@ class Problem:
     Build it with :meth:`from_config`.  :meth:`__call__` takes unit-cube
     coordinates of shape ``(n_params, S)`` (SciPy's vectorised layout) and
     returns the ``S`` candidate costs; it counts simulations and the time
-    spent simulating, and records the best cost after each call.
+    spent simulating, and records the best cost and point after each call
+    (:attr:`snapshots`, :attr:`history`).
     """
 
     parts: dict[str, Any]
@@ -67,7 +68,6 @@ class Problem:
     h: float
     sims: int = 0
     sim_seconds: float = 0.0
-    history: list[tuple[int, float]] = dataclasses.field(default_factory=list)
     best_cost: float = np.inf
     best_u: np.ndarray | None = None
     snapshots: list[tuple[int, float, np.ndarray]] = dataclasses.field(default_factory=list)
@@ -83,6 +83,11 @@ class Problem:
             parts = build(cfg)
         names = (plugin_name(cfg.guidance), plugin_name(cfg.controller))
         return cls(parts, boxes_for(*names), tuple(int(s) for s in seeds), float(cfg.h))
+
+    @property
+    def history(self) -> list[tuple[int, float]]:
+        """``(simulations spent, best cost)`` after every call (the first two fields of :attr:`snapshots`)."""
+        return [(sims, best) for sims, best, _ in self.snapshots]
 
     @property
     def names(self) -> list[str]:
@@ -145,7 +150,6 @@ class Problem:
         i = int(np.argmin(j))
         if j[i] < self.best_cost:
             self.best_cost, self.best_u = float(j[i]), u[:, i].copy()
-        self.history.append((self.sims, self.best_cost))
         self.snapshots.append((self.sims, self.best_cost, self.best_u.copy()))
         return j
 
@@ -193,7 +197,7 @@ def tune(problem: Problem, seed: int = 0, population: int = POPULATION, generati
     start = time.perf_counter()
     problem.sim_seconds = 0.0
     paper_cost = float(problem(problem.paper_unit()[:, None])[0])
-    problem.sims, problem.history, problem.snapshots = 0, [], []  # the paper point is not budget
+    problem.sims, problem.snapshots = 0, []  # the paper point is not budget
     problem.best_cost, problem.best_u = np.inf, None
     generation = [0]
 
