@@ -4,8 +4,8 @@ Each arm × scenario × plant × gain set is one configuration, composed with
 :func:`bench.api.compose_config` and run with all its seeds in one batched
 :func:`bench.api.execute` call (``log="metrics"``).  Its tidy metrics table is
 cached in ``<out>/cache/<key>.parquet``, where the key hashes the resolved
-configuration, the seeds and the source code of the engine and plug-ins, so a
-stored result is reused only for the same experiment on the same code.
+configuration, the seeds and the source code (:func:`bench.jobstore.source_hash`),
+so a stored result is reused only for the same experiment on the same code.
 
 Per-run values (see :data:`bench.claims.schema.METRICS`): a convergence time
 that is never reached is censored at the end of its horizon (the disturbance
@@ -46,22 +46,8 @@ from bench.claims.schema import (  # noqa: E402
     Entry,
     load_claims,
 )
+from bench.jobstore import source_hash  # noqa: E402
 from bench.results import atomic_write, write_table  # noqa: E402
-
-ROOT = Path(__file__).resolve().parents[2]
-CODE_PACKAGES = ("bench", "plants", "guidance", "controllers", "estimators")
-
-
-@functools.cache
-def code_digest() -> str:
-    """Hash of the simulation's source code (the claims package excluded), for the cache key."""
-    h = hashlib.sha256()
-    for pkg in CODE_PACKAGES:
-        for path in sorted((ROOT / pkg).rglob("*.py")):
-            if "claims" not in path.relative_to(ROOT).parts:
-                h.update(path.relative_to(ROOT).as_posix().encode())
-                h.update(path.read_bytes())
-    return h.hexdigest()[:16]
 
 
 @functools.cache
@@ -107,7 +93,7 @@ def _run_config(overrides: list[str], seeds: int, cache: Path | None) -> pd.Data
     except Exception as exc:  # Hydra/OmegaConf raise many types; the message says what is missing
         raise Unavailable(f"cannot compose {' '.join(overrides)}: {str(exc).splitlines()[0]}") from None
     text = OmegaConf.to_yaml(cfg, resolve=True)
-    key = hashlib.sha256(f"{text}\nseeds={seeds}\ncode={code_digest()}".encode()).hexdigest()[:20]
+    key = hashlib.sha256(f"{text}\nseeds={seeds}\ncode={source_hash()}".encode()).hexdigest()[:20]
     path = cache / f"{key}.parquet" if cache is not None else None
     if path is not None and path.is_file():
         return pd.read_parquet(path)
