@@ -54,7 +54,7 @@ def build_report(folder: str | Path | Sequence[str | Path], out: str | Path | No
     write_text(out / "table.md", rendered["md"])
     write_text(out / "table.tex", rendered["tex"])
     write_text(out / "table.csv", rendered["csv"].to_csv(index=False))
-    written = figures.all_figures(results, keys, [j.path for j in jobs], out, formats) if plots else []
+    written = figures.all_figures(results, keys, jobs, out, formats) if plots else []
     command = command or "depthbench-report " + " ".join(str(f) for f in folders)
     write_text(out / "report.md", page.render(f"Report: {title}", command, jobs, rendered["md"],
                                               written, out))

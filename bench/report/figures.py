@@ -11,7 +11,6 @@ seeds per instant, written by ``bench/app.py``) and ``preview.parquet``
 
 from __future__ import annotations
 
-import json
 from collections.abc import Sequence
 from pathlib import Path
 
@@ -24,6 +23,7 @@ import pandas as pd  # noqa: E402
 from matplotlib.colors import LogNorm, to_rgb  # noqa: E402
 
 from bench.registry import CONTROLLERS, GUIDANCE  # noqa: E402
+from bench.report.data import Job  # noqa: E402
 from bench.report.tables import INDEX_COLUMNS, summary  # noqa: E402
 from bench.results import atomic_write  # noqa: E402
 
@@ -70,8 +70,8 @@ def save(fig: plt.Figure, stem: Path, formats: Sequence[str] = FORMATS) -> list[
 class Row:
     """One report row for plotting: its label, colour, line style and stored signals."""
 
-    def __init__(self, path: Path, values: dict[str, str], keys: Sequence[str], style: str) -> None:
-        self.path = path
+    def __init__(self, job: Job, values: dict[str, str], keys: Sequence[str], style: str) -> None:
+        self.path = job.path
         self.values = values
         extra = [f"{k.split('.')[-1]}={values[k]}" for k in keys if k not in ("guidance", "controller",
                                                                             "plant")]
@@ -80,7 +80,7 @@ class Row:
         self.colour = method_colour(values["guidance"], values["controller"])
         self.style = style
         self.plant = values.get("plant", "")
-        self.meta = json.loads((path / "meta.json").read_text()) if (path / "meta.json").exists() else {}
+        self.meta = job.meta
         self._cache: dict[str, pd.DataFrame | None] = {}
 
     def bands(self) -> pd.DataFrame | None:
@@ -98,8 +98,8 @@ class Row:
         return self._cache[name]
 
 
-def plot_rows(results: pd.DataFrame, keys: Sequence[str], paths: Sequence[Path]) -> list[Row]:
-    """A :class:`Row` per report row (``paths[i]`` holds row ``i``'s job files)."""
+def plot_rows(results: pd.DataFrame, keys: Sequence[str], jobs: Sequence[Job]) -> list[Row]:
+    """A :class:`Row` per report row (``jobs[i]`` is row ``i``'s job)."""
     first = results.groupby("row", sort=True).first()
     rows, seen = [], {}
     for i, r in first.iterrows():
@@ -107,7 +107,7 @@ def plot_rows(results: pd.DataFrame, keys: Sequence[str], paths: Sequence[Path])
         values.setdefault("plant", str(r["plant"]))
         method = (values["guidance"], values["controller"], values["plant"])
         n = seen[method] = seen.get(method, -1) + 1
-        rows.append(Row(Path(paths[int(i)]), values, keys, STYLES[n % len(STYLES)]))
+        rows.append(Row(jobs[int(i)], values, keys, STYLES[n % len(STYLES)]))
     return rows
 
 
@@ -272,10 +272,10 @@ def seed_spread(results: pd.DataFrame, rows: Sequence[Row], stem: Path,
         return save(fig, stem, formats)
 
 
-def all_figures(results: pd.DataFrame, keys: Sequence[str], paths: Sequence[Path],
+def all_figures(results: pd.DataFrame, keys: Sequence[str], jobs: Sequence[Job],
                 out: Path, formats: Sequence[str] = FORMATS) -> list[Path]:
     """Every figure the rows support: Fig. 4 and Fig. 3 styles, differentiator, heat maps, spread."""
-    rows = plot_rows(results, keys, paths)
+    rows = plot_rows(results, keys, jobs)
     written: list[Path] = []
     plants = list(dict.fromkeys(r.plant for r in rows))
     for plant in plants:
