@@ -25,6 +25,7 @@ import math
 import numpy as np
 import pandas as pd
 
+from bench.logs import METRIC_SIGNALS
 from bench.trajectory import Trajectory
 
 DEPTH_BAND = 0.05
@@ -105,7 +106,8 @@ def compute_metrics(traj: Trajectory) -> pd.DataFrame:
     ``diverged``): status, message and failure time are all it holds.
     """
     if not set(NEEDED_SIGNALS) <= traj.signals.keys():
-        return _table(traj, {("run", "status", ""): np.full(traj.batch, np.nan)})
+        unscored = np.where(np.asarray(traj.status) == "ok", "unscored", "diverged")
+        return _table(traj, {("run", "status", ""): np.full(traj.batch, np.nan)}, unscored)
     win = final_window(traj)
     dt_log = traj.meta["h"] * traj.meta["log_every"]
     z_err = traj["z"] - traj["z_ref"]
@@ -119,15 +121,18 @@ def compute_metrics(traj: Trajectory) -> pd.DataFrame:
     for metric, v in input_indices(np.degrees(delta[:, win]), dt_log).items():
         rows[("elevator", metric, "deg s" if metric == "IACI" else "deg")] = v
     rows.update(transient_metrics(traj))
-    return _table(traj, rows)
+    return _table(traj, rows, verdicts(traj))
 
 
-NEEDED_SIGNALS = ("z", "z_ref", "theta", "theta_ref", "delta_s", "z_e_hat", "theta_e_hat")
-"""The signals the indices read; without them :func:`compute_metrics` gives status rows only."""
+NEEDED_SIGNALS = METRIC_SIGNALS
+"""The signals the indices read (:data:`bench.logs.METRIC_SIGNALS`, what ``log="metrics"`` keeps);
+without them :func:`compute_metrics` gives status rows only."""
 
 
-def _table(traj: Trajectory, rows: dict[tuple[str, str, str], np.ndarray]) -> pd.DataFrame:
-    """The long table of ``rows`` (``(signal, metric, unit)`` -> per-run values) with the run labels."""
+def _table(traj: Trajectory, rows: dict[tuple[str, str, str], np.ndarray],
+           verdict: np.ndarray) -> pd.DataFrame:
+    """The long table of ``rows`` (``(signal, metric, unit)`` -> per-run values) with the run labels
+    and the per-run ``verdict``."""
     # one block of B rows per (signal, metric), built as whole columns (one DataFrame, not one per block)
     b, k = traj.batch, len(rows)
     keys = list(rows)
@@ -144,8 +149,6 @@ def _table(traj: Trajectory, rows: dict[tuple[str, str, str], np.ndarray]) -> pd
     columns["value"] = value
     for key in ("plant", "guidance", "controller", "estimator", "scenario"):
         columns[key] = traj.meta.get(key, "")
-    scored = set(NEEDED_SIGNALS) <= traj.signals.keys()
-    verdict = verdicts(traj) if scored else np.where(status == "ok", "unscored", "diverged")
     columns["verdict"] = np.tile(verdict, k)
     for key, label in traj.meta.get("labels", {}).items():
         columns[key] = label
