@@ -58,8 +58,7 @@ def write_set(result: TuneResult, plant: str, guidance: str, controller: str, co
     """Freeze ``result`` (4 significant digits, then re-scored); returns the file and its final cost."""
     values = result.best_values()
     p = result.problem
-    final = float(p.costs({g: {k: float(x) for k, x in d.items()} for g, d in values.items()}, 1)
-                  .mean())
+    final = p.mean_cost(values)
     data = {"guidance": values["guidance"], "controller": values["controller"],
             "provenance": provenance(result, final, command)}
     path = tuned_path(plant, guidance, controller, root)

@@ -140,6 +140,11 @@ class Problem:
             out[lo:hi] = cost.run_costs(traj, parts["plant"].delta_max).reshape(hi - lo, k)
         return out
 
+    def mean_cost(self, values: dict[str, dict[str, float]]) -> float:
+        """Mean cost over the problem's seeds of one parameter set (``{}`` per group: the paper defaults)."""
+        one = {g: {k: np.array([float(v)]) for k, v in d.items()} for g, d in values.items()}
+        return float(self.costs(one, 1).mean())
+
     def __call__(self, u: np.ndarray) -> np.ndarray:
         u = np.atleast_2d(np.asarray(u, dtype=float))
         if u.shape[0] != len(self.boxes):

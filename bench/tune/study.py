@@ -46,12 +46,6 @@ def _problems(plant: str, g: str, c: str) -> tuple[Problem, Problem]:
             Problem.from_config(plant, g, c, (), seeds=EVAL_SEEDS))
 
 
-def _cost(problem: Problem, values: dict[str, dict[str, float]]) -> float:
-    """Mean cost of one parameter set (``{}`` = the paper defaults) over the problem's seeds."""
-    return float(problem.costs({g: {k: np.array([v]) for k, v in d.items()} for g, d in values.items()},
-                               1).mean())
-
-
 def overfitting(pairs: Iterable[tuple[str, str]], plants: Sequence[str]) -> pd.DataFrame:
     """Tuning-scenario and evaluation-scenario cost of the paper and the tuned set of every pair."""
     rows = []
@@ -62,9 +56,9 @@ def overfitting(pairs: Iterable[tuple[str, str]], plants: Sequence[str]) -> pd.D
             tuning, evaluation = _problems(plant, g, c)
             empty = {"guidance": {}, "controller": {}}
             rows.append({"plant": plant, "guidance": g, "controller": c,
-                         "paper_tuning": _cost(tuning, empty), "paper_eval": _cost(evaluation, empty),
-                         "tuned_tuning": _cost(tuning, tuned_values),
-                         "tuned_eval": _cost(evaluation, tuned_values)})
+                         "paper_tuning": tuning.mean_cost(empty), "paper_eval": evaluation.mean_cost(empty),
+                         "tuned_tuning": tuning.mean_cost(tuned_values),
+                         "tuned_eval": evaluation.mean_cost(tuned_values)})
     return pd.DataFrame(rows)
 
 
@@ -104,7 +98,7 @@ def at_fractions(history: pd.DataFrame, plants: Sequence[str]) -> pd.DataFrame:
             row = (done if len(done) else h).iloc[-1 if len(done) else 0]
             rows.append({"plant": plant, "guidance": g, "controller": c, "seed": seed, "fraction": f,
                          "sims": int(row["sims"]), "tuning_cost": float(row["best_cost"]),
-                         "eval_cost": _cost(evaluation, _row_values(row))})
+                         "eval_cost": evaluation.mean_cost(_row_values(row))})
     return pd.DataFrame(rows)
 
 
