@@ -14,8 +14,11 @@ from bench.results import write_table, write_text
 
 def render_tables(results: pd.DataFrame, caption: str = "") -> dict[str, str | pd.DataFrame]:
     """The Markdown, LaTeX and CSV forms of a stored results table (``results.parquet``)."""
-    keys = keys_of(results)
-    table = tables.summary(results)
+    return _render(tables.summary(results), keys_of(results), caption)
+
+
+def _render(table: pd.DataFrame, keys: list[str], caption: str) -> dict[str, str | pd.DataFrame]:
+    """The Markdown, LaTeX and CSV forms of a :func:`bench.report.tables.summary` table."""
     return {"md": tables.to_markdown(table, keys), "tex": tables.to_latex(table, keys, caption),
             "csv": tables.to_csv_frame(table, keys)}
 
@@ -50,11 +53,12 @@ def build_report(folder: str | Path | Sequence[str | Path], out: str | Path | No
     results, keys = results_table(jobs)
     write_table(results, out / "results", csv=False)
     title = ", ".join(f.name for f in folders)
-    rendered = render_tables(results, caption=f"Results {title}.")
+    table = tables.summary(results)
+    rendered = _render(table, keys, caption=f"Results {title}.")
     write_text(out / "table.md", rendered["md"])
     write_text(out / "table.tex", rendered["tex"])
     write_text(out / "table.csv", rendered["csv"].to_csv(index=False))
-    written = figures.all_figures(results, keys, jobs, out, formats) if plots else []
+    written = figures.all_figures(results, table, keys, jobs, out, formats) if plots else []
     command = command or "depthbench-report " + " ".join(str(f) for f in folders)
     write_text(out / "report.md", page.render(f"Report: {title}", command, jobs, rendered["md"],
                                               written, out))

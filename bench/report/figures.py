@@ -24,7 +24,7 @@ from matplotlib.colors import LogNorm, to_rgb  # noqa: E402
 
 from bench.registry import CONTROLLERS, GUIDANCE  # noqa: E402
 from bench.report.data import Job  # noqa: E402
-from bench.report.tables import INDEX_COLUMNS, summary  # noqa: E402
+from bench.report.tables import INDEX_COLUMNS  # noqa: E402
 from bench.results import atomic_write  # noqa: E402
 
 COLUMN_WIDTH = 3.5
@@ -272,9 +272,12 @@ def seed_spread(results: pd.DataFrame, rows: Sequence[Row], stem: Path,
         return save(fig, stem, formats)
 
 
-def all_figures(results: pd.DataFrame, keys: Sequence[str], jobs: Sequence[Job],
+def all_figures(results: pd.DataFrame, table: pd.DataFrame, keys: Sequence[str], jobs: Sequence[Job],
                 out: Path, formats: Sequence[str] = FORMATS) -> list[Path]:
-    """Every figure the rows support: Fig. 4 and Fig. 3 styles, differentiator, heat maps, spread."""
+    """Every figure the rows support: Fig. 4 and Fig. 3 styles, differentiator, heat maps, spread.
+
+    ``table`` is ``summary(results)`` (:mod:`bench.report.tables`), which the report has already built.
+    """
     rows = plot_rows(results, keys, jobs)
     written: list[Path] = []
     plants = list(dict.fromkeys(r.plant for r in rows))
@@ -291,7 +294,6 @@ def all_figures(results: pd.DataFrame, keys: Sequence[str], jobs: Sequence[Job],
         est = [r for r in mine if (p := r.preview()) is not None and "z_e_dot_hat" in p]
         if est:
             written += differentiator_figure(est[0], out / f"differentiator{suffix}", formats)
-    table = summary(results)
     if is_matrix(table):
         written += heatmaps(table, out, formats)
     written += seed_spread(results, rows, out / "seed_spread", formats)
