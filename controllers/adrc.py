@@ -158,23 +158,29 @@ class ADRC(Controller):
         """
         from bench.linear import state_space
 
-        wc, wo, b0 = self.wc_, self.wo_, self.b0_
-        gains = np.array([3.0 * wo, 3.0 * wo**2, wo**3])
+        wc, b0 = self.wc_, self.b0_
+        a_o, b_o = eso_matrices(self.wo_, b0)
         k = np.array([-wc * wc, -2.0 * wc, -1.0]) / b0  # delta = k z + (wc^2 / b0) theta_ref
-        b = np.array([0.0, b0, 0.0])
-        a = np.array([[0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [0.0, 0.0, 0.0]])
-        a = a - np.outer(gains, [1.0, 0.0, 0.0]) + np.outer(b, k)
-        bb = np.column_stack([b * wc * wc / b0, gains])
+        b = b_o[:, 0]
+        a = a_o + np.outer(b, k)
+        bb = np.column_stack([b * wc * wc / b0, b_o[:, 1]])
         return state_space(a, bb, k[None, :], [[wc * wc / b0, 0.0]], ["z1", "z2", "z3"],
                            ["theta_ref", "theta"], ["delta"])
 
 
-def eso_discretisation(wo: float, b0: float, h: float) -> tuple[np.ndarray, np.ndarray]:
-    """ZOH-exact ``(Phi, Gamma)`` of the ESO with all poles at ``-wo`` (one matrix exponential)."""
+def eso_matrices(wo: float, b0: float) -> tuple[np.ndarray, np.ndarray]:
+    """The continuous-time ESO with all poles at ``-wo``: ``dz/dt = A_o z + B_o (delta, theta)``.
+
+    ``A_o = A - L e1^T`` and ``B_o = [b0 e2, L]`` with ``L = (3 wo, 3 wo^2, wo^3)``.
+    """
     gains = np.array([3.0 * wo, 3.0 * wo**2, wo**3])
     a = np.array([[0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [0.0, 0.0, 0.0]])
-    a_o = a - np.outer(gains, [1.0, 0.0, 0.0])
-    b_o = np.column_stack([[0.0, b0, 0.0], gains])
+    return a - np.outer(gains, [1.0, 0.0, 0.0]), np.column_stack([[0.0, b0, 0.0], gains])
+
+
+def eso_discretisation(wo: float, b0: float, h: float) -> tuple[np.ndarray, np.ndarray]:
+    """ZOH-exact ``(Phi, Gamma)`` of :func:`eso_matrices` (one matrix exponential)."""
+    a_o, b_o = eso_matrices(wo, b0)
     aug = np.zeros((5, 5))
     aug[:3, :3] = a_o * h
     aug[:3, 3:] = b_o * h
