@@ -254,27 +254,25 @@ def simulate(
                   z_ref_dot_all.tolist())
 
     n_log = (n_steps + log_every - 1) // log_every
-    est_z, est_th, guid, ctrl = layers[0]
     prefixed = (("guidance", 2), ("controller", 3), ("est_depth", 0), ("est_pitch", 1))
     internal_keys = [(f"{prefix}.{name}", index, name) for prefix, index in prefixed
                      for name in layers[0][index].internal_names]
     names = select_signals(log, list(CORE_SIGNALS) + [key for key, _, _ in internal_keys])
     store = np.empty((len(names), n_log, batch), dtype=log_dtype)  # time-major: bench.logs
     signals = {name: store[i].T for i, name in enumerate(names)}
+    row_of = {name: i for i, name in enumerate(names)}
+    logged: dict[int, list] = {}  # layer index -> [(log row, internal name), ...] (same in every block)
+    for key, index, name in internal_keys:
+        if key in row_of:
+            logged.setdefault(index, []).append((row_of[key], name))
 
     status = np.full(batch, STATUS_OK, dtype=object)
     t_fail = np.full(batch, np.nan)
     blocks = []
     for i, (lo, hi) in enumerate(zip(bounds[:-1], bounds[1:], strict=True)):
-        logs = Logs(store[:, :, lo:hi], names)
-        plan = []
-        for index in (2, 3, 0, 1):  # guidance, controller, est_depth, est_pitch
-            pairs = [(logs.slot[key], name) for key, idx, name in internal_keys
-                     if idx == index and key in logs.slot]
-            if pairs:
-                plan.append((layers[i][index], pairs))
-        blocks.append(Block(lo, hi, *layers[i], sensors.stream(seeds[lo:hi]), logs, plan,
-                             status[lo:hi], t_fail[lo:hi], ["stayed within the envelope"] * (hi - lo)))
+        plan = [(layers[i][index], pairs) for index, pairs in logged.items()]
+        blocks.append(Block(lo, hi, *layers[i], sensors.stream(seeds[lo:hi]), Logs(store[:, :, lo:hi], names),
+                            plan, status[lo:hi], t_fail[lo:hi], ["stayed within the envelope"] * (hi - lo)))
 
     if len(blocks) == 1:
         run_block(setup, blocks[0])
