@@ -7,7 +7,6 @@ import numpy as np
 from bench.perrun import per_run, radians
 from bench.plugin import Guidance, Observation, check_positive
 from bench.registry import GUIDANCE
-from guidance.los import pitch_limit
 
 REMUS_EXAMPLE_GAMMA = 0.01
 """ALOS adaptation gain of the public REMUS ALOS + ADRC depth example (with Delta = 3 m)."""
@@ -85,7 +84,7 @@ class ALOS(Guidance):
         self.lookahead_ = per_run(owner, "lookahead", self.lookahead, batch)
         self.gamma_ = per_run(owner, "gamma", self.gamma, batch)
         self.alpha_max_ = radians(owner, "alpha_max_deg", self.alpha_max_deg, batch)
-        self.theta_max_ = pitch_limit(owner, self.theta_max_deg, batch)
+        self.theta_max_ = radians(owner, "theta_max_deg", self.theta_max_deg, batch)
         self.h_ = float(h)
         self.alpha_hat_ = np.zeros(batch)
 

@@ -4,11 +4,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from bench.perrun import per_run
+from bench.perrun import per_run, radians
 from bench.plugin import Guidance, Observation, check_positive
 from bench.registry import GUIDANCE
 from guidance.alos import REMUS_EXAMPLE_GAMMA
-from guidance.los import pitch_limit
 
 
 @GUIDANCE.register("ilos")
@@ -75,7 +74,7 @@ class ILOS(Guidance):
         d = self.lookahead_ = per_run("ilos guidance", "lookahead", self.lookahead, batch)
         self.kappa_ = per_run("ilos guidance", "kappa", REMUS_EXAMPLE_GAMMA * (d * d) if self.kappa is None
                               else self.kappa, batch)
-        self.theta_max_ = pitch_limit("ilos guidance", self.theta_max_deg, batch)
+        self.theta_max_ = radians("ilos guidance", "theta_max_deg", self.theta_max_deg, batch)
         self.h_ = float(h)
         self.z_int_ = np.zeros(batch)
 

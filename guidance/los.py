@@ -9,11 +9,6 @@ from bench.plugin import Guidance, Observation, check_positive
 from bench.registry import GUIDANCE
 
 
-def pitch_limit(owner: str, theta_max_deg, batch: int = 1):
-    """Resolve an optional pitch-reference limit (deg, scalar or ``(B,)``) to radians (``inf``: none)."""
-    return radians(owner, "theta_max_deg", theta_max_deg, batch)
-
-
 @GUIDANCE.register("los")
 class LOS(Guidance):
     """Proportional LOS for a horizontal depth path: ``theta_G = atan(z_e / Delta)``.
@@ -47,7 +42,7 @@ class LOS(Guidance):
     def reset(self, plant, h: float, batch: int) -> None:
         check_positive("los guidance", h=h)
         self.lookahead_ = per_run("los guidance", "lookahead", self.lookahead, batch)
-        self.theta_max_ = pitch_limit("los guidance", self.theta_max_deg, batch)
+        self.theta_max_ = radians("los guidance", "theta_max_deg", self.theta_max_deg, batch)
 
     def step(self, t: float, obs: Observation) -> np.ndarray:
         theta_g = np.arctan(obs.z_e / self.lookahead_)
