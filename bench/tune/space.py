@@ -74,6 +74,10 @@ _LOOKAHEAD = ("lookahead", 0.5, 20.0, True, "m",
               "a third of the 1.6 m hull to 12 hull lengths; the shared rule's 3 m is inside, and "
               "beyond 20 m the LOS angle is a weak proportional gain on a 2-3 m step")
 
+_KP = ("kp", 1e-3, 100.0, True, "rad/rad")
+_KD = ("kd", 1e-3, 30.0, True, "rad s/rad")
+"""PD's and PID's proportional and derivative boxes (the same range for both)."""
+
 BOXES: dict[tuple[str, str], tuple[Box, ...]] = {
     ("guidance", "proposed"): (
         Box("guidance", "tf", 1.0, 60.0, True, "s",
@@ -99,16 +103,16 @@ BOXES: dict[tuple[str, str], tuple[Box, ...]] = {
             "adaptation gain: not given by the paper; the rule's 1/tc for every tc in the box is inside"),
     ),
     ("controller", "pd"): (
-        Box("controller", "kp", 1e-3, 100.0, True, "rad/rad",
+        Box("controller", *_KP,
             "the rule's 0.02-0.05 and Prestero's REMUS 10.3 are inside, a decade of margin on each side"),
-        Box("controller", "kd", 1e-3, 30.0, True, "rad s/rad",
+        Box("controller", *_KD,
             "the rule's 0.17-0.33 s and Prestero's 2.2 s are inside, a decade of margin"),
     ),
     ("controller", "pid"): (
-        Box("controller", "kp", 1e-3, 100.0, True, "rad/rad", "as PD's kp"),
+        Box("controller", *_KP, "as PD's kp"),
         Box("controller", "ki", 1e-5, 100.0, True, "rad/(rad s)",
             "the rule's 0.0017-0.0031 is inside, with two decades below and four above"),
-        Box("controller", "kd", 1e-3, 30.0, True, "rad s/rad", "as PD's kd"),
+        Box("controller", *_KD, "as PD's kd"),
     ),
     ("controller", "tsmc"): (
         Box("controller", "beta", 1e-3, 10.0, True, "rad^(1-p/q) s^(-p/q)",
