@@ -339,7 +339,9 @@ def main(argv: list[str] | None = None) -> int:
     figures = run_benchmark(quick=args.quick, batches=args.batches, duration=args.duration,
                             rounds=args.rounds)
     if args.json:
-        Path(args.json).write_text(json.dumps(figures, indent=2))
+        from bench.results import write_text
+
+        write_text(args.json, json.dumps(figures, indent=2))
         print(f"figures written to {args.json}")
     return 0
 
