@@ -25,7 +25,12 @@ def collect(sweep_dir: Path) -> pd.DataFrame:
     the sweep wrote ``jobs.json``, only this sweep's jobs (a folder reused for
     a smaller sweep may hold more).
     """
-    files = [j / "metrics.parquet" for j in job_dirs(sweep_dir) if (j / "metrics.parquet").exists()]
+    return concat_metrics(job_dirs(sweep_dir))
+
+
+def concat_metrics(jobs: list[Path]) -> pd.DataFrame:
+    """Concatenate the ``metrics.parquet`` of the job folders ``jobs`` (those that have one)."""
+    files = [j / "metrics.parquet" for j in jobs if (j / "metrics.parquet").exists()]
     if not files:
         return pd.DataFrame()
     return pd.concat([pd.read_parquet(f) for f in files], ignore_index=True)
@@ -71,7 +76,8 @@ class AggregateSweep(Callback):
 
     def on_multirun_end(self, config: DictConfig, **_kwargs: Any) -> None:
         sweep_dir = Path(config.hydra.sweep.dir)
-        table = collect(sweep_dir)
+        jobs = job_dirs(sweep_dir)
+        table = concat_metrics(jobs)
         if table.empty:
             print(f"no job results found under {sweep_dir}")
             return
@@ -84,7 +90,7 @@ class AggregateSweep(Callback):
         print("\ncombined sweep table (mean ± std over seeds, final window):")
         print(text)
         if config.get("plot", True):
-            previews = [t for t in map(load_preview, job_dirs(sweep_dir)) if t is not None]
+            previews = [t for t in map(load_preview, jobs) if t is not None]
             if previews:
                 from bench.plotting import plot_runs
 
