@@ -12,11 +12,10 @@ import time
 from pathlib import Path
 
 from bench.claims.run import CaseResult, check_file
-from bench.claims.schema import CONF_DIR, ClaimsFileError
+from bench.claims.schema import DEFAULT_FILE, ClaimsFileError
 from bench.claims.table import verdict_json, verdict_markdown, verdict_table
 from bench.results import write_text
 
-DEFAULT_FILE = CONF_DIR / "claims" / "qu2025.yaml"
 PRINTED = ["claim", "plant", "gains", "source says", "effect [interval]", "adjusted p", "verdict", "expected"]
 
 

@@ -22,6 +22,8 @@ from bench.registry import CONTROLLERS, ESTIMATORS, GUIDANCE
 
 CONF_DIR = Path(conf.__file__).resolve().parent
 """The package's Hydra configuration folder (scenarios, disturbances, suites)."""
+DEFAULT_FILE = CONF_DIR / "claims" / "qu2025.yaml"
+"""The claims file checked when none is given (the command line and ``claims_table``)."""
 
 VERDICTS = ("pass", "fail", "inconclusive")
 """Verdicts a check can give (besides ``skipped`` for an experiment that cannot run)."""

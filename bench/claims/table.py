@@ -10,7 +10,7 @@ from pathlib import Path
 import pandas as pd
 
 from bench.claims.run import CaseResult, check_file
-from bench.claims.schema import CONF_DIR
+from bench.claims.schema import DEFAULT_FILE
 
 COLUMNS = ("claim", "plant", "gains", "source", "source says", "metric", "test", "effect [interval]",
            "adjusted p", "verdict", "expected", "matches", "reason")
@@ -134,7 +134,7 @@ def claims_table(files: Sequence[str | Path] | None = None, fast: bool = False,
     ``conf/claims/qu2025.yaml``; ``out`` is the folder for diagrams and the run cache.
     """
     results: list[CaseResult] = []
-    for path in files or [CONF_DIR / "claims" / "qu2025.yaml"]:
+    for path in files or [DEFAULT_FILE]:
         results += check_file(path, fast=fast, out=out)
     frame = verdict_table(results)
     return frame, markdown_table(frame[list(SHOWN)])
