@@ -7,13 +7,13 @@
 from __future__ import annotations
 
 import warnings
-from pathlib import Path
 
 import numpy as np
 
 from bench.plugin import Controller, Estimator, Guidance
 from bench.scenario import Scenario
 from bench.simulate import simulate
+from bench.testing import default_plant
 from bench.trajectory import Trajectory
 
 CHECK_SCENARIO = Scenario(name="per_run_check", kind="step", duration=20.0, final_window=10.0,
@@ -25,16 +25,6 @@ CHECK_SEEDS = (3, 3, 7)
 
 FACTORS = (0.8, 1.0, 1.25)
 """Run ``i`` of the check batch uses ``FACTORS[i]`` times the parameter's example value."""
-
-
-def default_plant():
-    """The REMUS 100 plant of ``conf/plant/remus100.yaml``."""
-    from hydra.utils import instantiate
-    from omegaconf import OmegaConf
-
-    import conf
-
-    return instantiate(OmegaConf.load(Path(conf.__file__).parent / "plant" / "remus100.yaml"))
 
 
 def _partners(cls: type) -> dict:
@@ -86,7 +76,7 @@ def check_per_run_params(cls: type, plant=None) -> list[str]:
         A Guidance, Controller or Estimator subclass, constructible with keyword
         arguments for its tunable parameters and defaults for the rest.
     plant : VerticalPlane, optional
-        The plant; default REMUS 100.
+        The plant; default REMUS 100 (:func:`bench.testing.default_plant`).
 
     Returns
     -------
