@@ -109,7 +109,6 @@ def linear_section(jobs: Sequence[Job], analyse: Callable[..., Any] | None = Non
               "| plant | guidance | controller | " + " | ".join(map(_header, fields)) + " |",
               "|" + "---|" * (3 + len(fields))]
     for job, res in results.values():
-        label = [job.choices.get("plant", "?"), job.choices.get("guidance", "?"),
-                 job.choices.get("controller", "?")]
+        label = [job.choices.get(k, "?") for k in LABELS]
         lines.append("| " + " | ".join(label + [fmt_field(getattr(res, f)) for f in fields]) + " |")
     return lines + ["", *[f"- {n}" for n in notes], ""] if notes else lines + [""]
