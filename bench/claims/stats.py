@@ -124,17 +124,22 @@ def smallest_p(n: int) -> float:
     return 0.5 ** n
 
 
+def _paired_interval(better: np.ndarray, worse: np.ndarray, direction: str,
+                     alpha: float) -> tuple[float, float]:
+    """Bootstrap interval of the median paired improvement (see :func:`improvement`)."""
+    ob, ow = orient(better, direction), orient(worse, direction)
+    return _median_interval((ow, ob), _median_diff, alpha, paired=True)
+
+
 def paired_cell(label: str, better: np.ndarray, worse: np.ndarray, direction: str, test: str,
                 alpha: float, min_effect: float) -> Cell:
     """One pair on one scenario: paired test across seeds (or a plain inequality, ``test="inequality"``)."""
     d = improvement(better, worse, direction)
+    effect = float(np.median(d))
     if test == "inequality":
-        effect = float(np.median(d))
         return Cell(label, effect, effect, effect, None, d.size, effect >= min_effect,
                     effect < min_effect, True)
-    ob, ow = orient(better, direction), orient(worse, direction)
-    effect = float(np.median(d))
-    low, high = _median_interval((ow, ob), _median_diff, alpha, paired=True)
+    low, high = _paired_interval(better, worse, direction, alpha)
     return Cell(label, effect, low, high, one_sided_p(d, test), d.size, effect >= min_effect,
                 high < min_effect, smallest_p(d.size) < alpha)
 
@@ -224,8 +229,7 @@ def ranking_cells(ranking: Ranking, data: pd.DataFrame, pairs: list[tuple[str, s
     for better, worse in pairs:
         xb, xw = data[better].to_numpy(float), data[worse].to_numpy(float)
         d = improvement(xb, xw, direction)
-        ob, ow = orient(xb, direction), orient(xw, direction)
-        low, high = _median_interval((ow, ob), _median_diff, alpha, paired=True)
+        low, high = _paired_interval(xb, xw, direction, alpha)
         in_order = ranking.mean_ranks[better] < ranking.mean_ranks[worse]
         p = float(ranking.posthoc.loc[better, worse]) if in_order else 1.0
         effect = float(np.median(d))
