@@ -50,12 +50,14 @@ def tuned_provenance(job: Job) -> str:
     """
     if str(job.config.get("gains", "paper")) != "tuned":
         return ""
+    from bench.gains import TUNED_DIR, tuned_path
+
     plant = job.param("plant.params.name") or job.choices.get("plant")
-    name = f"{job.choices.get('guidance')}-{job.choices.get('controller')}.yaml"
+    path = tuned_path(str(plant), str(job.choices.get("guidance")), str(job.choices.get("controller")))
     try:
-        text = resources.files("conf").joinpath("gains", "tuned", str(plant), name).read_text()
-    except (FileNotFoundError, OSError):
-        return f"conf/gains/tuned/{plant}/{name} is not in this install"
+        text = path.read_text()
+    except OSError:
+        return f"{path.relative_to(TUNED_DIR.parents[2])} is not in this install"
     value = (yaml.safe_load(text) or {}).get("provenance", "")
     return value if isinstance(value, str) else yaml.safe_dump(value, sort_keys=False).strip()
 
