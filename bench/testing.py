@@ -30,14 +30,12 @@ import math
 import re
 import warnings
 from collections.abc import Callable, Iterable
-from importlib.metadata import entry_points
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from bench.plugin import ChannelSample, Controller, Estimator, Guidance, Observation, Plugin
-from bench.registry import CONF_GROUP
 
 if TYPE_CHECKING:
     from plants.vertical import VerticalPlane
@@ -653,9 +651,12 @@ def config_file(kind: str, name: str) -> Path:
     """The yaml config file of a registered plug-in.
 
     ``conf/<kind>/<name>.yaml`` of depthbench or of a plug-in package's config
-    package (entry-point group ``depthbench.conf``).
+    package (entry-point group ``depthbench.conf``), searched in the order of
+    Hydra's search path (:func:`hydra_plugins.depthbench_searchpath.depthbench_searchpath.config_packages`).
     """
-    packages = ["conf", *sorted(ep.value.strip() for ep in entry_points(group=CONF_GROUP))]
+    from hydra_plugins.depthbench_searchpath.depthbench_searchpath import config_packages
+
+    packages = ["conf", *(package for _, package in config_packages())]
     for package in packages:
         try:
             path = Path(str(importlib.resources.files(package) / kind / f"{name}.yaml"))
