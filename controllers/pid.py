@@ -100,7 +100,7 @@ class PID(Controller):
         else:
             self.tt_ = per_run(owner, "tt", self.tt, batch)
         self.track_ = elementwise(lambda tt: -math.expm1(-h / tt), self.tt_)
-        self.h_ = float(h)
+        self.h_ki_ = float(h) * self.ki_  # the integral increment per unit error, per step
         self.delta_max_ = plant.delta_max
         self.integral_ = np.full(batch, initial_elevator(plant, self.d0))
 
@@ -108,7 +108,7 @@ class PID(Controller):
         e = obs.theta_e
         raw = self.kp_ * e + self.integral_ + self.kd_ * obs.theta_e_dot
         cmd = np.clip(raw, -self.delta_max_, self.delta_max_)
-        integral = self.integral_ + self.h_ * self.ki_ * e + self.track_ * (cmd - raw)
+        integral = self.integral_ + self.h_ki_ * e + self.track_ * (cmd - raw)
         self.integral_ = np.clip(integral, -self.delta_max_, self.delta_max_)
         return cmd
 

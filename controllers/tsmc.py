@@ -120,6 +120,7 @@ class TSMC(Controller):
                           else self.k, batch)
         self.phi_ = per_run(owner, "phi", self.k_ / omega**2 if self.phi is None else self.phi, batch)
         self.beta_ = per_run(owner, "beta", omega**self.ratio_ if self.beta is None else self.beta, batch)
+        self.reach_gain_ = self.beta_ / self.ratio_
         self.delta_max_ = plant.delta_max
         self.s_ = np.zeros(batch)
 
@@ -129,7 +130,7 @@ class TSMC(Controller):
         mag = np.abs(ed)
         sgn = np.sign(ed)
         s = e + mag**r * sgn / self.beta_
-        reach = self.beta_ / r * mag ** (2.0 - r) * sgn
+        reach = self.reach_gain_ * mag ** (2.0 - r) * sgn
         switch = self.k_ * np.clip(s / self.phi_, -1.0, 1.0)
         raw = self.bias_ - (reach + switch) / self.b_
         self.s_ = s

@@ -99,7 +99,7 @@ class FilteredPID(Controller):
         self.d_pole_ = tf / (tf + h)
         self.d_gain_ = kd / (tf + h)
         self.track_ = elementwise(lambda v: -math.expm1(-h / v), tt)  # a library function: run by run
-        self.h_ = float(h)
+        self.h_ki_ = float(h) * self.ki_  # the integral increment per unit error, per step
         self.delta_max_ = plant.delta_max
         self.integral_ = np.full(batch, initial_elevator(plant, self.d0))
         self.derivative_ = np.zeros(batch)
@@ -112,7 +112,7 @@ class FilteredPID(Controller):
         self.previous_ = np.array(e, dtype=float)  # the loop may reuse its buffers
         raw = self.kp_ * e + self.integral_ + self.derivative_
         cmd = np.clip(raw, -self.delta_max_, self.delta_max_)
-        integral = self.integral_ + self.h_ * self.ki_ * e + self.track_ * (cmd - raw)
+        integral = self.integral_ + self.h_ki_ * e + self.track_ * (cmd - raw)
         self.integral_ = np.clip(integral, -self.delta_max_, self.delta_max_)
         return cmd
 
