@@ -86,13 +86,15 @@ class ALOS(Guidance):
         self.alpha_max_ = radians(owner, "alpha_max_deg", self.alpha_max_deg, batch)
         self.theta_max_ = radians(owner, "theta_max_deg", self.theta_max_deg, batch)
         self.h_ = float(h)
+        self.gamma_d_ = self.gamma_ * self.lookahead_  # per-step constants
+        self.d2_ = self.lookahead_ * self.lookahead_
         self.alpha_hat_ = np.zeros(batch)
 
     def step(self, t: float, obs: Observation) -> np.ndarray:
         ze, d = obs.z_e, self.lookahead_
         a = self.alpha_hat_
         theta_g = np.clip(a + np.arctan(ze / d), -self.theta_max_, self.theta_max_)
-        tau = self.gamma_ * d * ze / np.sqrt(d * d + ze * ze)
+        tau = self.gamma_d_ * ze / np.sqrt(self.d2_ + ze * ze)
         m = self.alpha_max_
         tau = np.where((np.abs(a) >= m) & (a * tau > 0.0), 0.0, tau)
         self.alpha_hat_ = np.clip(a + self.h_ * tau, -m, m)

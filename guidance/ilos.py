@@ -75,14 +75,14 @@ class ILOS(Guidance):
         self.kappa_ = per_run("ilos guidance", "kappa", REMUS_EXAMPLE_GAMMA * (d * d) if self.kappa is None
                               else self.kappa, batch)
         self.theta_max_ = radians("ilos guidance", "theta_max_deg", self.theta_max_deg, batch)
-        self.h_ = float(h)
+        self.h_d_, self.d2_ = float(h) * d, d * d  # per-step constants
         self.z_int_ = np.zeros(batch)
 
     def step(self, t: float, obs: Observation) -> np.ndarray:
         ze, d = obs.z_e, self.lookahead_
         arg = ze + self.kappa_ * self.z_int_
         theta_g = np.clip(np.arctan(arg / d), -self.theta_max_, self.theta_max_)
-        self.z_int_ = self.z_int_ + self.h_ * d * ze / (d * d + arg * arg)
+        self.z_int_ = self.z_int_ + self.h_d_ * ze / (self.d2_ + arg * arg)
         return theta_g
 
     def internals(self) -> dict[str, np.ndarray]:
