@@ -39,14 +39,9 @@ ALL_IDS = [f"{g}-{n}" for g, n in ALL]
 
 # -- helpers -------------------------------------------------------------------------------------
 
-def config_path(group: str, name: str):
-    """The config file of a registered plug-in (depthbench's ``conf/`` or a plug-in package's)."""
-    return config_file(group, name)
-
-
 def build(group: str, name: str, **overrides):
     """Instantiate a plug-in from its config file (optionally overriding parameters)."""
-    cfg = OmegaConf.load(config_path(group, name))
+    cfg = OmegaConf.load(config_file(group, name))
     for key, value in overrides.items():
         cfg[key] = value
     return instantiate(cfg)
@@ -74,7 +69,7 @@ def test_check_plugin(plant, group, name):
 
 @pytest.mark.parametrize(("group", "name"), ALL, ids=ALL_IDS)
 def test_builds_from_config(group, name):
-    path = config_path(group, name)
+    path = config_file(group, name)
     obj = build(group, name)
     cls = GROUPS[group].get(name)
     assert type(obj) is cls
