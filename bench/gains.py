@@ -103,7 +103,7 @@ def apply_gain_set(cfg: DictConfig, overrides: Sequence[str] = ()) -> DictConfig
                 if f"{group}.{key}" not in keep:
                     cfg[group][key] = value
         cfg.gain_set = {"file": str(path.relative_to(TUNED_DIR.parents[2])),
-                        "provenance": data.get("provenance", {})}
+                        "provenance": data["provenance"]}
     return cfg
 
 
