@@ -103,12 +103,13 @@ class Problem:
 
     def paper_unit(self) -> np.ndarray:
         """Unit coordinates of the paper defaults (as resolved by ``reset``; clipped to the boxes)."""
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", UserWarning)
+            for group in dict.fromkeys(b.group for b in self.boxes):  # each layer once
+                self.parts[group].reset(self.parts["plant"], self.h, 1)
         u = []
         for b in self.boxes:
             layer = self.parts[b.group]
-            with warnings.catch_warnings():
-                warnings.simplefilter("ignore", UserWarning)
-                layer.reset(self.parts["plant"], self.h, 1)
             resolved = getattr(layer, f"{b.name}_", None)
             u.append(b.unit_coordinate(float(getattr(layer, b.name) if resolved is None else resolved)))
         return np.array(u)
