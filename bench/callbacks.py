@@ -38,20 +38,7 @@ def concat_metrics(jobs: list[Path]) -> pd.DataFrame:
 
 def job_dirs(sweep_dir: Path) -> list[Path]:
     """The finished job folders of the sweep in ``sweep_dir``, in job order (see :func:`collect`)."""
-    jobs = finished_jobs(sweep_dir)
-    listed = sweep_jobs(sweep_dir)
-    if listed is not None:
-        jobs = [j for j in jobs if j.name in listed]
-    return sorted(jobs, key=_job_key)
-
-
-def sweep_jobs(sweep_dir: Path) -> set[str] | None:
-    """Folder names of the jobs listed in the sweep's ``jobs.json`` (``None`` without one)."""
-    try:
-        jobs = json.loads((Path(sweep_dir) / "jobs.json").read_text())
-    except (OSError, ValueError):
-        return None
-    return {str(j["num"]) for j in jobs}
+    return sorted(finished_jobs(sweep_dir), key=_job_key)
 
 
 def load_preview(job_dir: Path) -> Trajectory | None:

@@ -147,6 +147,28 @@ def publish(tmp: Path, folder: Path, key: str, status: str, label: str) -> list[
     return names
 
 
+JOBS_FILE = "jobs.json"
+"""The list of a sweep's jobs, written into the sweep folder by depthbench's sweeper."""
+
+
+def sweep_jobs(sweep_dir: Path) -> set[str] | None:
+    """Folder names of the jobs listed in the sweep's :data:`JOBS_FILE` (``None`` without one)."""
+    try:
+        jobs = json.loads((Path(sweep_dir) / JOBS_FILE).read_text())
+    except (OSError, ValueError):
+        return None
+    return {str(j["num"]) for j in jobs}
+
+
+def is_published(job: Path) -> bool:
+    """Whether ``job`` is a finished job folder (a readable marker, ok or error) that belongs to its
+    sweep: when the sweep folder lists its jobs, a folder left from an earlier, larger sweep does not."""
+    if read_marker(job) is None:
+        return False
+    listed = sweep_jobs(Path(job).parent)
+    return listed is None or Path(job).name in listed
+
+
 def finished_jobs(sweep_dir: Path) -> list[Path]:
-    """The job folders below ``sweep_dir`` that hold a completion marker (ok or error)."""
-    return [p.parent for p in Path(sweep_dir).glob(f"*/{MARKER}") if read_marker(p.parent) is not None]
+    """The published job folders (:func:`is_published`) directly below ``sweep_dir``."""
+    return [p.parent for p in Path(sweep_dir).glob(f"*/{MARKER}") if is_published(p.parent)]

@@ -20,7 +20,7 @@ from _support import cli
 from bench.jobstore import MARKER
 from bench.metrics import HEADLINE
 from bench.report import NoResults, build_report
-from bench.report.data import load_jobs, results_table, row_keys
+from bench.report.data import find_jobs, load_jobs, results_table, row_keys
 from bench.report.linear import linear_section
 from bench.report.tables import PAPER_SOURCE, summary, to_csv_frame, to_latex, to_markdown
 
@@ -266,3 +266,10 @@ def test_linear_section_without_analyse_says_so(sweep, monkeypatch):
     monkeypatch.setattr(lin, "analyser", lambda: None)
     lines = lin.linear_section(load_jobs([sweep]))
     assert lines[0] == "## Linear analysis at trim" and "has no `analyse()`" in "\n".join(lines)
+
+
+def test_a_reused_sweep_folder_reports_only_this_sweeps_jobs(sweep):
+    """A job folder left by an earlier, larger sweep (not in jobs.json) is not in the report, as it
+    is not in the sweep table (bench.jobstore.is_published)."""
+    (sweep / "jobs.json").write_text(json.dumps([{"num": i, "overrides": []} for i in range(2)]))
+    assert [p.name for p in find_jobs([sweep])] == ["0", "1"]

@@ -21,7 +21,7 @@ import numpy as np
 import pandas as pd
 import yaml
 
-from bench.jobstore import MARKER
+from bench.jobstore import MARKER, is_published
 
 METHOD_KEYS = ("guidance", "controller")
 """Row columns every report has."""
@@ -114,10 +114,10 @@ def find_jobs(folders: Sequence[str | Path]) -> list[Path]:
 
 
 def _is_finished_job(job: Path, folder: Path) -> bool:
-    """Whether ``job`` is a published job folder: it holds the completion marker, and neither it nor
-    a folder between it and ``folder`` is hidden (staging folders of unfinished jobs) or a report."""
+    """Whether ``job`` is a published job folder of its sweep (:func:`bench.jobstore.is_published`)
+    and neither it nor a folder between it and ``folder`` is hidden (staging folders) or a report."""
     parts = job.relative_to(folder).parts
-    return (job / MARKER).exists() and REPORT_DIR not in parts and not any(s.startswith(".") for s in parts)
+    return REPORT_DIR not in parts and not any(s.startswith(".") for s in parts) and is_published(job)
 
 
 def load_jobs(folders: Sequence[str | Path]) -> list[Job]:

@@ -191,12 +191,13 @@ class DepthbenchSweeper(BasicSweeper):
 
     def _write_jobs(self) -> None:
         """``jobs.json`` in the sweep folder: each job's number and overrides, so far."""
+        from bench.jobstore import JOBS_FILE
         from bench.results import write_text
 
         assert self.config is not None
         sweep_dir = Path(self.config.hydra.sweep.dir)
         jobs = [{"num": i, "overrides": o} for i, o in enumerate(self.jobs)]
-        write_text(sweep_dir / "jobs.json", json.dumps(jobs, indent=2) + "\n")
+        write_text(sweep_dir / JOBS_FILE, json.dumps(jobs, indent=2) + "\n")
 
 
 def _remove_if_only(folder: Path, names: set[str]) -> None:
