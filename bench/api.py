@@ -11,7 +11,6 @@ from typing import Any
 
 from hydra import compose, initialize_config_module
 from hydra.core.global_hydra import GlobalHydra
-from hydra.utils import instantiate
 from omegaconf import DictConfig, OmegaConf
 
 from bench.config_check import ConfigError, build_checked, check_parts, check_top_level
@@ -60,8 +59,7 @@ def build(cfg: DictConfig) -> dict[str, Any]:
     """
     apply_gain_set(cfg, hydra_overrides())
     load_all()  # plug-ins from other packages get their registered names (and any clash is reported)
-    parts = {g: instantiate(cfg[g]) for g in GROUPS}
-    parts["envelope"] = instantiate(cfg.envelope)
+    parts = build_checked(cfg)  # a constructor's error names its field (ConfigError)
     parts["gains"] = str(cfg.get("gains", "paper"))
     return parts
 
@@ -131,8 +129,7 @@ def run(
     if h is not None:
         cfg.h = h
     batch = check_top_level(cfg)
-    parts = build_checked(cfg)
-    parts["gains"] = str(cfg.get("gains", "paper"))
+    parts = build(cfg)
     parts.update(objects)
     check_parts(parts, batch=batch, h=float(cfg.h))
     return execute(parts, seeds=seed_list, h=cfg.h, log_every=cfg.log_every, log=cfg.log)
