@@ -72,7 +72,7 @@ class Registry:
 
         def deco(cls: type) -> type:
             where = f"{cls.__module__}.{cls.__qualname__}"
-            builtin = cls.__module__.startswith(f"{self.package}.")
+            builtin = self._is_builtin_class(cls)
             self._add(name, cls, f"built-in {where}" if builtin else f"class {where} (registered in code)")
             return cls
 
@@ -109,6 +109,13 @@ class Registry:
         """Sorted names whose class joins ``+experiment=matrix`` (``in_matrix = True``)."""
         load_all()
         return sorted(n for n, cls in self._classes.items() if getattr(cls, "in_matrix", True))
+
+    def is_builtin(self, name: str) -> bool:
+        """Whether ``name`` is one of depthbench's own plug-ins (not an installed package's)."""
+        return self._is_builtin_class(self.get(name))
+
+    def _is_builtin_class(self, cls: type) -> bool:
+        return cls.__module__.startswith(f"{self.package}.")
 
     def origin(self, name: str) -> str:
         """Where ``name`` comes from: a built-in module or an installed package's entry point."""

@@ -33,7 +33,7 @@ def test_closed_loop_plugins_have_tunable_parameters():
     for registry in (GUIDANCE, CONTROLLERS):
         for name in registry.names():
             cls = registry.get(name)
-            if name != "replay" and cls.__module__.split(".")[0] == registry.package:
+            if name != "replay" and registry.is_builtin(name):
                 assert cls.tunable, name
 
 

@@ -37,7 +37,7 @@ def test_every_matrix_plugin_has_boxes_for_declared_tunable_parameters():
     assert len(matrix_pairs()) == 20
     for group, registry in (("guidance", GUIDANCE), ("controller", CONTROLLERS)):
         for name in registry.names():
-            if name == "replay" or registry.get(name).__module__.split(".")[0] != registry.package:
+            if name == "replay" or not registry.is_builtin(name):
                 continue  # installed plug-ins (the example) bring no boxes: tune --all leaves them out
             for box in BOXES[(group, name)]:
                 assert box.name in registry.get(name).tunable, (name, box.name)

@@ -39,7 +39,7 @@ def builtin_matrix(group: str) -> str:
 
     registry = {"guidance": GUIDANCE, "controller": CONTROLLERS}[group]
     return ",".join(n for n in registry.matrix_names()
-                    if registry.get(n).__module__.split(".")[0] == registry.package)
+                    if registry.is_builtin(n))
 
 
 MATRIX = ["-m", "+experiment=matrix", f"guidance={builtin_matrix('guidance')}",
