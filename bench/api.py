@@ -1,29 +1,55 @@
-"""Python entry points: compose a configuration, build its parts, run and score it.
+"""The config pipeline: compose -> check and build (once) -> run -> result.
 
-The command line and the notebook API share this path, so a name means the
-same configuration (with the same documented default gains) in both.
+The command line, the sweeper and the notebook API share this path, so a
+name means the same configuration (with the same documented default gains)
+in all of them:
+
+1. :func:`compose_config` composes ``conf/config.yaml`` with overrides and
+   merges the selected gain set (:mod:`bench.gains`);
+2. :func:`prepare` checks the composed configuration and builds every part
+   once: top-level keys (:func:`bench.config_check.check_top_level`), the
+   groups (:func:`bench.config_check.build_checked`), the parts together
+   (:func:`bench.config_check.check_parts`), then the engine's own
+   preparation (:func:`bench.simulate.prepare`: each plug-in cloned and reset
+   once).  Every usage error is a :class:`~bench.config_check.ConfigError`;
+3. :func:`execute` runs the prepared :class:`Job` and scores it.
+
+:func:`check_config` is :func:`prepare` for the command line and the
+sweeper: they check every job before anything runs or is written, and the
+job that runs is the one they prepared (kept for :func:`take_job`, so it is
+not built twice).
 """
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+import dataclasses
+import os
+from collections.abc import Mapping, Sequence
 from typing import Any
 
 from hydra import compose, initialize_config_module
 from hydra.core.global_hydra import GlobalHydra
 from omegaconf import DictConfig, OmegaConf
 
-from bench.config_check import ConfigError, build_checked, check_parts, check_top_level
+import conf
+from bench.config_check import GROUPS, ConfigError, build_checked, check_parts, check_top_level, prefixed
 from bench.gains import apply_gain_set, hydra_overrides
 from bench.metrics import compute_metrics
 from bench.registry import REGISTRIES, load_all, matrix_list
-from bench.simulate import simulate
+from bench.simulate import Prepared, run_prepared
+from bench.simulate import prepare as prepare_simulation
 from bench.trajectory import Trajectory
 
-GROUPS = ("plant", "guidance", "controller", "estimator", "scenario", "disturbance", "sensors")
+__all__ = ["GROUPS", "Job", "build", "check_config", "compose_config", "execute", "prepare", "resolved_yaml",
+           "run", "take_job"]
+
 MATRIX_RESOLVER = "depthbench.matrix"
 """OmegaConf resolver: ``${depthbench.matrix:controller}`` is the comma-separated
 ``CONTROLLERS.matrix_names()`` (used by ``conf/experiment/matrix.yaml``)."""
+
+CHECKED_JOBS_KEPT = 16
+"""How many checked jobs :func:`check_config` keeps for :func:`take_job` (a sweep's later jobs are
+prepared again when they run)."""
 
 
 def register_resolvers() -> None:
@@ -34,51 +60,170 @@ def register_resolvers() -> None:
 
 register_resolvers()
 
+_composed: dict[tuple, DictConfig] = {}
+_checked: dict[str, Job] = {}
+
+
+def _conf_fingerprint() -> tuple:
+    """Paths and modification times of depthbench's config files (an edited file composes afresh)."""
+    found, stack = [], [os.path.dirname(conf.__file__)]
+    while stack:
+        with os.scandir(stack.pop()) as entries:
+            for entry in entries:
+                if entry.is_dir():
+                    stack.append(entry.path)
+                elif entry.name.endswith(".yaml"):
+                    found.append((entry.path, entry.stat().st_mtime_ns))
+    return tuple(sorted(found))
+
 
 def compose_config(overrides: Sequence[str] = ()) -> DictConfig:
-    """Compose ``conf/config.yaml`` with Hydra overrides, outside a Hydra app.
+    """Compose ``conf/config.yaml`` with Hydra overrides, outside a Hydra app, gain set merged.
 
     The gain set ``gains`` selects is merged in (:func:`bench.gains.apply_gain_set`);
-    parameters set explicitly in ``overrides`` keep their values.
+    parameters set explicitly in ``overrides`` keep their values.  Outside
+    an initialised Hydra, a composition is kept per override list and config
+    files' modification times, and a copy of it is returned (composing
+    costs about as much as simulating one seed; plug-in packages' config
+    folders are read when first composed).
     """
-    gh = GlobalHydra.instance()
-    if gh.is_initialized():
-        cfg = compose(config_name="config", overrides=list(overrides))
+    overrides = list(overrides)
+    if GlobalHydra.instance().is_initialized():
+        cfg = compose(config_name="config", overrides=overrides)
     else:
-        with initialize_config_module(config_module="conf", version_base="1.3"):
-            cfg = compose(config_name="config", overrides=list(overrides))
+        key = (tuple(overrides), _conf_fingerprint())
+        if key not in _composed:
+            with initialize_config_module(config_module="conf", version_base="1.3"):
+                _composed[key] = compose(config_name="config", overrides=overrides)
+        cfg = _composed[key].copy()
     return apply_gain_set(cfg, overrides)
 
 
+def _task_overrides(cfg: DictConfig) -> list[str]:
+    """The overrides that made ``cfg``: its own ``hydra`` node's, else the running Hydra job's."""
+    return list(cfg.hydra.overrides.task) if "hydra" in cfg else hydra_overrides()
+
+
 def build(cfg: DictConfig) -> dict[str, Any]:
-    """Instantiate every group of a composed configuration.
+    """Instantiate every group of ``cfg`` (the parts a run, a tuning or a claim starts from).
 
     A configuration straight from a Hydra app gets its gain set merged here
-    (in place, the running job's overrides winning); one from
-    :func:`compose_config` already has it.
+    (in place, the job's explicit overrides winning); one from
+    :func:`compose_config` already has it.  A constructor's error is a
+    :class:`~bench.config_check.ConfigError` naming its field; the parts
+    are not checked together and the plug-ins not reset: :func:`prepare`
+    does both, once, for a run.
     """
-    apply_gain_set(cfg, hydra_overrides())
+    apply_gain_set(cfg, _task_overrides(cfg))
+    return _instantiate(cfg)
+
+
+def _instantiate(cfg: DictConfig) -> dict[str, Any]:
     load_all()  # plug-ins from other packages get their registered names (and any clash is reported)
-    parts = build_checked(cfg)  # a constructor's error names its field (ConfigError)
+    parts = build_checked(cfg)
     parts["gains"] = str(cfg.get("gains", "paper"))
     return parts
 
 
-def execute(parts: dict[str, Any], seeds, h: float = 0.05, log_every: int = 1, log: str = "all"):
-    """Simulate built parts and score them: returns ``(trajectory, compute_metrics(trajectory))``.
+@dataclasses.dataclass
+class Job:
+    """A checked configuration with its parts built and its simulation prepared: :func:`execute` runs it.
 
-    ``log="metrics"`` keeps only the signals the indices need (large batches).
-    The trajectory's ``meta`` holds everything the metrics read, so the table
-    is a function of the trajectory alone.
+    Attributes
+    ----------
+    cfg : DictConfig
+        The configuration, gain set merged (what ``config_resolved.yaml`` records).
+    parts : dict
+        The built groups (``plant``, ``guidance``, ..., ``envelope``) and ``gains``.
+    simulation : Prepared
+        The engine's prepared run: the plug-ins' reset clones (:func:`bench.simulate.prepare`).
     """
-    traj = simulate(
-        parts["plant"], parts["guidance"], parts["controller"], parts["estimator"],
-        parts["scenario"], sensors=parts["sensors"], disturbance=parts["disturbance"],
-        seeds=seeds, h=h, log_every=log_every, envelope=parts["envelope"], log=log,
-        labels={"gains": parts.get("gains", "paper")},
-    )
-    traj.meta["gains"] = traj.meta["labels"]["gains"]
+
+    cfg: DictConfig
+    parts: dict[str, Any]
+    simulation: Prepared
+
+
+def _reset_error(role: str, exc: BaseException) -> ConfigError:
+    return ConfigError(prefixed(role, exc))
+
+
+def prepare(cfg: DictConfig, objects: Mapping[str, Any] | None = None, seeds: Sequence[int] | None = None,
+            log_every: int | None = None, log: str | None = None) -> Job:
+    """Check and build a composed configuration once: the :class:`Job` that :func:`execute` runs.
+
+    Parameters
+    ----------
+    cfg : DictConfig
+        From :func:`compose_config` or a Hydra app (its gain set is merged in place).
+    objects : mapping, optional
+        Plug-in instances that replace built groups (``bench.run(controller=MyLaw())``).
+    seeds, log_every, log : optional
+        Replace ``range(cfg.seeds)``, ``cfg.log_every`` and ``cfg.log`` for this run.
+
+    Raises
+    ------
+    ConfigError
+        On the first usage error, naming the field (a plug-in's ``reset`` included).
+    """
+    apply_gain_set(cfg, _task_overrides(cfg))  # a missing tuned set is reported before the other keys
+    batch = check_top_level(cfg)
+    batch = batch if seeds is None else len(seeds)
+    parts = _instantiate(cfg)
+    parts.update(objects or {})
+    check_parts(parts, batch=batch, h=float(cfg.h))
+    seed_list = range(int(cfg.seeds)) if seeds is None else list(seeds)
+    simulation = prepare_simulation(
+        parts["plant"], parts["guidance"], parts["controller"], parts["estimator"], parts["scenario"],
+        sensors=parts["sensors"], disturbance=parts["disturbance"], seeds=seed_list, h=float(cfg.h),
+        log_every=int(cfg.log_every if log_every is None else log_every), envelope=parts["envelope"],
+        log=str(cfg.log if log is None else log), labels={"gains": parts["gains"]},
+        on_reset_error=_reset_error, own=not objects)  # the parts built here are the job's own
+    return Job(cfg, parts, simulation)
+
+
+def execute(job: Job) -> tuple[Trajectory, Any]:
+    """Run a prepared job and score it: ``(trajectory, compute_metrics(trajectory))``.
+
+    The trajectory's :class:`~bench.trajectory.RunInfo` holds everything the
+    metrics read, so the table is a function of the trajectory alone.
+    """
+    traj = run_prepared(job.simulation)
     return traj, compute_metrics(traj)
+
+
+def _job_key(cfg: DictConfig) -> str:
+    """The resolved configuration without Hydra's own node: equal keys build equal jobs."""
+    keys = [k for k in cfg if k != "hydra"]
+    return OmegaConf.to_yaml(OmegaConf.masked_copy(cfg, keys), resolve=True)
+
+
+def check_config(cfg: DictConfig) -> None:
+    """Check a configuration before anything runs or is written, keeping the prepared job.
+
+    The command line calls it before Hydra creates a run folder, the sweeper
+    for every job before the first one starts; :func:`take_job` hands the
+    prepared job to the run.  ``cfg`` itself is not changed.
+
+    Raises
+    ------
+    ConfigError
+        On the first usage error found, naming the field.
+    """
+    job = prepare(cfg.copy())
+    if len(_checked) < CHECKED_JOBS_KEPT:
+        _checked[_job_key(job.cfg)] = job
+
+
+def take_job(cfg: DictConfig) -> Job:
+    """The job :func:`check_config` prepared for this configuration, or :func:`prepare`'s (once each).
+
+    The job holds ``cfg`` itself (gain set merged in place): a sweeper's
+    checked copy also held Hydra's node.
+    """
+    apply_gain_set(cfg, _task_overrides(cfg))
+    job = _checked.pop(_job_key(cfg), None)
+    return prepare(cfg) if job is None else dataclasses.replace(job, cfg=cfg)
 
 
 def run(
@@ -119,20 +264,14 @@ def run(
             if group in REGISTRIES:
                 REGISTRIES[group].get(value)  # clear error listing valid names
             names.append(f"{group}={value}")
-        elif isinstance(value, type):
-            objects[group] = value()
         else:
-            objects[group] = value
+            objects[group] = value() if isinstance(value, type) else value
     cfg = compose_config([*names, f"gains={gains}", *overrides])
     seed_list = range(seeds) if isinstance(seeds, int) else list(seeds)
     cfg.seeds = seeds if isinstance(seeds, int) else len(seed_list)  # checked as a count
     if h is not None:
         cfg.h = h
-    batch = check_top_level(cfg)
-    parts = build(cfg)
-    parts.update(objects)
-    check_parts(parts, batch=batch, h=float(cfg.h))
-    return execute(parts, seeds=seed_list, h=cfg.h, log_every=cfg.log_every, log=cfg.log)
+    return execute(prepare(cfg, objects, seeds=seed_list))
 
 
 def resolved_yaml(cfg: DictConfig) -> str:

@@ -25,8 +25,8 @@ from hydra.core.hydra_config import HydraConfig
 from hydra.types import RunMode
 from omegaconf import DictConfig
 
-from bench.api import build, compose_config, execute, resolved_yaml
-from bench.config_check import ConfigError, check_config, check_output_folder
+from bench.api import Job, check_config, compose_config, execute, prepare, resolved_yaml, take_job
+from bench.config_check import ConfigError, check_output_folder
 from bench.jobstore import MARKER, is_finished, job_key, publish, staging, withdraw
 from bench.metrics import summarise
 from bench.registry import PluginError, load_all
@@ -45,22 +45,21 @@ def job_label(hc) -> str:
     return hc.job.override_dirname or "default"
 
 
-def run_job(cfg: DictConfig, out: Path, label: str) -> tuple[pd.DataFrame, pd.DataFrame]:
-    """Run one configured job, write its files under ``out``; return its metrics table and summary.
+def run_job(job: Job, out: Path, label: str) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """Run one prepared job, write its files under ``out``; return its metrics table and summary.
 
     ``out`` is a staging folder (:func:`bench.jobstore.staging`): the caller
     publishes its files when the job is done.
     """
-    parts = build(cfg)  # first: it merges the gain set into cfg
+    cfg = job.cfg
     write_text(out / "config_resolved.yaml", resolved_yaml(cfg))
     write_versions(out / "versions.json")
-    traj, table = execute(parts, seeds=range(int(cfg.seeds)), h=float(cfg.h),
-                          log_every=int(cfg.log_every), log=str(cfg.log))
+    traj, table = execute(job)
     table["job"] = label
     write_table(table, out / "metrics")
     summary = summarise(table, by=["job"])
     write_table(summary, out / "summary")
-    meta = dict(traj.meta, job=label)
+    meta = traj.info.to_dict() | {"job": label}
     write_text(out / "meta.json", json.dumps(meta, indent=2, default=float) + "\n")
     # seed 0's main signals, for the sweep figure (bench.callbacks); internal, so parquet only
     preview = traj.run(0)
@@ -72,11 +71,12 @@ def run_job(cfg: DictConfig, out: Path, label: str) -> tuple[pd.DataFrame, pd.Da
     if cfg.plot and preview.signals:
         from bench.plotting import plot_runs
 
-        title = (f"{meta['plant']}: guidance {meta['guidance']}, controller {meta['controller']}, "
-                 f"estimator {meta['estimator']} ({traj.batch} seeds; shaded: scoring window)")
+        info = traj.info
+        title = (f"{info.plant}: guidance {info.guidance}, controller {info.controller}, "
+                 f"estimator {info.estimator} ({traj.batch} seeds; shaded: scoring window)")
         plot_runs([traj], [label], out / "figure.png", title=title)
     if cfg.controller._target_ == "controllers.replay.Replay":
-        report_replay(cfg, traj, parts["plant"], out)
+        report_replay(cfg, traj, job.parts["plant"], out)
     return table, summary
 
 
@@ -120,9 +120,8 @@ def report_replay(cfg: DictConfig, traj, plant, out: Path) -> None:
     def at(dt: float):
         c = cfg.copy()
         c.plant.dt = dt
-        parts = build(c)
-        tr, _ = execute(parts, seeds=[0], h=float(cfg.h), log_every=1, log="all")
-        return tr, parts["plant"]
+        job = prepare(c, seeds=[0], log_every=1, log="all")
+        return execute(job)[0], job.parts["plant"]
 
     if traj.status[0] != "ok":
         print(f"\nreplay check skipped: the open-loop run {traj.message[0]}")
@@ -199,7 +198,7 @@ def task(cfg: DictConfig) -> None:
             print(f"\njob {label}: cached result in {out} (force=true recomputes)")
             return
         withdraw(out)
-        check_config(cfg)
+        job = take_job(cfg)  # checked and prepared once (before Hydra started, or by the sweeper)
     except ConfigError as exc:
         if not multirun:
             discard_run_dir(out)
@@ -208,7 +207,7 @@ def task(cfg: DictConfig) -> None:
         return
     with staging(out) as tmp:
         try:
-            table, summary = run_job(cfg, tmp, label)
+            table, summary = run_job(job, tmp, label)
         except Exception as exc:
             if not multirun:
                 raise
@@ -280,7 +279,7 @@ def main(argv: Sequence[str] | None = None) -> None:
     """Console-script entry point: the app, with usage errors as one line and exit code 2.
 
     A single run's configuration is composed and checked
-    (:func:`bench.config_check.check_config`) before Hydra creates its run
+    (:func:`bench.api.check_config`) before Hydra creates its run
     folder; a sweep's jobs are all checked by depthbench's sweeper before the
     first one starts.  Usage errors (an unknown config option or key, a value
     out of range, a malformed file) print ``depthbench: error: ...`` and exit

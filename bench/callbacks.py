@@ -14,7 +14,7 @@ from omegaconf import DictConfig
 from bench.jobstore import finished_jobs
 from bench.metrics import headline_table, summarise
 from bench.results import write_table, write_text
-from bench.trajectory import Trajectory
+from bench.trajectory import RunInfo, Trajectory
 
 
 def collect(sweep_dir: Path) -> pd.DataFrame:
@@ -41,15 +41,15 @@ def job_dirs(sweep_dir: Path) -> list[Path]:
     return sorted(finished_jobs(sweep_dir), key=_job_key)
 
 
-def load_preview(job_dir: Path) -> Trajectory | None:
-    """Rebuild the seed-0 trajectory a job saved for figures."""
+def load_preview(job_dir: Path) -> tuple[Trajectory, str] | None:
+    """Rebuild the seed-0 trajectory a job saved for figures, with the job's label."""
     f, m = job_dir / "preview.parquet", job_dir / "meta.json"
     if not (f.exists() and m.exists()):
         return None
-    frame = pd.read_parquet(f)
+    frame, meta = pd.read_parquet(f), json.loads(m.read_text())
     signals = {c: frame[c].to_numpy()[None, :] for c in frame.columns if c not in ("run", "seed", "t")}
     return Trajectory(frame["t"].to_numpy(), signals, np.array([0]), np.array(["ok"]), [""],
-                      np.array([np.nan]), json.loads(m.read_text()))
+                      np.array([np.nan]), RunInfo.from_dict(meta)), str(meta.get("job", job_dir.name))
 
 
 class AggregateSweep(Callback):
@@ -77,11 +77,12 @@ class AggregateSweep(Callback):
         print("\ncombined sweep table (mean ± std over seeds, final window):")
         print(text)
         if config.get("plot", True):
-            previews = [t for t in map(load_preview, jobs) if t is not None]
+            previews = [p for p in map(load_preview, jobs) if p is not None]
             if previews:
                 from bench.plotting import plot_runs
 
-                plot_runs(previews, [t.meta["job"] for t in previews], sweep_dir / "sweep_figure.png",
+                trajs, labels = zip(*previews, strict=True)
+                plot_runs(list(trajs), list(labels), sweep_dir / "sweep_figure.png",
                           title=f"sweep {sweep_dir.name}: seed 0 of each job")
         from bench.report import build_report
 

@@ -1,13 +1,14 @@
-"""Configuration validation: every usage error of a depthbench job, found before anything runs.
+"""The checks of a composed configuration: every usage error of a depthbench job, before it runs.
 
-:func:`check_config` is the one place where a composed configuration is
-checked (the command line calls it before Hydra creates a run folder, the
-sweeper for every job before the first one starts, and :func:`bench.api.run`
-before simulating).  It checks the top-level keys, instantiates every group,
-and resets copies of the plug-ins on the plant (as the simulation would) so
-that their own checks of hyper-parameters run too.  Every failure is a
-:class:`ConfigError` whose message names the field and the reason, in a line
-or two.  The catalogue of cases is ``docs/errors.md``.
+The config pipeline (:func:`bench.api.prepare`, which the command line, the
+sweeper and :func:`bench.run` share) calls them in order:
+:func:`check_top_level` (the top-level keys), :func:`build_checked`
+(instantiates every group, refusing values of the wrong type) and
+:func:`check_parts` (the built parts together); the engine's own
+preparation then resets each plug-in once, and a plug-in's error there is
+reported with :func:`prefixed`.  Every failure is a :class:`ConfigError`
+whose message names the field and the reason, in a line or two.  The
+catalogue of cases is ``docs/errors.md``.
 
 Runtime failures of a run (divergence, NaN) are not usage errors: they are
 recorded per run by the simulation.
@@ -15,11 +16,9 @@ recorded per run by the simulation.
 
 from __future__ import annotations
 
-import copy
 import inspect
 import math
 import numbers
-import warnings
 from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
@@ -31,6 +30,9 @@ LOG_CHOICES = ("all", "metrics", "none")
 
 BOOL_KEYS = ("save_trajectory", "plot", "force")
 """Top-level keys that must be booleans."""
+
+GROUPS = ("plant", "guidance", "controller", "estimator", "scenario", "disturbance", "sensors")
+"""The configuration groups a job instantiates (and ``envelope``, a top-level node)."""
 
 
 class ConfigError(ValueError):
@@ -56,28 +58,6 @@ def check_output_folder(folder: str | Path, key: str) -> None:
     blocker = next((p for p in (path, *path.parents) if p.exists()), None)
     if blocker is not None and not blocker.is_dir():
         raise ConfigError(f"{key}={folder}: {blocker} is a file, not a folder")
-
-
-def check_config(cfg: DictConfig) -> None:
-    """Check a composed configuration before anything runs or is written.
-
-    Parameters
-    ----------
-    cfg : DictConfig
-        A configuration composed from ``conf/config.yaml`` (without or with the
-        ``hydra`` node).
-
-    Raises
-    ------
-    ConfigError
-        On the first usage error found, naming the field.
-    """
-    from bench.gains import apply_gain_set
-
-    seeds = check_top_level(cfg)
-    overrides = list(cfg.hydra.overrides.task) if "hydra" in cfg else []
-    cfg = apply_gain_set(copy.deepcopy(cfg), overrides)  # a missing tuned set is a usage error
-    check_parts(build_checked(cfg), batch=seeds, h=float(cfg.h))
 
 
 def check_top_level(cfg: DictConfig) -> int:
@@ -117,8 +97,6 @@ def build_checked(cfg: DictConfig) -> dict[str, Any]:
     """Instantiate every group of ``cfg``; a constructor's error becomes a :class:`ConfigError`."""
     from hydra.utils import instantiate
 
-    from bench.api import GROUPS
-
     parts: dict[str, Any] = {}
     for group in (*GROUPS, "envelope"):
         node = cfg[group]
@@ -127,7 +105,7 @@ def build_checked(cfg: DictConfig) -> dict[str, Any]:
             parts[group] = instantiate(node)
         except Exception as exc:  # Hydra wraps the constructor's error: report the cause
             cause = exc.__cause__ or exc
-            raise ConfigError(_prefixed(group, cause)) from exc
+            raise ConfigError(prefixed(group, cause)) from exc
     return parts
 
 
@@ -168,7 +146,7 @@ def _check_types(group: str, node: DictConfig) -> None:
 
 
 def check_parts(parts: Mapping[str, Any], batch: int, h: float) -> None:
-    """Check the built parts together: periods, windows, onset, replay file, plug-in resets.
+    """Check the built parts together: periods, windows, onset, replay file, trim.
 
     Parameters
     ----------
@@ -176,7 +154,7 @@ def check_parts(parts: Mapping[str, Any], batch: int, h: float) -> None:
         Built groups (``plant``, ``guidance``, ``controller``, ``estimator``,
         ``scenario``, ``disturbance``; the others are not needed here).
     batch : int
-        Number of runs (the plug-ins are reset for this many).
+        Number of runs.
     h : float
         Control period (s).
     """
@@ -200,36 +178,16 @@ def check_parts(parts: Mapping[str, Any], batch: int, h: float) -> None:
             f"the disturbance would never act; set an onset below {duration:g} or disturbance=none"
         )
     _check_replay(parts["controller"], duration, h)
-    with warnings.catch_warnings(record=True) as trim_warnings:
-        warnings.simplefilter("always")
-        # the trim warns once per plant and process: recorded, and passed on below if all is well
-        try:
-            plant.trim(scenario.z0)
-        except (ValueError, RuntimeError) as exc:
-            raise ConfigError(f"plant: {_one_line(exc)}") from exc
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")  # the run resets the plug-ins again and gives their warnings
-        estimator = parts["estimator"]
-        for layer in estimator if isinstance(estimator, (tuple, list)) else (estimator,):
-            _reset("estimator", layer, plant, h, batch)
-        _reset("guidance", parts["guidance"], plant, h, batch)
-        _reset("controller", parts["controller"], plant, h, batch)
-    for w in trim_warnings:
-        warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
+    try:
+        plant.trim(scenario.z0)
+    except (ValueError, RuntimeError) as exc:
+        raise ConfigError(f"plant: {_one_line(exc)}") from exc
 
 
-def _prefixed(group: str, exc: BaseException) -> str:
+def prefixed(group: str, exc: BaseException) -> str:
     """The exception's first line, prefixed with the group unless it already names it."""
     text = _one_line(exc)
     return text if group in text.split(":")[0] else f"{group}: {text}"
-
-
-def _reset(group: str, plugin: Any, plant: Any, h: float, batch: int) -> None:
-    """Reset a copy of ``plugin`` as the simulation will; its errors become :class:`ConfigError`."""
-    try:
-        copy.deepcopy(plugin).reset(plant, h, batch)
-    except (ValueError, TypeError, FileNotFoundError) as exc:
-        raise ConfigError(_prefixed(group, exc)) from exc
 
 
 def _check_replay(controller: Any, duration: float, h: float) -> None:

@@ -20,6 +20,7 @@ from omegaconf import DictConfig, OmegaConf, open_dict
 
 import conf
 from bench.config_check import ConfigError
+from bench.registry import name_of
 
 GAIN_SETS = ("paper", "tuned")
 """Valid values of the top-level ``gains`` key."""
@@ -37,7 +38,7 @@ class MissingGainSet(ConfigError):
 
 def plugin_name(node: DictConfig) -> str:
     """The registered name of the plug-in a config node instantiates (``_target_`` class)."""
-    return get_class(node._target_).name
+    return name_of(get_class(node._target_))
 
 
 def tuned_path(plant: str, guidance: str, controller: str, root: Path = TUNED_DIR) -> Path:

@@ -153,36 +153,21 @@ def _loop(setup: Setup, blk: Block) -> None:
 
         first = theta_ref_prev is None
         prev = theta_ref if first else theta_ref_prev
-        try:
-            ok = pitch_sample(x, theta_ref, prev, first, k, m, row, sl_p, z_e, z_e_dot) == 0
-        except TypeError:  # a plug-in output that is not a float64 array
-            ok = False
-        if not ok:
-            twins.pitch_sample(x, theta_ref, prev, first, k, m, row, sl_p, z_e, z_e_dot)
+        _pitch_sample(pitch_sample, twins, (x, theta_ref, prev, first, k, m, row, sl_p, z_e, z_e_dot))
         theta_ref_prev = theta_ref
         obs.theta_ref = theta_ref
         th_e, th_e_dot = obs.theta_e, obs.theta_e_dot = est_th.step(
             t, ChannelSample(s_y, s_true, s_rate, s_meas))
         cmd = controller.step(t, obs)
 
-        try:
-            n_bad = command_advance(x, cmd, delta, new, th_e, th_e_dot, t, z_ref_k, k, alive, bad, row, sl_c)
-        except TypeError:
-            n_bad = -1
-        if n_bad < 0:  # numpy for this step's command, then the kernel's advance
-            twins.command(cmd, delta, new, th_e, th_e_dot, k, row, sl_c)
-            n_bad = advance(x, new, t, z_ref_k, k, alive, bad)
+        n_bad = _command_advance(command_advance, twins, advance, (x, cmd, delta, new, th_e, th_e_dot),
+                                 (t, z_ref_k, k, alive, bad, row, sl_c))
         delta = new
         if notify:
             controller.applied(delta)
 
         if lg:
-            for layer, pairs in internal_plan:
-                state = layer.internals()
-                for s, name in pairs:
-                    row[s] = state[name]
-            if dead is not None:
-                row[:, dead] = np.nan
+            _log_internals(row, internal_plan, dead)
         if n_bad:
             dead = record_failures(x, bad, alive, blk.status, blk.t_fail, blk.message, z_ref_k, t + h,
                                    setup.envelope)
@@ -190,6 +175,49 @@ def _loop(setup: Setup, blk: Block) -> None:
                 break
     if logging:
         logs.finish(j + 1)
+
+
+def _pitch_sample(pitch_sample, twins: NumpySteps, args: tuple) -> None:
+    """The pitch-channel sample with the compiled helper, or its numpy twin when it refuses the inputs.
+
+    The compiled helper returns non-zero (or raises ``TypeError``) for a
+    guidance output that is not a float64 array of length ``B``.
+    """
+    try:
+        ok = pitch_sample(*args) == 0
+    except TypeError:  # a plug-in output that is not a float64 array
+        ok = False
+    if not ok:
+        twins.pitch_sample(*args)
+
+
+def _command_advance(command_advance, twins: NumpySteps, advance, command: tuple, rest: tuple) -> int:
+    """Saturate and rate-limit the command, log it and advance the plant; the number of new failures.
+
+    ``command`` is ``(x, cmd, delta, new, th_e, th_e_dot)`` and ``rest``
+    ``(t, z_ref, constants, alive, bad, row, slots)``.  A command the compiled
+    helper refuses goes through numpy, then the kernel's checked advance.
+    """
+    try:
+        n_bad = command_advance(*command, *rest)
+    except TypeError:
+        n_bad = -1
+    if n_bad < 0:  # numpy for this step's command, then the kernel's advance
+        x, cmd, delta, new, th_e, th_e_dot = command
+        t, z_ref_k, k, alive, bad, row, sl_c = rest
+        twins.command(cmd, delta, new, th_e, th_e_dot, k, row, sl_c)
+        n_bad = advance(x, new, t, z_ref_k, k, alive, bad)
+    return n_bad
+
+
+def _log_internals(row: np.ndarray, internal_plan: list, dead: np.ndarray | None) -> None:
+    """Write the logged plug-in internals into this instant's log row; failed runs' values are NaN."""
+    for layer, pairs in internal_plan:
+        state = layer.internals()
+        for s, name in pairs:
+            row[s] = state[name]
+    if dead is not None:
+        row[:, dead] = np.nan
 
 
 def draw_run_major(noise, n: int, out: np.ndarray) -> np.ndarray:

@@ -76,13 +76,13 @@ def time_to_stay_within(t: np.ndarray, err: np.ndarray, tol: float, hold: float 
 
 def final_window(traj: Trajectory) -> np.ndarray:
     """Boolean mask of the logged instants inside the final scoring window."""
-    start = traj.meta["duration"] - traj.meta["final_window"]
+    start = traj.info.duration - traj.info.final_window
     return traj.t >= start - 1e-9
 
 
 def transient_horizon(traj: Trajectory) -> np.ndarray:
     """Mask of instants before the disturbance onset (the whole run without one)."""
-    onset = traj.meta.get("disturbance_onset")
+    onset = traj.info.disturbance_onset
     if onset is None or not math.isfinite(onset):
         return np.ones_like(traj.t, dtype=bool)
     return traj.t < onset
@@ -97,9 +97,9 @@ def compute_metrics(traj: Trajectory) -> pd.DataFrame:
     """The tidy long table of indices: one row per run, signal and metric.
 
     Columns: ``run, seed, status, message, t_fail, signal, metric, unit, value``
-    plus the labels in ``traj.meta`` (plant, guidance, controller, estimator,
+    plus the labels in ``traj.info`` (plant, guidance, controller, estimator,
     scenario), ``verdict``, and one column per extra label the simulation
-    recorded (``simulate(labels=...)``, ``meta["labels"]``).  Diverged runs keep
+    recorded (``simulate(labels=...)``, ``info.labels``).  Diverged runs keep
     their rows with ``NaN`` values.  A trajectory logged without the signals
     the indices need (``log="none"``) gives one status row per run (signal
     ``run``, metric ``status``, value ``NaN``, verdict ``unscored`` or
@@ -109,7 +109,7 @@ def compute_metrics(traj: Trajectory) -> pd.DataFrame:
         unscored = np.where(np.asarray(traj.status) == "ok", "unscored", "diverged")
         return _table(traj, {("run", "status", ""): np.full(traj.batch, np.nan)}, unscored)
     win = final_window(traj)
-    dt_log = traj.meta["h"] * traj.meta["log_every"]
+    dt_log = traj.info.dt_log
     z_err = traj["z"] - traj["z_ref"]
     th_err = traj["theta"] - traj["theta_ref"]
     delta = traj["delta_s"]
@@ -148,9 +148,9 @@ def _table(traj: Trajectory, rows: dict[tuple[str, str, str], np.ndarray],
         columns[name] = np.repeat(np.array([key[i] for key in keys], dtype=object), b)
     columns["value"] = value
     for key in ("plant", "guidance", "controller", "estimator", "scenario"):
-        columns[key] = traj.meta.get(key, "")
+        columns[key] = getattr(traj.info, key)
     columns["verdict"] = np.tile(verdict, k)
-    for key, label in traj.meta.get("labels", {}).items():
+    for key, label in traj.info.labels.items():
         columns[key] = label
     return pd.DataFrame(columns)
 
@@ -182,7 +182,7 @@ def transient_metrics(traj: Trajectory) -> dict[tuple[str, str, str], np.ndarray
         return {key: nan for key in TRANSIENT_KEYS}
     t = traj.t[pre]
     z_err = (traj["z"] - traj["z_ref"])[:, pre]
-    step = traj.meta.get("step_size", 0.0)
+    step = traj.info.step_size
     z_ref = traj["z_ref"][:, pre]
     direction = np.sign(z_ref[:, -1] - z_ref[:, 0]) if z_ref.shape[1] else np.zeros(traj.batch)
     direction = np.where(direction == 0, 1.0, direction)
@@ -232,7 +232,7 @@ def verdicts(traj: Trajectory) -> np.ndarray:
     a standard deviation above 2 cm, else ``offset`` (bounded error that
     neither settles nor swings back within the window).
     """
-    step = traj.meta.get("step_size", 0.0) or 1.0
+    step = traj.info.step_size or 1.0
     win = final_window(traj)
     e = (traj["z"] - traj["z_ref"])[:, win]
     out = np.empty(traj.batch, dtype=object)

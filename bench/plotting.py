@@ -62,11 +62,12 @@ def plot_runs(
     axes[3].legend(loc="best", fontsize=8)
     axes[1].set_title("pitch (solid) and its reference theta_G (dotted)", fontsize=9)
     axes[-1].set_xlabel("time (s)")
-    start = trajs[0].meta["duration"] - trajs[0].meta["final_window"]
+    info = trajs[0].info
+    start = info.duration - info.final_window
     for ax in axes:
-        ax.axvspan(start, trajs[0].meta["duration"], color="0.92", zorder=0)
+        ax.axvspan(start, info.duration, color="0.92", zorder=0)
         ax.grid(alpha=0.3)
-    fig.suptitle(title or f"{trajs[0].meta['plant']}: {trajs[0].meta['scenario']} "
+    fig.suptitle(title or f"{info.plant}: {info.scenario} "
                  "(shaded: scoring window)", fontsize=10)
     fig.tight_layout()
     out = atomic_write(path, lambda p: fig.savefig(p, dpi=110, format="png"))

@@ -8,6 +8,7 @@ on arrays of shape ``(B,)``.  Plug-ins are plain numpy and never import Hydra.
 
 from __future__ import annotations
 
+import copy
 import dataclasses
 import inspect
 from typing import Any, ClassVar
@@ -77,8 +78,6 @@ class ChannelSample:
 class Plugin:
     """Common behaviour: parameter introspection, repr, internal-state logging."""
 
-    #: the registered name, set by the registry (``bench.registry``) when it registers the class
-    name: ClassVar[str] = "?"
     #: whether ``+experiment=matrix`` includes this plug-in (``Registry.matrix_names``)
     in_matrix: ClassVar[bool] = True
     #: numeric hyper-parameters for which a negative value is valid (``bench.testing`` skips
@@ -105,20 +104,26 @@ class Plugin:
         args = ", ".join(f"{k}={v!r}" for k, v in self.get_params().items())
         return f"{type(self).__name__}({args})"
 
-    def label(self) -> str:
-        """Row key such as ``proposed[tf=6]`` built from non-default parameters."""
-        if self.name == "?":  # a plug-in from another package, used before the registries loaded
-            from bench.registry import load_all
+    def changed_params(self) -> list[str]:
+        """``name=value`` for every parameter that differs from its default (the row key's brackets).
 
-            load_all()
+        ``bench.registry.label`` prefixes the registered name: ``proposed[tf=6]``.
+        """
         sig = inspect.signature(type(self).__init__)
-        changed = [
+        return [
             f"{k}={np.asarray(v).tolist() if isinstance(v, np.ndarray) else v}"
             for k, v in self.get_params().items()
             if sig.parameters[k].default is not inspect.Parameter.empty
             and not _same(v, sig.parameters[k].default)
         ]
-        return f"{self.name}[{','.join(changed)}]" if changed else self.name
+
+    def clone(self, **params: Any) -> Plugin:
+        """A fresh, unfitted copy with the same hyper-parameters (as ``sklearn.base.clone``).
+
+        The copy is rebuilt from deep copies of :meth:`get_params`, with
+        ``params`` replacing some of them; no state from :meth:`reset` is carried over.
+        """
+        return type(self)(**copy.deepcopy(self.get_params() | params))
 
     def internals(self) -> dict[str, np.ndarray]:
         """Current internal states, keyed by :attr:`internal_names` (arrays ``(B,)``)."""

@@ -19,6 +19,10 @@ packages until a registry is first asked for its names: :func:`load_all` then
 imports the built-ins and the entry points, once.  A name clash or a plug-in
 that cannot be loaded raises :class:`PluginError` naming the package and the
 entry point.
+
+The registry writes nothing into the classes it holds: it maps names to
+classes and classes back to their one name (:func:`name_of`); a class may be
+registered under one name only.
 """
 
 from __future__ import annotations
@@ -28,7 +32,7 @@ import importlib.util
 from collections.abc import Callable, Iterable, Iterator
 from importlib.metadata import EntryPoint, entry_points
 
-from bench.plugin import Controller, Estimator, Guidance
+from bench.plugin import Controller, Estimator, Guidance, Plugin
 
 #: entry-point group naming a plug-in package's Hydra config package (see ``hydra_plugins``)
 CONF_GROUP = "depthbench.conf"
@@ -66,6 +70,7 @@ class Registry:
         self.base = base
         self._classes: dict[str, type] = {}
         self._origins: dict[str, str] = {}
+        self._names: dict[type, str] = {}
 
     def register(self, name: str) -> Callable[[type], type]:
         """Class decorator adding ``cls`` under ``name`` (the built-ins' way; also works in a notebook)."""
@@ -82,9 +87,13 @@ class Registry:
         if name in self._classes and self._classes[name] is not cls:
             raise PluginError(f"{self.kind} {name!r} of {origin} clashes with the {self.kind} of the same "
                               f"name from {self._origins[name]}; rename one of them")
+        other = self._names.get(cls)
+        if other is not None and other != name:
+            raise PluginError(f"{self.kind} {name!r} of {origin} is the class already registered as "
+                              f"{other!r} ({self._origins[other]}); a class has one name")
         self._classes[name] = cls
         self._origins[name] = origin
-        cls.name = name
+        self._names[cls] = name
 
     def add_entry_points(self, eps: Iterable[EntryPoint]) -> None:
         """Load and register plug-ins from entry points, with a clear error for a broken one."""
@@ -99,6 +108,10 @@ class Registry:
                 raise PluginError(f"{self.kind} plug-in {ep.name!r} of {origin} is {cls!r}, not a subclass "
                                   f"of {self.base.__module__}.{self.base.__name__}")
             self._add(ep.name, cls, origin)
+
+    def name_of(self, cls: type) -> str | None:
+        """The name ``cls`` is registered under here, or ``None`` (subclasses are not their parents)."""
+        return self._names.get(cls)
 
     def names(self) -> list[str]:
         """Sorted registered names (built-ins and installed plug-ins)."""
@@ -180,6 +193,30 @@ def check_config_packages(eps: Iterable[EntryPoint]) -> None:
             raise PluginError(f"config package of {_origin(ep)} cannot be found: {exc}") from None
         if not found:
             raise PluginError(f"config package {ep.value!r} of {_origin(ep)} is not importable")
+
+
+def name_of(plugin: object) -> str:
+    """The registered name of a plug-in class or instance; an unregistered class gives its class name.
+
+    Plug-ins from other packages are loaded first (:func:`load_all`), so a
+    class installed through an entry point has its entry point's name.
+    """
+    cls = plugin if isinstance(plugin, type) else type(plugin)
+    for loaded in (False, True):
+        if loaded:
+            load_all()
+        for reg in REGISTRIES.values():
+            name = reg.name_of(cls)
+            if name is not None:
+                return name
+    return cls.__name__
+
+
+def label(plugin: Plugin) -> str:
+    """Row key of a plug-in instance: its name and non-default parameters, e.g. ``proposed[tf=6]``."""
+    changed = plugin.changed_params()
+    name = name_of(plugin)
+    return f"{name}[{','.join(changed)}]" if changed else name
 
 
 def matrix_list(kind: str) -> str:

@@ -1,13 +1,17 @@
 """The public entry point of the engine: :func:`simulate` and the checks of its arguments.
 
-:func:`simulate` validates its arguments, resets copies of the plug-ins, lays
-out the log store (:mod:`bench.logs`), splits the batch into blocks and runs
-each block's closed loop (:mod:`bench.loop`); runs that leave the
-:class:`~bench.envelope.Envelope` are marked diverged (:mod:`bench.envelope`).
-The result, a :class:`~bench.trajectory.Trajectory`, carries in its ``meta``
-everything :func:`bench.metrics.compute_metrics` needs (the disturbance onset
-included), so ``compute_metrics(simulate(...))`` is the table
-:func:`bench.run` and the command line report.
+:func:`simulate` is :func:`prepare` then :func:`run_prepared`.  :func:`prepare`
+validates the arguments, clones and resets the plug-ins (once: the config
+pipeline, :func:`bench.api.prepare`, checks a configuration with this same
+step and runs what it prepared), splits the batch into blocks and fixes the
+log layout (:mod:`bench.logs`); :func:`run_prepared` runs each block's closed
+loop (:mod:`bench.loop`); runs that leave the :class:`~bench.envelope.Envelope`
+are marked diverged (:mod:`bench.envelope`).  The result, a
+:class:`~bench.trajectory.Trajectory`, carries in its
+:class:`~bench.trajectory.RunInfo` everything
+:func:`bench.metrics.compute_metrics` needs (the disturbance onset included),
+so ``compute_metrics(simulate(...))`` is the table :func:`bench.run` and the
+command line report.
 
 Performance notes (figures in ``docs/performance.md``; ``depthbench-perf``
 reproduces them):
@@ -21,16 +25,19 @@ reproduces them):
 * Plug-ins receive fresh arrays every step (views of one array allocated per
   step), so a plug-in may keep references to its inputs.
 * ``log`` selects signals, ``log_every`` decimates, ``log_dtype`` may halve
-  the memory (:mod:`bench.logs`).
+  the memory (:mod:`bench.logs`).  Log memory is ``itemsize * B *
+  ceil(n_steps / log_every)`` bytes per signal: at ``B = 10000`` over 2400
+  steps the 24 signals of the proposed cascade take 4.6 GB in float64, the 7
+  metric signals 1.3 GB, or 0.67 GB in float32.
 """
 
 from __future__ import annotations
 
-import copy
+import dataclasses
 import math
 import os
 import warnings
-from collections.abc import Iterable, Mapping, Sequence
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
@@ -40,8 +47,9 @@ from bench.logs import LOG_DTYPES, LOG_PRESETS, METRIC_SIGNALS, Logs, select_sig
 from bench.loop import NOISE_CHUNK, Block, Setup, run_block
 from bench.metrics import TABLE_COLUMNS
 from bench.plugin import Controller, Estimator, Guidance
+from bench.registry import label
 from bench.scenario import Scenario
-from bench.trajectory import CORE_SIGNALS, STATUS_OK, Trajectory
+from bench.trajectory import CORE_SIGNALS, STATUS_OK, RunInfo, Trajectory
 from plants.backend import fused_steps
 from plants.disturbances import Ballast, no_disturbance
 from plants.sensors import Sensors
@@ -49,7 +57,7 @@ from plants.steps import StepConstants
 from plants.vertical import VerticalPlane
 
 __all__ = ["BLOCK_MIN_RUNS", "LOG_DTYPES", "LOG_PRESETS", "METRIC_SIGNALS", "NOISE_CHUNK", "Envelope",
-           "available_threads", "check_windows", "simulate"]
+           "Prepared", "available_threads", "check_windows", "prepare", "run_prepared", "simulate"]
 
 BLOCK_MIN_RUNS = 1024
 """Smallest block of runs simulated by its own thread (batches of at least twice this split).
@@ -59,7 +67,8 @@ threads gain (measured in ``docs/performance.md``)."""
 
 
 def check_windows(
-    estimator: Estimator | Sequence[Estimator], controller: Controller, guidance: Guidance
+    estimator: Estimator | Sequence[Estimator], controller: Controller, guidance: Guidance,
+    stacklevel: int = 3,
 ) -> None:
     """Warn when the planning windows break the paper's ordering ``td < tc < tf``.
 
@@ -79,23 +88,19 @@ def check_windows(
             warnings.warn(
                 f"planning windows break td < tc < tf: {n1} = {v1} s is not below {n2} = {v2} s "
                 "(legal, but the layers no longer converge in sequence)",
-                stacklevel=3,
+                stacklevel=stacklevel,
             )
 
 
-def _clone(plugin, runs: slice | None = None, batch: int | None = None):
-    """A fresh, unfitted copy with the same hyper-parameters.
+def _clone(plugin, runs: slice, batch: int):
+    """:meth:`~bench.plugin.Plugin.clone` for the block of runs ``runs`` of a batch of ``batch``.
 
-    With ``runs``, a hyper-parameter given per run (an array of shape
-    ``(batch,)``) is cut to the block of runs ``runs``, so each block's copy
-    gets its own runs' values.
+    A hyper-parameter given per run (an array of shape ``(batch,)``) is cut
+    to the block's runs, so each block's copy gets its own runs' values.
     """
-    clone = copy.deepcopy(plugin)
-    if runs is not None:
-        for name, value in clone.get_params().items():
-            if isinstance(value, np.ndarray) and value.shape == (batch,):
-                setattr(clone, name, value[runs].copy())
-    return clone
+    cut = {name: value[runs] for name, value in plugin.get_params().items()
+           if isinstance(value, np.ndarray) and value.shape == (batch,)}
+    return plugin.clone(**cut)
 
 
 def available_threads() -> int:
@@ -110,6 +115,29 @@ def available_threads() -> int:
         return len(os.sched_getaffinity(0))
     except AttributeError:  # pragma: no cover - not Linux
         return os.cpu_count() or 1
+
+
+@dataclasses.dataclass
+class Prepared:
+    """A simulation ready to run (:func:`prepare`): plug-ins reset, constants and log layout fixed.
+
+    ``layers`` holds each block's reset ``(est_z, est_th, guidance,
+    controller)``; ``bounds`` the blocks' first runs (and the batch size
+    last); ``logged`` maps a layer's index to its logged internals ``[(log
+    row, name), ...]``.  :func:`run_prepared` runs it once.
+    """
+
+    setup: Setup
+    layers: list[tuple[Estimator, Estimator, Guidance, Controller]]
+    bounds: list[int]
+    seeds: np.ndarray
+    sensors: Sensors
+    names: list[str]
+    logged: dict[int, list[tuple[int, str]]]
+    log_dtype: np.dtype
+    t_log: np.ndarray
+    info: RunInfo
+    used: bool = False
 
 
 def simulate(
@@ -128,7 +156,7 @@ def simulate(
     log_dtype=np.float64,
     labels: Mapping[str, str] | None = None,
 ) -> Trajectory:
-    """Simulate ``B`` closed-loop runs at once, one per seed index.
+    """Simulate ``B`` closed-loop runs at once, one per seed index: ``run_prepared(prepare(...))``.
 
     Each control period ``h`` the loop measures (with seeded noise), estimates
     the depth error and its rate, computes the guidance's pitch reference,
@@ -141,7 +169,7 @@ def simulate(
     plant : VerticalPlane
         The shared vehicle model.
     guidance, controller : Guidance, Controller
-        Plug-in instances (reset here; the caller's objects are not modified).
+        Plug-in instances (cloned and reset; the caller's objects are not modified).
     estimator : Estimator or (Estimator, Estimator)
         One estimator cloned for the depth and pitch channels, or a pair.
     scenario : Scenario
@@ -169,31 +197,99 @@ def simulate(
         Storage type of the logs; ``float32`` halves their memory (values are
         computed in float64 and rounded when stored, a relative 6e-8).
     labels : mapping of str to str, optional
-        Extra row labels of this run (for example ``{"gains": "tuned"}``),
-        recorded in ``meta["labels"]``; :func:`bench.metrics.compute_metrics`
-        adds one column per label.  A name may not be one of
-        :data:`bench.metrics.TABLE_COLUMNS`.
+        Extra row labels (for example ``{"gains": "tuned"}``), recorded in
+        ``info.labels``; :func:`bench.metrics.compute_metrics` adds one column
+        per label.  A name may not be one of :data:`bench.metrics.TABLE_COLUMNS`.
 
     Returns
     -------
     Trajectory
         Logged signals (``(B, n)`` arrays: views of one time-major store, so
-        Fortran-ordered), per-run status, message and failure time.
-
-    Notes
-    -----
-    Log memory is ``itemsize * B * ceil(n_steps / log_every)`` bytes per
-    signal: at ``B = 10000`` over 2400 steps the 24 signals of the proposed
-    cascade take 4.6 GB in float64, the 7 metric signals 1.3 GB, or 0.67 GB
-    in float32.  Batches of at least ``2 * BLOCK_MIN_RUNS`` runs are simulated
-    as blocks in threads (see the module notes); each block gets its own
-    copies of the plug-ins, reset for its number of runs.
+        Fortran-ordered), per-run status, message and failure time, and the
+        :class:`~bench.trajectory.RunInfo`.  Memory: see the module notes.
     """
+    return run_prepared(prepare(plant, guidance, controller, estimator, scenario, sensors, disturbance, seeds,
+                                h, log_every, envelope, log, log_dtype, labels, stacklevel=3))
+
+
+def prepare(
+    plant: VerticalPlane,
+    guidance: Guidance,
+    controller: Controller,
+    estimator: Estimator | tuple[Estimator, Estimator],
+    scenario: Scenario,
+    sensors: Sensors | None = None,
+    disturbance: Ballast | None = None,
+    seeds: int | Iterable[int] = 10,
+    h: float = 0.05,
+    log_every: int = 1,
+    envelope: Envelope | None = None,
+    log: str | Iterable[str] | None = None,
+    log_dtype=np.float64,
+    labels: Mapping[str, str] | None = None,
+    stacklevel: int = 2,
+    on_reset_error: Callable[[str, Exception], Exception] | None = None,
+    own: bool = False,
+) -> Prepared:
+    """Check the arguments of :func:`simulate`, clone and reset the plug-ins once, lay out the run.
+
+    The arguments are :func:`simulate`'s; ``stacklevel`` points the
+    planning-window warning at the caller's caller.  A plug-in's own check
+    in ``reset`` raises here, before anything runs: its ``ValueError``,
+    ``TypeError`` or ``FileNotFoundError`` as it is, or
+    ``on_reset_error(role, exc)`` (``role``: ``"guidance"``, ``"controller"``
+    or ``"estimator"``) when given; :func:`bench.api.prepare` makes it a
+    usage error naming the group.  With ``own=True`` the plug-ins are the
+    caller's to use up: a batch of one block resets them in place instead
+    of clones (the config pipeline's, built for this run alone).
+    """
+    log_every, log_dtype, labels, seeds = _checked_arguments(h, log_every, log_dtype, labels, seeds)
+    sensors = Sensors() if sensors is None else sensors
+    disturbance = no_disturbance() if disturbance is None else disturbance
+    envelope = Envelope() if envelope is None else envelope
+    n_sub = plant.substeps(h)
+    n_steps = round(scenario.duration / h)
+    if n_steps < 1:
+        raise ValueError(f"scenario duration {scenario.duration} s is shorter than h = {h} s")
+    kernel = plant.kernel()
+    fused = fused_steps(kernel)
+    bounds = _block_bounds(len(seeds), fused is not None)
+    pair = estimator if isinstance(estimator, Sequence) else (estimator, estimator)
+    layers = _reset_blocks((*pair, guidance, controller), plant, h, bounds, stacklevel + 1, on_reset_error,
+                           in_place=own and len(bounds) == 2)
+
+    dvec = disturbance.pack(plant.params)
+    x0, delta0 = plant.trim(scenario.z0)
+    t_grid = h * np.arange(n_steps)
+    z_ref_all, z_ref_dot_all = scenario.reference(t_grid)
+    rate = plant.rate_limit_deg
+    constants = StepConstants(
+        u=float(plant.u), h=float(h), n_sub=int(n_sub), delta_max=float(plant.delta_max),
+        rate_step=math.inf if rate is None else math.radians(rate) * h,
+        max_pitch=envelope.max_pitch, max_err=float(envelope.max_depth_error),
+        p=np.ascontiguousarray(plant.p, dtype=np.float64), d=np.ascontiguousarray(dvec, dtype=np.float64))
+    setup = Setup(kernel, fused, envelope, constants, n_steps, log_every, x0, delta0, z_ref_all.tolist(),
+                  z_ref_dot_all.tolist())
+    names, logged = _log_layout(log, layers[0])
+    estimators = [label(e) for e in pair]
+    info = RunInfo(
+        plant=plant.params.name, guidance=label(guidance), controller=label(controller),  # every run's values
+        estimator=estimators[0] if estimators[0] == estimators[1] else "+".join(estimators),
+        scenario=scenario.name, h=h, dt=plant.dt, log_every=log_every, duration=scenario.duration,
+        final_window=scenario.final_window, step_size=scenario.step_size(), trim_delta=delta0, u=plant.u,
+        disturbance_vector=tuple(dvec.tolist()),
+        disturbance_onset=float(dvec[0]) if dvec[2] > 0 else None,  # no water: no onset
+        labels=labels)
+    t_log = t_grid[::log_every]
+    return Prepared(setup, layers, bounds, seeds, sensors, names, logged, log_dtype, t_log, info)
+
+
+def _checked_arguments(h, log_every, log_dtype, labels, seeds) -> tuple[int, np.dtype, dict, np.ndarray]:
+    """Check and normalise these arguments of :func:`simulate`; a ``ValueError`` names a wrong one."""
     if not (isinstance(h, (int, float)) and math.isfinite(h) and h > 0):
         raise ValueError(f"control period h must be a positive number of seconds, got {h!r}")
     if int(log_every) != log_every or log_every < 1:
         raise ValueError(f"log_every must be a positive integer, got {log_every!r}")
-    log_every = int(log_every)
     try:
         log_dtype = np.dtype(log_dtype)
     except TypeError:
@@ -208,102 +304,99 @@ def simulate(
     seeds = np.arange(seeds) if isinstance(seeds, (int, np.integer)) else np.asarray(list(seeds))
     if seeds.ndim != 1 or len(seeds) == 0:
         raise ValueError("seeds must be a positive count or a non-empty sequence of integers")
-    sensors = Sensors() if sensors is None else sensors
-    disturbance = no_disturbance() if disturbance is None else disturbance
-    envelope = Envelope() if envelope is None else envelope
-    n_sub = plant.substeps(h)
-    n_steps = round(scenario.duration / h)
-    if n_steps < 1:
-        raise ValueError(f"scenario duration {scenario.duration} s is shorter than h = {h} s")
-    batch = len(seeds)
+    return int(log_every), log_dtype, labels, seeds
 
-    kernel = plant.kernel()
-    fused = fused_steps(kernel)
-    n_blocks = 1
-    if fused is not None:
-        n_blocks = max(1, min(available_threads(), batch // BLOCK_MIN_RUNS))
-    bounds = [batch * i // n_blocks for i in range(n_blocks + 1)]
 
-    pair = estimator if isinstance(estimator, Sequence) else (estimator, estimator)
+def _block_bounds(batch: int, compiled: bool) -> list[int]:
+    """First run of each block and the batch size last (one block unless compiled and large)."""
+    n_blocks = max(1, min(available_threads(), batch // BLOCK_MIN_RUNS)) if compiled else 1
+    return [batch * i // n_blocks for i in range(n_blocks + 1)]
+
+
+ROLES = ("estimator", "estimator", "guidance", "controller")
+"""The role of each layer of a block, ``(est_z, est_th, guidance, controller)``."""
+
+
+def _reset_blocks(plugins: tuple, plant: VerticalPlane, h: float, bounds: list[int], stacklevel: int,
+                  on_error: Callable[[str, Exception], Exception] | None, in_place: bool) -> list[tuple]:
+    """Each block's clones of ``(est_z, est_th, guidance, controller)``, reset for its runs.
+
+    ``in_place`` (one block) resets the plug-ins themselves, cloning only an
+    estimator that serves both channels.  The planning windows are checked
+    on block 0's reset layers; the other blocks' resets repeat block 0's and
+    keep their warnings quiet.
+    """
+    batch = bounds[-1]
     layers = []
-    for i in range(n_blocks):
-        runs = slice(bounds[i], bounds[i + 1])
-        est_z, est_th = _clone(pair[0], runs, batch), _clone(pair[1], runs, batch)
-        guid, ctrl = _clone(guidance, runs, batch), _clone(controller, runs, batch)
-        if i == 0:
-            check_windows((est_z, est_th), ctrl, guid)
-        n = bounds[i + 1] - bounds[i]
+    for i, (lo, hi) in enumerate(zip(bounds[:-1], bounds[1:], strict=True)):
+        if in_place:
+            est_z, est_th, guidance, controller = plugins
+            clones = (est_z, est_th.clone() if est_th is est_z else est_th, guidance, controller)
+        else:
+            clones = tuple(_clone(p, slice(lo, hi), batch) for p in plugins)
         with warnings.catch_warnings():
-            if i > 0:  # the same resets as block 0's: do not repeat its warnings
+            if i > 0:
                 warnings.simplefilter("ignore")
-            for layer in (est_z, est_th, guid, ctrl):
-                layer.reset(plant, h, n)
-        layers.append((est_z, est_th, guid, ctrl))
+            for role, layer in zip(ROLES, clones, strict=True):
+                try:
+                    layer.reset(plant, h, hi - lo)
+                except (ValueError, TypeError, FileNotFoundError) as exc:
+                    if on_error is None:
+                        raise
+                    raise on_error(role, exc) from exc
+        if i == 0:
+            check_windows(clones[:2], clones[3], clones[2], stacklevel=stacklevel + 1)
+        layers.append(clones)
+    return layers
 
-    dvec = disturbance.pack(plant.params)
-    x0, delta0 = plant.trim(scenario.z0)
-    t_grid = h * np.arange(n_steps)
-    z_ref_all, z_ref_dot_all = scenario.reference(t_grid)
-    rate = plant.rate_limit_deg
-    constants = StepConstants(
-        u=float(plant.u), h=float(h), n_sub=int(n_sub), delta_max=float(plant.delta_max),
-        rate_step=math.inf if rate is None else math.radians(rate) * h,
-        max_pitch=envelope.max_pitch, max_err=float(envelope.max_depth_error),
-        p=np.ascontiguousarray(plant.p, dtype=np.float64), d=np.ascontiguousarray(dvec, dtype=np.float64))
-    setup = Setup(kernel, fused, envelope, constants, n_steps, log_every, x0, delta0, z_ref_all.tolist(),
-                  z_ref_dot_all.tolist())
 
-    n_log = (n_steps + log_every - 1) // log_every
+def _log_layout(log, first: tuple) -> tuple[list[str], dict[int, list[tuple[int, str]]]]:
+    """The logged signal names and, per layer index, its logged internals ``[(log row, name), ...]``."""
     prefixed = (("guidance", 2), ("controller", 3), ("est_depth", 0), ("est_pitch", 1))
     internal_keys = [(f"{prefix}.{name}", index, name) for prefix, index in prefixed
-                     for name in layers[0][index].internal_names]
+                     for name in first[index].internal_names]
     names = select_signals(log, list(CORE_SIGNALS) + [key for key, _, _ in internal_keys])
-    store = np.empty((len(names), n_log, batch), dtype=log_dtype)  # time-major: bench.logs
-    signals = {name: store[i].T for i, name in enumerate(names)}
     row_of = {name: i for i, name in enumerate(names)}
-    logged: dict[int, list] = {}  # layer index -> [(log row, internal name), ...] (same in every block)
+    logged: dict[int, list[tuple[int, str]]] = {}  # the same in every block
     for key, index, name in internal_keys:
         if key in row_of:
             logged.setdefault(index, []).append((row_of[key], name))
+    return names, logged
 
+
+def run_prepared(prep: Prepared) -> Trajectory:
+    """Run a :class:`Prepared` simulation (once: its plug-ins' state is used up) and return the trajectory."""
+    if prep.used:
+        raise RuntimeError("this prepared simulation has already run; prepare it again")
+    prep.used = True
+    seeds, bounds, setup = prep.seeds, prep.bounds, prep.setup
+    batch = len(seeds)
+    n_log = (setup.n_steps + setup.log_every - 1) // setup.log_every
+    store = np.empty((len(prep.names), n_log, batch), dtype=prep.log_dtype)  # time-major: bench.logs
     status = np.full(batch, STATUS_OK, dtype=object)
     t_fail = np.full(batch, np.nan)
     blocks = []
     for i, (lo, hi) in enumerate(zip(bounds[:-1], bounds[1:], strict=True)):
-        plan = [(layers[i][index], pairs) for index, pairs in logged.items()]
-        blocks.append(Block(lo, hi, *layers[i], sensors.stream(seeds[lo:hi]), Logs(store[:, :, lo:hi], names),
-                            plan, status[lo:hi], t_fail[lo:hi], ["stayed within the envelope"] * (hi - lo)))
+        plan = [(prep.layers[i][index], pairs) for index, pairs in prep.logged.items()]
+        blocks.append(Block(lo, hi, *prep.layers[i], prep.sensors.stream(seeds[lo:hi]),
+                            Logs(store[:, :, lo:hi], prep.names), plan, status[lo:hi], t_fail[lo:hi],
+                            ["stayed within the envelope"] * (hi - lo)))
+    _run_blocks(setup, blocks)
+    message = [m for blk in blocks for m in blk.message]
+    signals = {name: store[i].T for i, name in enumerate(prep.names)}
+    return Trajectory(prep.t_log, signals, seeds, status.astype(str), message, t_fail, prep.info)
 
+
+def _run_blocks(setup: Setup, blocks: list[Block]) -> None:
+    """Run the blocks, in threads when there are several (an error in one stops the others)."""
     if len(blocks) == 1:
         run_block(setup, blocks[0])
-    else:
-        with ThreadPoolExecutor(max_workers=len(blocks)) as pool:
-            futures = [pool.submit(run_block, setup, blk) for blk in blocks]
-            try:
-                for future in futures:
-                    future.result()
-            except BaseException:  # an error in one block or an interrupt: stop the others
-                setup.stop.set()
-                raise
-    message = [m for blk in blocks for m in blk.message]
-
-    meta = {
-        "plant": plant.params.name,
-        "guidance": guidance.label(),  # the caller's plug-ins: every run's parameters
-        "controller": controller.label(),
-        "estimator": pair[0].label(),
-        "scenario": scenario.name,
-        "h": h,
-        "dt": plant.dt,
-        "log_every": log_every,
-        "duration": scenario.duration,
-        "final_window": scenario.final_window,
-        "step_size": scenario.step_size(),
-        "trim_delta": delta0,
-        "u": plant.u,
-        "disturbance_vector": dvec.tolist(),
-        "disturbance_onset": float(dvec[0]) if dvec[2] > 0 else None,  # no water: no onset
-        "labels": labels,
-    }
-    t_log = t_grid[::log_every]
-    return Trajectory(t_log, signals, seeds, status.astype(str), message, t_fail, meta)
+        return
+    with ThreadPoolExecutor(max_workers=len(blocks)) as pool:
+        futures = [pool.submit(run_block, setup, blk) for blk in blocks]
+        try:
+            for future in futures:
+                future.result()
+        except BaseException:  # an error in one block or an interrupt: stop the others
+            setup.stop.set()
+            raise

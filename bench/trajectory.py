@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import dataclasses
+import math
+from collections.abc import Mapping
 from typing import Any
 
 import numpy as np
@@ -25,6 +27,78 @@ STATUS_OK = "ok"
 STATUS_DIVERGED = "diverged"
 
 
+@dataclasses.dataclass(frozen=True)
+class RunInfo:
+    """What a batch of runs was: its labels and the settings the metrics and figures read.
+
+    Attributes
+    ----------
+    plant, scenario : str
+        Names of the parameter set and the scenario.
+    guidance, controller : str
+        Row keys of the plug-ins (``bench.registry.label``: ``proposed[tf=6]``).
+    estimator : str
+        Row key of the estimator; ``depth+pitch`` when the two channels' differ.
+    h, dt : float
+        Control period and RK4 sub-step (s).
+    log_every : int
+        Logged every ``log_every``-th control instant.
+    duration, final_window : float
+        Run length and final scoring window (s).
+    step_size : float
+        Size of the reference's depth step (m), ``0`` without one.
+    trim_delta, u : float
+        Trim elevator (rad) and forward speed (m/s).
+    disturbance_vector : tuple of float
+        The disturbance's packed parameters (``Ballast.pack``).
+    disturbance_onset : float or None
+        When the ballast water starts to act (s); ``None`` without water.
+    labels : mapping of str to str
+        Extra row labels (``simulate(labels=...)``, e.g. ``{"gains": "tuned"}``).
+    engine : str
+        ``"depthbench"``, or ``"reference"`` for the plain loop of ``benchmarks/reference.py``.
+    """
+
+    plant: str = ""
+    guidance: str = ""
+    controller: str = ""
+    estimator: str = ""
+    scenario: str = ""
+    h: float = math.nan
+    dt: float = math.nan
+    log_every: int = 1
+    duration: float = math.nan
+    final_window: float = math.nan
+    step_size: float = 0.0
+    trim_delta: float = math.nan
+    u: float = math.nan
+    disturbance_vector: tuple[float, ...] = ()
+    disturbance_onset: float | None = None
+    labels: Mapping[str, str] = dataclasses.field(default_factory=dict)
+    engine: str = "depthbench"
+
+    @property
+    def dt_log(self) -> float:
+        """Time between logged instants (s): ``h * log_every``."""
+        return self.h * self.log_every
+
+    def to_dict(self) -> dict[str, Any]:
+        """Plain JSON-ready values (``meta.json`` of a job)."""
+        out = dataclasses.asdict(self)
+        out["disturbance_vector"] = list(self.disturbance_vector)
+        out["labels"] = dict(self.labels)
+        return out
+
+    @classmethod
+    def from_dict(cls, data: Mapping[str, Any]) -> RunInfo:
+        """Read :meth:`to_dict`'s values back (keys it does not know are left out)."""
+        names = {f.name for f in dataclasses.fields(cls)}
+        values = {k: v for k, v in data.items() if k in names}
+        if "disturbance_vector" in values:
+            values["disturbance_vector"] = tuple(values["disturbance_vector"] or ())
+        return cls(**values)
+
+
 @dataclasses.dataclass
 class Trajectory:
     """Logged closed-loop signals of ``B`` runs, like SciPy's ``OdeResult``.
@@ -43,9 +117,9 @@ class Trajectory:
         Human-readable reason per run.
     t_fail : ndarray, shape (B,)
         Time of divergence (s), ``NaN`` for runs that stayed sane.
-    meta : dict
-        Labels and settings (plant, guidance, controller, estimator, scenario,
-        ``h``, ``dt``, ``log_every``, ``final_window``, ``duration``).
+    info : RunInfo
+        Labels and settings (plant, plug-ins, scenario, ``h``, ``log_every``,
+        scoring window, disturbance onset, ...).
     """
 
     t: np.ndarray
@@ -54,7 +128,7 @@ class Trajectory:
     status: np.ndarray
     message: list[str]
     t_fail: np.ndarray
-    meta: dict[str, Any]
+    info: RunInfo
 
     @property
     def batch(self) -> int:
@@ -84,7 +158,7 @@ class Trajectory:
             status=self.status[sl],
             message=self.message[sl],
             t_fail=self.t_fail[sl],
-            meta=dict(self.meta),
+            info=self.info,
         )
 
     def to_frame(self) -> pd.DataFrame:

@@ -98,7 +98,7 @@ def replay_check(traj, plant) -> tuple[float, float, float]:
         End of that stretch (s).
     """
     x0 = np.array([traj["w"][0, 0], traj["q"][0, 0], traj["z"][0, 0], traj["theta"][0, 0]])
-    dist = np.asarray(traj.meta["disturbance_vector"], float)
+    dist = np.asarray(traj.info.disturbance_vector, float)
     ref = integrate_independent(plant.params, x0, traj.t, traj["delta_s"][0], dist)
     diff = np.abs(traj["z"][0] - ref[2])
     n = smooth_horizon(traj.t, ref)

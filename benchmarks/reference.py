@@ -33,8 +33,9 @@ from collections.abc import Iterable, Sequence
 
 import numpy as np
 
+from bench.registry import label
 from bench.scenario import Scenario
-from bench.trajectory import CORE_SIGNALS, STATUS_DIVERGED, STATUS_OK, Trajectory
+from bench.trajectory import CORE_SIGNALS, STATUS_DIVERGED, STATUS_OK, RunInfo, Trajectory
 from plants.disturbances import Ballast, no_disturbance
 from plants.params import G
 from plants.sensors import Sensors
@@ -282,13 +283,12 @@ def simulate_reference(
             col = logs[name]
             signals[name][b, :len(col)] = col
         runs.append(outcome)
-    meta = {"plant": plant.params.name, "guidance": guidance.label(), "controller": controller.label(),
-            "estimator": est_z.label(), "scenario": scenario.name, "h": h, "dt": plant.dt,
-            "log_every": log_every, "duration": scenario.duration, "final_window": scenario.final_window,
-            "step_size": scenario.step_size(), "trim_delta": float(delta0), "u": plant.u,
-            "engine": "reference"}
+    info = RunInfo(plant=plant.params.name, guidance=label(guidance), controller=label(controller),
+                   estimator=label(est_z), scenario=scenario.name, h=h, dt=plant.dt, log_every=log_every,
+                   duration=scenario.duration, final_window=scenario.final_window,
+                   step_size=scenario.step_size(), trim_delta=float(delta0), u=plant.u, engine="reference")
     return Trajectory(t_grid[::log_every], signals, np.asarray(seeds), np.array([r[0] for r in runs]),
-                      [r[1] for r in runs], np.array([r[2] for r in runs]), meta)
+                      [r[1] for r in runs], np.array([r[2] for r in runs]), info)
 
 
 def _run(plant, model, guidance, controller, est_z, est_th, envelope, state, delta0,

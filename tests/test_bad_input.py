@@ -182,7 +182,7 @@ def test_unknown_registry_name_lists_valid_ones(registry, kind, known):
     for name in registry.names():
         assert repr(name) in message
     assert known in registry.names() and repr(known) in message
-    assert registry.get(known).name == known  # a valid name resolves
+    assert registry.name_of(registry.get(known)) == known  # a valid name resolves
     with pytest.raises(ValueError, match=rf"unknown {kind}"):
         registry.get(None)
 

@@ -19,7 +19,7 @@ from omegaconf import OmegaConf
 
 import plants
 from bench.plugin import Observation
-from bench.registry import CONTROLLERS, ESTIMATORS, GUIDANCE
+from bench.registry import CONTROLLERS, ESTIMATORS, GUIDANCE, name_of
 from bench.scenario import Scenario
 from bench.simulate import simulate
 from bench.testing import N_STEPS, H, check_plugin, config_file, default_plant, drive, synthetic_inputs
@@ -73,7 +73,7 @@ def test_builds_from_config(group, name):
     obj = build(group, name)
     cls = GROUPS[group].get(name)
     assert type(obj) is cls
-    assert obj.name == name
+    assert name_of(obj) == name
     cfg = OmegaConf.to_container(OmegaConf.load(path))
     keys = set(cfg) - {"_target_"}
     assert keys == set(cls.param_names()), "the config must list every hyper-parameter"

@@ -16,7 +16,7 @@ from bench.metrics import (
     time_to_stay_within,
     verdicts,
 )
-from bench.trajectory import CORE_SIGNALS, Trajectory
+from bench.trajectory import CORE_SIGNALS, RunInfo, Trajectory
 
 
 def make_traj(z_err_cm, delta_deg, status=("ok",), duration=10.0, window=5.0, h=1.0):
@@ -30,9 +30,9 @@ def make_traj(z_err_cm, delta_deg, status=("ok",), duration=10.0, window=5.0, h=
     sig["z"][:, : n - len(z_err_cm)] = 2.0
     sig["delta_s"][:, n - len(delta_deg):] = np.radians(delta_deg)
     sig["theta"][:, n - len(z_err_cm):] = np.radians(np.asarray(z_err_cm))  # pitch error in deg = cm
-    meta = {"duration": duration, "final_window": window, "h": h, "log_every": 1, "step_size": 2.0,
-            "plant": "p", "guidance": "g", "controller": "c", "estimator": "e", "scenario": "s"}
-    return Trajectory(t, sig, np.arange(b), np.array(status), ["m"] * b, np.full(b, np.nan), meta)
+    info = RunInfo(duration=duration, final_window=window, h=h, log_every=1, step_size=2.0,
+                   plant="p", guidance="g", controller="c", estimator="e", scenario="s")
+    return Trajectory(t, sig, np.arange(b), np.array(status), ["m"] * b, np.full(b, np.nan), info)
 
 
 def value(table, signal, metric, run=0):

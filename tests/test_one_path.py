@@ -7,6 +7,8 @@ adds only the ``job`` column): no field is patched in after the simulation.
 
 from __future__ import annotations
 
+import dataclasses
+
 import pandas as pd
 import pytest
 from _support import cli
@@ -26,7 +28,7 @@ def default_job_by_hand():
                     parts["scenario"], sensors=parts["sensors"], disturbance=parts["disturbance"],
                     seeds=range(cfg.seeds), h=cfg.h, log_every=cfg.log_every, envelope=parts["envelope"],
                     log=cfg.log, labels={"gains": parts["gains"]})
-    assert traj.meta["disturbance_onset"] == parts["disturbance"].onset  # recorded by simulate itself
+    assert traj.info.disturbance_onset == parts["disturbance"].onset  # recorded by simulate itself
     return traj, compute_metrics(traj)
 
 
@@ -40,19 +42,19 @@ def test_compute_metrics_of_simulate_equals_run_and_the_cli(tmp_path):
     assert set(written["job"]) == {"default"}
     assert_frame_equal(direct, written.drop(columns="job"), check_exact=True)
     # the onset matters: without it the transient indices are judged over the whole run
-    traj.meta["disturbance_onset"] = None
+    traj.info = dataclasses.replace(traj.info, disturbance_onset=None)
     assert not compute_metrics(traj).equals(direct)
 
 
 def test_onset_is_none_without_water():
     traj, _ = bench.run(disturbance="none", seeds=1, overrides=["scenario.duration=12",
                                                                 "scenario.final_window=6"])
-    assert traj.meta["disturbance_onset"] is None
-    assert traj.meta["disturbance_vector"][2] == 0.0
+    assert traj.info.disturbance_onset is None
+    assert traj.info.disturbance_vector[2] == 0.0
 
 
 def test_labels_recorded_by_simulate_become_columns():
-    """A label of the run (e.g. the gain set) goes through simulate's meta, not a patch of the table."""
+    """A label of the run (e.g. the gain set) goes through simulate's run info, not a patch of the table."""
     from bench.scenario import Scenario
     from controllers.proposed import ProposedController
     from estimators.truth import Truth
@@ -65,7 +67,7 @@ def test_labels_recorded_by_simulate_become_columns():
             Scenario(duration=4.0, final_window=2.0))
     traj = simulate(*args, sensors=Sensors(ideal=True), seeds=2, labels={"gains": "tuned"})
     table = compute_metrics(traj)
-    assert traj.meta["labels"] == {"gains": "tuned"} and set(table["gains"]) == {"tuned"}
+    assert traj.info.labels == {"gains": "tuned"} and set(table["gains"]) == {"tuned"}
     assert list(table.columns)[-1] == "gains"
     with pytest.raises(ValueError, match=r"labels \['plant'\] would overwrite metrics table columns"):
         simulate(*args, seeds=1, labels={"plant": "x"})

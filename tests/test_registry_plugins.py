@@ -115,7 +115,7 @@ def test_an_entry_point_registers_its_class_under_its_name(tmp_path, monkeypatch
     reg = fresh_controllers()
     reg.add_entry_points(eps_of("fake-plugin", reg.group))
     cls = reg.get("fake")
-    assert cls.__module__ == "fakectl.law" and cls.name == "fake"
+    assert cls.__module__ == "fakectl.law" and reg.name_of(cls) == "fake"
     assert reg.origin("fake") == ("package 'fake-plugin' (entry point 'fake = fakectl.law:Gain' in group "
                                   "'depthbench.controllers')")
 

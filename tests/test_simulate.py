@@ -193,7 +193,7 @@ def test_log_every_decimation(plant, log_every):
     n_log = -(-N_STEPS // log_every)
     assert tr.t.shape == (n_log,)
     np.testing.assert_allclose(tr.t, H * log_every * np.arange(n_log), rtol=0, atol=1e-9)
-    assert tr.meta["log_every"] == log_every
+    assert tr.info.log_every == log_every
     for key, value in tr.signals.items():
         assert value.shape == (2, n_log), key
         if full is not None:

@@ -16,7 +16,7 @@ import bench
 from bench.api import compose_config
 from bench.gains import TUNED_DIR, load_tuned, tuned_path
 from bench.registry import CONTROLLERS, GUIDANCE
-from bench.trajectory import Trajectory
+from bench.trajectory import RunInfo, Trajectory
 from bench.tune import cost
 from bench.tune.cli import PLANTS, main, matrix_pairs
 from bench.tune.search import Problem, tune
@@ -73,7 +73,7 @@ def _traj(z_err, delta, status=("ok",)):
     sig = {"z": np.asarray(z_err, float) + 2.0, "z_ref": np.full((len(z_err), n), 2.0),
            "delta_s": np.asarray(delta, float)}
     return Trajectory(0.05 * np.arange(n), sig, np.arange(len(z_err)), np.array(status), [""] * len(z_err),
-                      np.full(len(z_err), np.nan), {"h": 0.05, "log_every": 1})
+                      np.full(len(z_err), np.nan), RunInfo(h=0.05, log_every=1))
 
 
 def test_cost_terms():
@@ -160,9 +160,9 @@ def test_run_records_the_gain_set():
     traj, table = bench.run(guidance="alos", controller="adrc", gains="tuned", seeds=1,
                             overrides=["scenario.duration=10", "scenario.final_window=5",
                                                        "disturbance=none"])
-    assert traj.meta["gains"] == "tuned" and set(table["gains"]) == {"tuned"}
+    assert traj.info.labels["gains"] == "tuned" and set(table["gains"]) == {"tuned"}
     wc = load_tuned(tuned_path("remus100", "alos", "adrc"))["controller"]["wc"]
-    assert f"wc={wc}" in traj.meta["controller"]
+    assert f"wc={wc}" in traj.info.controller
 
 
 def test_cli_sweep_over_gain_sets(tmp_path):
@@ -170,7 +170,7 @@ def test_cli_sweep_over_gain_sets(tmp_path):
          "scenario.duration=2", "scenario.final_window=1", "disturbance=none", f"results_dir={tmp_path}"],
         ROOT)
     metas = sorted((tmp_path / "multirun").glob("*/*/meta.json"))
-    assert [json.loads(m.read_text())["gains"] for m in metas] == ["paper", "tuned"]
+    assert [json.loads(m.read_text())["labels"]["gains"] for m in metas] == ["paper", "tuned"]
     resolved = yaml.safe_load((metas[1].parent / "config_resolved.yaml").read_text())
     wc = load_tuned(tuned_path("remus100", "alos", "adrc"))["controller"]["wc"]
     assert resolved["controller"]["wc"] == wc

@@ -33,7 +33,7 @@ import pandas as pd  # noqa: E402
 import scikit_posthocs as sp  # noqa: E402
 from omegaconf import OmegaConf  # noqa: E402
 
-from bench.api import build, compose_config, execute  # noqa: E402
+from bench.api import compose_config, execute, prepare  # noqa: E402
 from bench.claims import stats  # noqa: E402
 from bench.claims.schema import (  # noqa: E402
     FLAG,
@@ -100,12 +100,12 @@ def _run_config(overrides: list[str], seeds: int, cache: Path | None) -> pd.Data
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", UserWarning)  # trim and td < tc < tf notes: the claims are the point
         try:
-            parts = build(cfg)
+            job = prepare(cfg, seeds=range(seeds), log="metrics")
         except Exception as exc:  # plug-ins reject impossible parameters with ValueError and others
             raise Unavailable(f"cannot build {' '.join(overrides)}: {exc}") from None
-        traj, table = execute(parts, seeds=range(seeds), h=cfg.h, log_every=cfg.log_every, log="metrics")
-    onset = traj.meta.get("disturbance_onset")
-    table["horizon"] = onset if onset is not None and math.isfinite(onset) else traj.meta["duration"]
+        traj, table = execute(job)
+    onset = traj.info.disturbance_onset
+    table["horizon"] = onset if onset is not None and math.isfinite(onset) else traj.info.duration
     if path is not None:
         write_table(table, path.with_suffix(""), csv=False)
     return table

@@ -57,7 +57,7 @@ def describe() -> dict[str, object]:
 
 def run_costs(traj: Trajectory, delta_max: float) -> np.ndarray:
     """Cost ``J`` of every run of a trajectory logged with at least :data:`SIGNALS` (shape ``(B,)``)."""
-    h = traj.meta["h"] * traj.meta["log_every"]
+    h = traj.info.dt_log
     err = np.abs(traj["z"] - traj["z_ref"]).mean(axis=1)
     delta = traj["delta_s"]
     rate = np.abs(np.diff(delta, axis=1)).sum(axis=1) / (delta.shape[1] * h)

@@ -12,7 +12,7 @@ sweeper's.  Its configuration is ``conf/hydra/sweeper/depthbench.yaml``,
 selected in ``conf/config.yaml``.
 
 On top of the basic sweeper, it checks every job's configuration with
-:func:`bench.config_check.check_config` before the first job starts (a usage
+:func:`bench.api.check_config` before the first job starts (a usage
 error stops the sweep with nothing run, and removes the sweep folder if the
 sweep made it and it holds nothing else), writes the list of the sweep's jobs
 to ``jobs.json`` (so that aggregation reads only this sweep's jobs), and shows
@@ -164,10 +164,11 @@ class DepthbenchSweeper(BasicSweeper):
         """Compose and check every job of the batch before any runs, and keep the configurations.
 
         Composition errors are Hydra's; a job whose configuration is refused by
-        :func:`bench.config_check.check_config` raises its ``ConfigError``,
+        :func:`bench.api.check_config` raises its ``ConfigError``,
         naming the job.
         """
-        from bench.config_check import ConfigError, check_config
+        from bench.api import check_config
+        from bench.config_check import ConfigError
 
         assert self.precomposed is not None and self.config is not None
         self.precomposed.clear()
