@@ -77,7 +77,10 @@ def apply_gain_set(cfg: DictConfig, overrides: Sequence[str] = ()) -> DictConfig
     ``paper`` changes nothing.  ``tuned`` sets the guidance and controller
     parameters of ``conf/gains/tuned/<plant>/<guidance>-<controller>.yaml``,
     except the keys in ``overrides`` (explicit overrides win), and records
-    the file and its provenance under ``gain_set``.  Applying it twice gives
+    the file, its kind (front selection or single-cost set) and its provenance under
+    ``gain_set``.  With ``tuned_effort=L`` (deg/s) the set is the point of the pair's
+    tracking-effort front (``conf/gains/fronts/``) that :func:`bench.tune.selection.select`
+    picks at level ``L`` instead of the committed file.  Applying it twice gives
     the same configuration.
 
     Raises
@@ -90,10 +93,12 @@ def apply_gain_set(cfg: DictConfig, overrides: Sequence[str] = ()) -> DictConfig
     choice = str(cfg.get("gains", "paper"))
     if choice not in GAIN_SETS:
         raise ConfigError(f"unknown gain set gains={choice!r}; valid ones are {list(GAIN_SETS)}")
+    effort = cfg.get("tuned_effort")
+    if choice == "paper" and effort is not None:
+        raise ConfigError(f"tuned_effort={effort} selects a point of a tuned front; it needs gains=tuned")
     if choice == "paper" or "gain_set" in cfg:  # nothing to do, or already applied
         return cfg
-    path = pair_path(cfg)
-    data = load_tuned(path)
+    path, data = _tuned_data(cfg, effort)
     keep = explicit_keys(overrides)
     with open_dict(cfg):
         for group in TUNED_GROUPS:
@@ -102,9 +107,35 @@ def apply_gain_set(cfg: DictConfig, overrides: Sequence[str] = ()) -> DictConfig
                     raise ValueError(f"tuned set {path}: {group} has no parameter {key!r}")
                 if f"{group}.{key}" not in keep:
                     cfg[group][key] = value
+        prov = data["provenance"]
         cfg.gain_set = {"file": str(path.relative_to(TUNED_DIR.parents[2])),
-                        "provenance": data["provenance"]}
+                        "kind": prov.get("kind", "single-cost set (no front selection)"),
+                        "provenance": prov}
     return cfg
+
+
+def _tuned_data(cfg: DictConfig, effort: Any) -> tuple[Path, dict[str, Any]]:
+    """The tuned set's file and document: the committed set, or the front's point at level ``effort``."""
+    if effort is None:
+        path = pair_path(cfg)
+        return path, load_tuned(path)
+    from bench.tune.selection import front_path, load_front, select
+
+    try:
+        level = float(effort)
+    except (TypeError, ValueError):
+        raise ConfigError(f"tuned_effort must be a number of deg/s or null, got {effort!r}") from None
+    path = front_path(str(cfg.plant.params.name), plugin_name(cfg.guidance), plugin_name(cfg.controller))
+    try:
+        point = select(load_front(path), level)
+    except FileNotFoundError as err:
+        raise MissingGainSet(f"gains=tuned tuned_effort={level:g}: {err}") from None
+    except ValueError as err:
+        raise ConfigError(str(err)) from None
+    prov = {"kind": "front selection", "front": str(path.relative_to(TUNED_DIR.parents[2])),
+            "effort_level_deg_s": level, "level_met": point["level_met"], "front_index": point["index"],
+            "tuning": point["tuning"]}
+    return path, {"guidance": point["guidance"], "controller": point["controller"], "provenance": prov}
 
 
 def hydra_overrides() -> list[str]:

@@ -117,11 +117,24 @@ class Problem:
     def costs(self, values: dict[str, dict[str, np.ndarray]], n: int, seeds: Sequence[int] | None = None,
               overrides: dict[str, Any] | None = None) -> np.ndarray:
         """Run costs ``(n, n_seeds)`` of ``n`` candidates given as per-group arrays of length ``n``."""
+        def score(traj: Any) -> np.ndarray:
+            return cost.run_costs(traj, self.parts["plant"].delta_max)[:, None]
+
+        return self.run(values, n, score, cost.SIGNALS, seeds, overrides)[..., 0]
+
+    def run(self, values: dict[str, dict[str, np.ndarray]], n: int, score: Callable[[Any], np.ndarray],
+            log: Sequence[str], seeds: Sequence[int] | None = None,
+            overrides: dict[str, Any] | None = None) -> np.ndarray:
+        """Scores ``(n, n_seeds, m)`` of ``n`` candidates: ``score(trajectory)`` gives ``(B, m)`` per batch.
+
+        Every candidate runs on every seed, in batches of at most :data:`MAX_BATCH` runs; the time
+        spent in ``simulate`` is added to :attr:`sim_seconds`.
+        """
         seeds = self.seeds if seeds is None else tuple(seeds)
         parts = self.parts if overrides is None else {**self.parts, **overrides}
         k = len(seeds)
         per_batch = max(1, MAX_BATCH // k)
-        out = np.empty((n, k))
+        chunks = []
         for lo in range(0, n, per_batch):
             hi = min(n, lo + per_batch)
             layers = {}
@@ -136,10 +149,11 @@ class Problem:
                 traj = simulate(parts["plant"], layers["guidance"], layers["controller"], parts["estimator"],
                                 parts["scenario"], sensors=parts["sensors"], disturbance=parts["disturbance"],
                                 seeds=np.tile(seeds, hi - lo), h=self.h, envelope=parts["envelope"],
-                                log=cost.SIGNALS)
+                                log=tuple(log))
             self.sim_seconds += time.perf_counter() - start
-            out[lo:hi] = cost.run_costs(traj, parts["plant"].delta_max).reshape(hi - lo, k)
-        return out
+            scores = np.asarray(score(traj), dtype=float)
+            chunks.append(scores.reshape(hi - lo, k, scores.shape[-1]))
+        return np.concatenate(chunks, axis=0)
 
     def mean_cost(self, values: dict[str, dict[str, float]]) -> float:
         """Mean cost over the problem's seeds of one parameter set (``{}`` per group: the paper defaults)."""

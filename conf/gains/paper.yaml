@@ -2,3 +2,4 @@
 # Gain set "paper" (the default): every method keeps the documented defaults of its own config
 # file (conf/guidance/, conf/controller/; the shared rule of controllers/tuning.py).
 gains: paper
+tuned_effort: null      # only with gains=tuned (a level of its tracking-effort front, docs/tuning.md)

@@ -1,0 +1,79 @@
+"""Computing the fronts of many pairs (``depthbench-tune --fronts``), one line of progress per pair.
+
+Each finished pair is written at once, so an interrupted run keeps the pairs
+it finished; ``skip_existing`` resumes it.  With ``write_selected`` the
+``gains=tuned`` set of the pair (:func:`bench.tune.selection.select` at the
+default level) is written too, next to the single-cost sets it replaces.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any, TextIO
+
+from omegaconf import OmegaConf
+
+from bench.gains import TUNED_DIR, tuned_path
+from bench.results import write_text
+from bench.tune.fronts import compute_front, evaluate_sets, front_record, write_front
+from bench.tune.selection import DEFAULT_EFFORT, FRONTS_DIR, front_path, select
+
+SELECTED_HEADER = """\
+# Tuned gain set selected from the tracking-effort front (docs/tuning.md); do not edit by hand.
+# Rule: least tuning depth AAE among the front points with mean elevator slew rate <= effort_level.
+# Regenerate with: depthbench-tune --fronts --write.  Another level: tuned_effort=<deg/s>.
+"""
+
+
+def selected_set(front: dict[str, Any], front_file: str, effort: float = DEFAULT_EFFORT) -> dict[str, Any]:
+    """The ``gains=tuned`` document of a front at ``effort``: the values and how they were selected."""
+    point = select(front, effort)
+    prov = front["provenance"]
+    return {"guidance": point["guidance"], "controller": point["controller"],
+            "provenance": {"kind": "front selection", "front": front_file, "effort_level_deg_s": effort,
+                           "level_met": point["level_met"], "front_index": point["index"],
+                           "tuning": point["tuning"], "front_date": prov["date"],
+                           "front_command": prov["command"], "code_version": prov["code_version"]}}
+
+
+def write_selected(front: dict[str, Any], front_root: Path, tuned_root: Path = TUNED_DIR) -> Path:
+    """Write the selected set of ``front`` to ``conf/gains/tuned/<plant>/<pair>.yaml``."""
+    plant, g, c = front["plant"], front["guidance"], front["controller"]
+    rel = front_path(plant, g, c, Path("conf/gains/fronts")).as_posix()
+    doc = selected_set(front, rel if Path(front_root) == FRONTS_DIR else str(front_path(plant, g, c, front_root)))
+    path = tuned_path(plant, g, c, tuned_root)
+    write_text(path, SELECTED_HEADER + OmegaConf.to_yaml(OmegaConf.create(doc)))
+    return path
+
+
+def run_fronts(plants: Sequence[str], pairs: Sequence[tuple[str, str]], command: str,
+               root: Path = FRONTS_DIR, tuned_root: Path | None = None, skip_existing: bool = False,
+               log: TextIO | None = None) -> dict[str, float]:
+    """Compute, evaluate and write the front of every plant and pair; returns the wall and simulating time.
+
+    ``tuned_root`` (when given) also receives each pair's selected ``gains=tuned`` set.
+    """
+    start, sim = time.perf_counter(), 0.0
+    done = 0
+    for plant in plants:
+        for g, c in pairs:
+            if skip_existing and front_path(plant, g, c, root).is_file():
+                continue
+            result = compute_front(plant, g, c)
+            record = front_record(result, evaluate_sets(result), command)
+            path = write_front(record, root)
+            if tuned_root is not None and record["points"]:
+                write_selected(record, root, tuned_root)
+            sim += result.problem.sim_seconds
+            done += 1
+            if log is not None:
+                print(f"{time.strftime('%H:%M:%S')} {plant} {g}-{c}: {len(record['points'])} points, "
+                      f"{result.wall_seconds:.1f} s ({result.problem.sim_seconds:.1f} s simulating) -> {path}",
+                      file=log, flush=True)
+    wall = time.perf_counter() - start
+    if log is not None:
+        print(f"{done} fronts in {wall:.0f} s wall time, {sim:.0f} s simulating "
+              f"({100 * sim / max(wall, 1e-9):.0f} %)", file=log, flush=True)
+    return {"fronts": done, "wall_seconds": wall, "sim_seconds": sim}
