@@ -237,6 +237,50 @@ def test_cli_tunes_one_pair(tmp_path, capsys):
     assert saved["provenance"]["budget_simulations"] == 24
 
 
+def _tracked_state() -> dict[str, int]:
+    """Modification times (ns) of the committed tuned sets and tuning figures."""
+    return {str(f): f.stat().st_mtime_ns for folder in (TUNED_DIR, FIGURES) for f in folder.rglob("*")}
+
+
+TINY = ["--plant", "remus100", "--guidance", "los", "--controller", "pd", "--population", "6",
+        "--generations", "2"]
+
+
+def test_tuning_one_pair_by_default_writes_nothing_git_tracks(tmp_path, monkeypatch, capsys):
+    monkeypatch.chdir(tmp_path)
+    before = _tracked_state()
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        assert main(TINY) == 0
+    assert _tracked_state() == before
+    written = sorted(str(p.relative_to(tmp_path)) for p in tmp_path.rglob("*") if p.is_file())
+    assert written == ["results/tuning/convergence_remus100_los-pd.png",
+                       "results/tuning/gains/remus100/los-pd.yaml"]
+    assert "--write regenerates it" in capsys.readouterr().out
+
+
+def test_no_write_writes_no_file_at_all(tmp_path, monkeypatch, capsys):
+    monkeypatch.chdir(tmp_path)
+    before = _tracked_state()
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        assert main([*TINY, "--no-write"]) == 0
+    assert _tracked_state() == before
+    assert list(tmp_path.iterdir()) == []
+    assert "after 24 simulations" in capsys.readouterr().out
+
+
+@pytest.mark.parametrize("args", [["--all", "--no-write"], ["--study", "--no-write"],
+                                  ["--write", "--no-write", "--guidance", "los", "--controller", "pd"]])
+def test_write_flags_that_contradict_are_usage_errors(tmp_path, monkeypatch, capsys, args):
+    monkeypatch.chdir(tmp_path)
+    with pytest.raises(SystemExit) as info:
+        main(args)
+    assert info.value.code == 2
+    assert "--no-write" in capsys.readouterr().err
+    assert list(tmp_path.iterdir()) == []
+
+
 # -- the report ------------------------------------------------------------------------------------
 
 @pytest.mark.parametrize("name", ["overfitting.md", "seeds.md", "budget.md", "table2_paper_vs_tuned.md"])

@@ -8,7 +8,13 @@ Examples::
 
 Each pair is tuned with the same cost (:mod:`bench.tune.cost`), budget and
 optimiser (:mod:`bench.tune.search`) on the tuning scenario, and frozen in
-``conf/gains/tuned/<plant>/<guidance>-<controller>.yaml``.
+``<out>/<plant>/<guidance>-<controller>.yaml``.
+
+Tuning writes only where asked: by default the sets, tables and figures go
+to ``results/tuning/`` (ignored by git), so nothing git tracks changes;
+``--write`` regenerates the committed ones (``conf/gains/tuned/`` and
+``results/reference/tuning/``); ``--no-write`` (one pair) writes nothing at
+all.  Explicit ``--out`` and ``--figures`` win over both defaults.
 """
 
 from __future__ import annotations
@@ -39,7 +45,10 @@ PLANTS = ("remus100", "qu_prototype")
 """The plants of the committed sets."""
 
 FIGURES = Path("results/reference/tuning")
-"""Where ``--all`` and ``--study`` write their tables and figures (relative to the working directory)."""
+"""Where ``--write`` puts the committed tables and figures (relative to the working directory)."""
+
+SCRATCH = Path("results/tuning")
+"""Where tuning writes without ``--write``: ``gains/`` (sets) and the tables and figures (git-ignored)."""
 
 
 def matrix_names(registry: Registry) -> list[str]:
@@ -151,6 +160,24 @@ def run_all(plants: Sequence[str], out: Path, figures: Path, population: int, ge
           f"({100 * sim_seconds / wall:.0f} %); budget {budget} simulations per pair")
 
 
+def output_folders(parser: argparse.ArgumentParser, args: argparse.Namespace) -> bool:
+    """Resolve ``--out`` and ``--figures`` from ``--write`` (in place); ``False`` (told) if one is unusable.
+
+    Checked before minutes of tuning: a folder below a file is refused, and
+    ``--no-write`` is for one pair only (the other modes exist to write tables).
+    """
+    if args.no_write and (args.all or args.study or args.compare):
+        parser.error("--no-write tunes one pair only (--all, --study and --compare write tables)")
+    args.out = args.out or (TUNED_DIR if args.write else SCRATCH / "gains")
+    args.figures = args.figures or (FIGURES if args.write else SCRATCH)
+    for flag, folder in (("--out", args.out), ("--figures", args.figures)):
+        blocker = next((p for p in (folder, *folder.parents) if p.exists()), None)
+        if blocker is not None and not blocker.is_dir():
+            print(f"depthbench-tune: {flag} {folder}: {blocker} is a file, not a folder", file=sys.stderr)
+            return False
+    return True
+
+
 def main(argv: list[str] | None = None) -> int:
     """Console-script entry point."""
     parser = argparse.ArgumentParser(prog="depthbench-tune", description=__doc__.split("\n")[0])
@@ -165,15 +192,20 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--seed", type=int, default=0, help="optimiser seed (default 0)")
     parser.add_argument("--population", type=int, default=POPULATION)
     parser.add_argument("--generations", type=int, default=GENERATIONS)
-    parser.add_argument("--out", type=Path, default=TUNED_DIR, help="root folder of the tuned sets")
-    parser.add_argument("--figures", type=Path, default=FIGURES, help="folder of tables and figures")
-    parser.add_argument("--no-write", action="store_true", help="tune one pair without freezing it")
+    parser.add_argument("--out", type=Path, default=None,
+                        help=f"root folder of the tuned sets (default {SCRATCH / 'gains'}; "
+                             f"with --write {TUNED_DIR})")
+    parser.add_argument("--figures", type=Path, default=None,
+                        help=f"folder of tables and figures (default {SCRATCH}; with --write {FIGURES})")
+    writes = parser.add_mutually_exclusive_group()
+    writes.add_argument("--write", action="store_true",
+                        help="regenerate the committed sets, tables and figures (conf/gains/tuned, "
+                             "results/reference/tuning)")
+    writes.add_argument("--no-write", action="store_true",
+                        help="tune one pair and print the result; write no file at all")
     args = parser.parse_args(argv)
-    for flag, folder in (("--out", args.out), ("--figures", args.figures)):  # before minutes of tuning
-        blocker = next((p for p in (folder, *folder.parents) if p.exists()), None)
-        if blocker is not None and not blocker.is_dir():
-            print(f"depthbench-tune: {flag} {folder}: {blocker} is a file, not a folder", file=sys.stderr)
-            return 2
+    if not output_folders(parser, args):
+        return 2
     command = "depthbench-tune " + " ".join(sys.argv[1:] if argv is None else argv)
     try:
         if args.all:
@@ -198,16 +230,18 @@ def main(argv: list[str] | None = None) -> int:
                   f"{result.best_cost:.4f} (tuned) after {result.sims} simulations in "
                   f"{result.wall_seconds:.1f} s ({share:.0f} % simulating)")
             print("best:", result.best_values())
+            if args.no_write:
+                return 0
             hist = history_frame(result, args.plant, args.guidance, args.controller)
             fig = args.figures / f"convergence_{args.plant}_{args.guidance}-{args.controller}.png"
             plot_convergence(hist, fig, f"{args.plant} {args.guidance}-{args.controller}: best cost")
             print(f"convergence plot: {fig}")
-            if not args.no_write:
-                from bench.tune.frozen import write_set
+            from bench.tune.frozen import write_set
 
-                path, final = write_set(result, args.plant, args.guidance, args.controller, command,
-                                        root=args.out)
-                print(f"frozen set (rounded, cost {final:.4f}): {path}")
+            path, final = write_set(result, args.plant, args.guidance, args.controller, command,
+                                    root=args.out)
+            print(f"frozen set (rounded, cost {final:.4f}): {path}"
+                  + ("" if args.write else " (gains=tuned reads conf/gains/tuned: --write regenerates it)"))
     except (ValueError, OSError) as err:
         from bench.app import usage_message
 
