@@ -42,7 +42,8 @@ def write_selected(front: dict[str, Any], front_root: Path, tuned_root: Path = T
     """Write the selected set of ``front`` to ``conf/gains/tuned/<plant>/<pair>.yaml``."""
     plant, g, c = front["plant"], front["guidance"], front["controller"]
     rel = front_path(plant, g, c, Path("conf/gains/fronts")).as_posix()
-    doc = selected_set(front, rel if Path(front_root) == FRONTS_DIR else str(front_path(plant, g, c, front_root)))
+    where = rel if Path(front_root) == FRONTS_DIR else str(front_path(plant, g, c, front_root))
+    doc = selected_set(front, where)
     path = tuned_path(plant, g, c, tuned_root)
     write_text(path, SELECTED_HEADER + OmegaConf.to_yaml(OmegaConf.create(doc)))
     return path
@@ -70,7 +71,8 @@ def run_fronts(plants: Sequence[str], pairs: Sequence[tuple[str, str]], command:
             done += 1
             if log is not None:
                 print(f"{time.strftime('%H:%M:%S')} {plant} {g}-{c}: {len(record['points'])} points, "
-                      f"{result.wall_seconds:.1f} s ({result.problem.sim_seconds:.1f} s simulating) -> {path}",
+                      f"{result.wall_seconds:.1f} s ({result.problem.sim_seconds:.1f} s simulating) "
+                      f"-> {path}",
                       file=log, flush=True)
     wall = time.perf_counter() - start
     if log is not None:

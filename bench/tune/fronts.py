@@ -1,4 +1,4 @@
-"""Tracking-effort fronts of one pair, frozen as data: ``conf/gains/fronts/<plant>/<guidance>-<controller>.yaml``.
+"""Tracking-effort fronts frozen as data: ``conf/gains/fronts/<plant>/<guidance>-<controller>.yaml``.
 
 :func:`compute_front` runs the restarts (:mod:`bench.tune.moo`), keeps the
 non-dominated union, rounds it to 4 significant digits and scores it again on
@@ -27,12 +27,18 @@ from bench.tune.moo import (
     NSGA2_SETTINGS,
     RESTART_SEEDS,
     Restart,
-    run_restart,
+    run_restarts,
     union_front,
 )
-from bench.tune.objectives import EVAL_COLUMNS, EVAL_SIGNALS, OBJECTIVES, WINDOW_START, evaluation_indices
+from bench.tune.objectives import (
+    EVAL_COLUMNS,
+    EVAL_SIGNALS,
+    OBJECTIVES,
+    WINDOW_START,
+    evaluation_indices,
+    tuning_scores,
+)
 from bench.tune.objectives import SIGNALS as TUNING_SIGNALS
-from bench.tune.objectives import tuning_scores
 from bench.tune.pareto import HV_REFERENCE, hypervolume, nondominated
 from bench.tune.search import TUNING_SCENARIO, Problem
 from bench.tune.selection import FRONTS_DIR, front_path
@@ -82,7 +88,7 @@ def compute_front(plant: str, guidance: str, controller: str, seeds: Sequence[in
     """Run the restarts and freeze the rounded, re-scored, non-dominated feasible union."""
     start = time.perf_counter()
     problem = Problem.from_config(plant, guidance, controller, TUNING_SCENARIO)
-    restarts = [run_restart(problem, s, population, generations, progress) for s in seeds]
+    restarts = run_restarts(problem, seeds, population, generations, progress)
     u, _ = union_front(restarts)
     values = problem.values(u.T) if len(u) else {"guidance": {}, "controller": {}}
     sets = [_round(values, i) for i in range(len(u))]
@@ -101,7 +107,7 @@ def compute_front(plant: str, guidance: str, controller: str, seeds: Sequence[in
 
 
 def evaluate_sets(result: FrontResult, seeds: Sequence[int] = EVAL_SEEDS) -> tuple[np.ndarray, np.ndarray]:
-    """Evaluation indices ``(n, seeds, len(EVAL_COLUMNS))`` of the front and ``(seeds, ...)`` of the paper set."""
+    """Evaluation indices ``(n, seeds, k)`` of the front, ``(seeds, k)`` of the paper set (EVAL_COLUMNS)."""
     problem = Problem.from_config(result.plant, result.guidance, result.controller, (), seeds=seeds)
     empty: Values = {"guidance": {}, "controller": {}}
     paper = problem.run(empty, 1, evaluation_indices, EVAL_SIGNALS)[0]
@@ -166,13 +172,13 @@ def provenance(result: FrontResult, command: str) -> dict[str, Any]:
     }
 
 
-def front_record(result: FrontResult, evaluation: tuple[np.ndarray, np.ndarray], command: str) -> dict[str, Any]:
+def front_record(result: FrontResult, evaluation: tuple[np.ndarray, np.ndarray],
+                 command: str) -> dict[str, Any]:
     """The YAML document of a front: pair, points, paper point, restarts and provenance."""
     front_ev, paper_ev = evaluation
     points = [{"guidance": s["guidance"], "controller": s["controller"], "tuning": _tuning(result.scores[i]),
                "evaluation": _evaluation(front_ev[i])} for i, s in enumerate(result.sets)]
-    restarts = [{"seed": r.seed, "sims": r.sims, "wall_seconds": round(r.wall_seconds, 2),
-                 "hypervolume": _num(hypervolume(r.front_f)),
+    restarts = [{"seed": r.seed, "sims": r.sims, "hypervolume": _num(hypervolume(r.front_f)),
                  "front": [[_num(a), _num(b)] for a, b in r.front_f[np.argsort(r.front_f[:, 1])]]}
                 for r in result.restarts]
     return {"plant": result.plant, "guidance": result.guidance, "controller": result.controller,

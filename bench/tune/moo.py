@@ -9,7 +9,6 @@ none contains the paper set.
 from __future__ import annotations
 
 import dataclasses
-import time
 from collections.abc import Callable, Sequence
 
 import numpy as np
@@ -19,10 +18,10 @@ from bench.tune.objectives import SIGNALS, tuning_scores
 from bench.tune.pareto import nondominated
 from bench.tune.search import Problem
 
-MOO_POPULATION = 40
+MOO_POPULATION = 32
 """Candidates per NSGA-II generation."""
 
-MOO_GENERATIONS = 30
+MOO_GENERATIONS = 25
 """Generations per restart."""
 
 RESTART_SEEDS = (0, 1, 2)
@@ -61,24 +60,10 @@ def score_units(problem: Problem, u: np.ndarray) -> np.ndarray:
     return scores
 
 
-def _pymoo_problem(problem: Problem, record: list[Evaluated]):
+def _pymoo_problem(n_var: int):
     from pymoo.core.problem import Problem as PymooProblem
 
-    class Vectorised(PymooProblem):
-        """One pymoo population is one batched simulation of every candidate on every seed."""
-
-        def __init__(self) -> None:
-            super().__init__(n_var=len(problem.boxes), n_obj=2, n_ieq_constr=1, xl=0.0, xu=1.0)
-
-        def _evaluate(self, x, out, *args, **kwargs):
-            scores = score_units(problem, x)
-            ev = Evaluated(np.array(x, float), scores)
-            record.append(ev)
-            f = ev.objectives
-            out["F"] = np.where(np.isfinite(f), f, 1e6)  # infeasible anyway: the violation ranks them
-            out["G"] = ev.violation[:, None]
-
-    return Vectorised()
+    return PymooProblem(n_var=n_var, n_obj=2, n_ieq_constr=1, xl=0.0, xu=1.0)
 
 
 @dataclasses.dataclass
@@ -90,33 +75,58 @@ class Restart:
     front_f: np.ndarray
     evaluated: list[Evaluated]
     sims: int
-    wall_seconds: float
 
 
-def run_restart(problem: Problem, seed: int, population: int = MOO_POPULATION,
-                generations: int = MOO_GENERATIONS,
-                progress: Callable[[int], None] | None = None) -> Restart:
-    """One seeded NSGA-II run of ``population x generations`` candidates on ``problem``."""
+def _final_front(algorithm) -> tuple[np.ndarray, np.ndarray]:
+    """Unit coordinates and objectives of the feasible non-dominated members of the final population."""
+    pop = algorithm.pop
+    u, f, g = np.atleast_2d(pop.get("X")), np.atleast_2d(pop.get("F")), pop.get("G").ravel()
+    mask = nondominated(np.where((g <= 0)[:, None], f, np.nan))
+    return u[mask], f[mask]
+
+
+def run_restarts(problem: Problem, seeds: Sequence[int] = RESTART_SEEDS, population: int = MOO_POPULATION,
+                 generations: int = MOO_GENERATIONS,
+                 progress: Callable[[int], None] | None = None) -> list[Restart]:
+    """Seeded NSGA-II restarts in lock-step: each generation of every restart is one batched simulation.
+
+    pymoo's ask-and-tell interface: every restart proposes its candidates, all of them run in one
+    :func:`bench.simulate.simulate` call (a run never depends on the rest of its batch, so this
+    equals running the restarts one after the other), and each restart is told its own scores.
+    """
     from pymoo.algorithms.moo.nsga2 import NSGA2
-    from pymoo.core.callback import Callback
-    from pymoo.optimize import minimize
+    from pymoo.core.evaluator import Evaluator
+    from pymoo.problems.static import StaticProblem
 
-    class Progress(Callback):
-        def notify(self, algorithm) -> None:
-            if progress is not None:
-                progress(algorithm.n_gen)
-
-    start, sims0 = time.perf_counter(), problem.sims
-    record: list[Evaluated] = []
-    init = qmc.LatinHypercube(d=len(problem.boxes), seed=seed).random(population)
-    algorithm = NSGA2(pop_size=population, sampling=init, eliminate_duplicates=True)
-    result = minimize(_pymoo_problem(problem, record), algorithm, ("n_gen", generations), seed=seed,
-                      callback=Progress(), verbose=False)
-    pop_u = np.atleast_2d(result.pop.get("X"))
-    pop_f, pop_g = np.atleast_2d(result.pop.get("F")), result.pop.get("G").ravel()
-    feasible = pop_g <= 0
-    mask = nondominated(np.where(feasible[:, None], pop_f, np.nan))
-    return Restart(seed, pop_u[mask], pop_f[mask], record, problem.sims - sims0, time.perf_counter() - start)
+    template = _pymoo_problem(len(problem.boxes))
+    algorithms, records = [], []
+    for seed in seeds:
+        init = qmc.LatinHypercube(d=len(problem.boxes), seed=seed).random(population)
+        algorithm = NSGA2(pop_size=population, sampling=init, eliminate_duplicates=True)
+        algorithm.setup(template, termination=("n_gen", generations), seed=seed, verbose=False)
+        algorithms.append(algorithm)
+        records.append([])
+    generation = 0
+    while all(a.has_next() for a in algorithms):
+        pops = [a.ask() for a in algorithms]
+        xs = [np.atleast_2d(pop.get("X")) for pop in pops]
+        scores = score_units(problem, np.concatenate(xs))
+        lo = 0
+        for algorithm, pop, x, record in zip(algorithms, pops, xs, records, strict=True):
+            ev = Evaluated(np.array(x, float), scores[lo:lo + len(x)])
+            lo += len(x)
+            record.append(ev)
+            f = np.where(np.isfinite(ev.objectives), ev.objectives, 1e6)  # infeasible: the violation ranks
+            Evaluator().eval(StaticProblem(template, F=f, G=ev.violation[:, None]), pop)
+            algorithm.tell(infills=pop)
+        generation += 1
+        if progress is not None:
+            progress(generation)
+    out = []
+    for seed, algorithm, record in zip(seeds, algorithms, records, strict=True):
+        u, f = _final_front(algorithm)
+        out.append(Restart(int(seed), u, f, record, int(sum(len(e.u) for e in record) * len(problem.seeds))))
+    return out
 
 
 def union_front(restarts: Sequence[Restart]) -> tuple[np.ndarray, np.ndarray]:

@@ -62,8 +62,8 @@ def select(front: dict[str, Any], effort: float = DEFAULT_EFFORT) -> dict[str, A
         raise ValueError(f"tuned_effort must be a positive number of deg/s, got {effort}")
     points = front["points"]
     if not points:
-        raise ValueError(f"the front of {front.get('plant')} {front.get('guidance')}-{front.get('controller')} "
-                         "has no feasible point")
+        pair = f"{front.get('guidance')}-{front.get('controller')}"
+        raise ValueError(f"the front of {front.get('plant')} {pair} has no feasible point")
     calm = [i for i, p in enumerate(points) if p["tuning"][F2] <= effort]
     if calm:
         i = min(calm, key=lambda k: (points[k]["tuning"][F1], points[k]["tuning"][F2]))

@@ -22,7 +22,7 @@ import pandas as pd
 
 from bench.gains import load_tuned, tuned_path
 from bench.results import atomic_write, write_table, write_text
-from bench.tune.cli import PLANTS, history_frame, matrix_pairs, plot_convergence, tune_pair
+from bench.tune.driver import PLANTS, history_frame, matrix_pairs, plot_convergence, tune_pair
 from bench.tune.search import TUNING_SCENARIO, Problem
 
 TABLE2_PAIRS = (("proposed", "proposed"), ("proposed", "pd"), ("alos", "tsmc"), ("alos", "adrc"))
