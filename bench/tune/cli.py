@@ -46,8 +46,8 @@ def output_folders(parser: argparse.ArgumentParser, args: argparse.Namespace) ->
     Checked before minutes of tuning: a folder below a file is refused, and
     ``--no-write`` is for one pair only (the other modes exist to write tables).
     """
-    if args.no_write and (args.all or args.study or args.compare):
-        parser.error("--no-write tunes one pair only (--all, --study and --compare write tables)")
+    if args.no_write and (args.all or args.study or args.compare or args.fronts):
+        parser.error("--no-write tunes one pair only (--all, --study, --compare and --fronts write tables)")
     args.out = args.out or (TUNED_DIR if args.write else SCRATCH / "gains")
     args.figures = args.figures or (FIGURES if args.write else SCRATCH)
     for flag, folder in (("--out", args.out), ("--figures", args.figures)):
@@ -56,6 +56,26 @@ def output_folders(parser: argparse.ArgumentParser, args: argparse.Namespace) ->
             print(f"depthbench-tune: {flag} {folder}: {blocker} is a file, not a folder", file=sys.stderr)
             return False
     return True
+
+
+def _fronts(args: argparse.Namespace, command: str) -> None:
+    """``--fronts``: compute the fronts (all pairs, or one) and, with ``--write``, the selected sets."""
+    from bench.tune.front_run import run_fronts, table2_first
+    from bench.tune.selection import FRONTS_DIR
+
+    if args.guidance or args.controller:
+        if not (args.guidance and args.controller):
+            raise ValueError("--fronts for one pair needs both --guidance and --controller")
+        GUIDANCE.get(args.guidance)  # unknown names list the valid ones
+        CONTROLLERS.get(args.controller)
+        plants, pairs = [args.plant], [(args.guidance, args.controller)]
+    else:
+        plants, pairs = list(PLANTS), table2_first(matrix_pairs())
+    root = FRONTS_DIR if args.write else args.out.parent / "fronts"
+    run_fronts(plants, pairs, command, root=root, tuned_root=args.out, skip_existing=args.resume,
+               log=sys.stdout)
+    if not args.write:
+        print(f"fronts in {root}, selected sets in {args.out} (--write regenerates conf/gains/)")
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -67,6 +87,10 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--all", action="store_true", help="tune every matrix pair on both plants")
     parser.add_argument("--study", action="store_true",
                         help="honesty checks: over-fitting, optimiser seeds, budget curve (docs/tuning.md)")
+    parser.add_argument("--fronts", action="store_true",
+                        help="tracking-effort fronts (NSGA-II): every matrix pair on both plants, or the "
+                             "pair given by --plant/--guidance/--controller (docs/tuning.md)")
+    parser.add_argument("--resume", action="store_true", help="with --fronts: skip pairs whose front exists")
     parser.add_argument("--compare", type=Path, metavar="SWEEP_DIR",
                         help="tabulate a gains=paper,tuned sweep folder side by side (docs/tuning.md)")
     parser.add_argument("--seed", type=int, default=0, help="optimiser seed (default 0)")
@@ -88,7 +112,9 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     command = "depthbench-tune " + " ".join(sys.argv[1:] if argv is None else argv)
     try:
-        if args.all:
+        if args.fronts:
+            _fronts(args, command)
+        elif args.all:
             run_all(PLANTS, args.out, args.figures, args.population, args.generations, command)
         elif args.compare:
             from bench.tune.study import write_comparison

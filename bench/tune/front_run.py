@@ -41,12 +41,22 @@ def selected_set(front: dict[str, Any], front_file: str, effort: float = DEFAULT
 def write_selected(front: dict[str, Any], front_root: Path, tuned_root: Path = TUNED_DIR) -> Path:
     """Write the selected set of ``front`` to ``conf/gains/tuned/<plant>/<pair>.yaml``."""
     plant, g, c = front["plant"], front["guidance"], front["controller"]
-    rel = front_path(plant, g, c, Path("conf/gains/fronts")).as_posix()
-    where = rel if Path(front_root) == FRONTS_DIR else str(front_path(plant, g, c, front_root))
-    doc = selected_set(front, where)
+    where = front_path(plant, g, c, front_root).as_posix()
+    committed = Path(front_root) == FRONTS_DIR or where.find("conf/gains/fronts/") >= 0
+    doc = selected_set(front, where[where.find("conf/gains/fronts/"):] if committed else where)
     path = tuned_path(plant, g, c, tuned_root)
     write_text(path, SELECTED_HEADER + OmegaConf.to_yaml(OmegaConf.create(doc)))
     return path
+
+
+TABLE2_PAIRS = (("proposed", "proposed"), ("proposed", "pd"), ("alos", "tsmc"), ("alos", "adrc"))
+"""The paper's Table 2 pairs, computed first (an interrupted run has them)."""
+
+
+def table2_first(pairs: Sequence[tuple[str, str]]) -> list[tuple[str, str]]:
+    """``pairs`` with the Table 2 pairs first, in their table order, the rest in their given order."""
+    first = [p for p in TABLE2_PAIRS if p in pairs]
+    return first + [p for p in pairs if p not in first]
 
 
 def run_fronts(plants: Sequence[str], pairs: Sequence[tuple[str, str]], command: str,
@@ -58,8 +68,8 @@ def run_fronts(plants: Sequence[str], pairs: Sequence[tuple[str, str]], command:
     """
     start, sim = time.perf_counter(), 0.0
     done = 0
-    for plant in plants:
-        for g, c in pairs:
+    for g, c in pairs:
+        for plant in plants:
             if skip_existing and front_path(plant, g, c, root).is_file():
                 continue
             result = compute_front(plant, g, c)
