@@ -25,7 +25,12 @@ GAIN_SETS = ("paper", "tuned")
 """Valid values of the top-level ``gains`` key."""
 
 TUNED_DIR = Path(conf.__file__).parent / "gains" / "tuned"
-"""Where the tuned sets live, one folder per plant."""
+"""Where the tuned sets of ``gains=tuned`` live, one folder per plant: each selected from the pair's
+tracking-effort front (``conf/gains/fronts/``), or a labelled copy of its single-cost set where no
+front exists (docs/tuning.md)."""
+
+SINGLE_COST_DIR = Path(conf.__file__).parent / "gains" / "single_cost"
+"""Where the single-cost sets of ``depthbench-tune --all`` live (one weighted cost, docs/tuning.md)."""
 
 TUNED_GROUPS = ("guidance", "controller")
 """The configuration groups a gain set changes."""

@@ -14,7 +14,7 @@ from _support import cli
 
 import bench
 from bench.api import compose_config
-from bench.gains import TUNED_DIR, load_tuned, tuned_path
+from bench.gains import SINGLE_COST_DIR, TUNED_DIR, load_tuned, tuned_path
 from bench.registry import CONTROLLERS, GUIDANCE
 from bench.trajectory import Trajectory
 from bench.tune import cost
@@ -114,10 +114,10 @@ def test_population_cost_equals_candidates_run_alone():
 
 # -- frozen sets -----------------------------------------------------------------------------------
 
-def test_a_tuned_set_for_every_pair_on_both_plants():
+def test_a_single_cost_set_for_every_pair_on_both_plants():
     for plant in PLANTS:
         for g, c in matrix_pairs():
-            data = load_tuned(tuned_path(plant, g, c))
+            data = load_tuned(tuned_path(plant, g, c, SINGLE_COST_DIR))
             prov = data["provenance"]
             for key in ("cost", "budget_simulations", "optimiser", "optimiser_seed", "tuning_scenario",
                         "final_cost", "code_version", "date", "wall_seconds"):
@@ -131,7 +131,7 @@ def test_a_tuned_set_for_every_pair_on_both_plants():
 
 
 def test_recorded_final_cost_is_reproduced():
-    data = load_tuned(tuned_path("remus100", "alos", "adrc"))
+    data = load_tuned(tuned_path("remus100", "alos", "adrc", SINGLE_COST_DIR))
     problem = Problem.from_config("remus100", "alos", "adrc", ("scenario=tuning_step",
                                                                 "disturbance=ballast_tuning"))
     values = {g: {k: np.array([v]) for k, v in data[g].items()} for g in ("guidance", "controller")}
@@ -239,7 +239,8 @@ def test_cli_tunes_one_pair(tmp_path, capsys):
 
 def _tracked_state() -> dict[str, int]:
     """Modification times (ns) of the committed tuned sets and tuning figures."""
-    return {str(f): f.stat().st_mtime_ns for folder in (TUNED_DIR, FIGURES) for f in folder.rglob("*")}
+    return {str(f): f.stat().st_mtime_ns for folder in (TUNED_DIR, SINGLE_COST_DIR, FIGURES)
+            for f in folder.rglob("*")}
 
 
 TINY = ["--plant", "remus100", "--guidance", "los", "--controller", "pd", "--population", "6",
@@ -255,7 +256,7 @@ def test_tuning_one_pair_by_default_writes_nothing_git_tracks(tmp_path, monkeypa
     assert _tracked_state() == before
     written = sorted(str(p.relative_to(tmp_path)) for p in tmp_path.rglob("*") if p.is_file())
     assert written == ["results/tuning/convergence_remus100_los-pd.png",
-                       "results/tuning/gains/remus100/los-pd.yaml"]
+                       "results/tuning/single_cost/remus100/los-pd.yaml"]
     assert "--write regenerates it" in capsys.readouterr().out
 
 
@@ -370,14 +371,15 @@ def test_docs_tuning_statements_hold_for_the_committed_sets():
         for guidance, controller in matrix_pairs():
             if controller != "adrc":
                 continue
-            tuned = load_tuned(tuned_path(plant, guidance, controller))
+            tuned = load_tuned(tuned_path(plant, guidance, controller, SINGLE_COST_DIR))
             assert position("controller", "adrc", "wo_ratio", tuned["controller"]["wo_ratio"]) <= 0.02
             if guidance == "alos":
                 assert position("guidance", "alos", "gamma", tuned["guidance"]["gamma"]) <= 0.02
             if guidance == "ilos":
                 assert position("guidance", "ilos", "kappa", tuned["guidance"]["kappa"]) <= 0.02
     for controller in ("pd", "pid"):
-        lookahead = load_tuned(tuned_path("remus100", "proposed", controller))["guidance"]["lookahead"]
+        lookahead = load_tuned(tuned_path("remus100", "proposed", controller, SINGLE_COST_DIR))["guidance"][
+            "lookahead"]
         assert position("guidance", "proposed", "lookahead", lookahead) >= 0.98
     summary = pd.read_csv(Path(__file__).resolve().parents[1] / "results/reference/tuning/summary.csv")
     assert len(summary) == len(PLANTS) * len(matrix_pairs())

@@ -2,6 +2,8 @@
 
 ``depthbench-tune`` (:mod:`bench.tune.cli`) tunes the free parameters of a
 pair on a tuning scenario distinct from the evaluation one and freezes the
-result in ``conf/gains/tuned/<plant>/<guidance>-<controller>.yaml``; see
+result in ``conf/gains/single_cost/<plant>/<guidance>-<controller>.yaml``; ``--fronts``
+finds each pair's tracking-effort front (NSGA-II, two objectives) and freezes it in
+``conf/gains/fronts/``, from which ``gains=tuned`` (``conf/gains/tuned/``) is selected; see
 ``docs/tuning.md``.
 """

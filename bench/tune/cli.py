@@ -12,7 +12,7 @@ optimiser (:mod:`bench.tune.search`) on the tuning scenario, and frozen in
 
 Tuning writes only where asked: by default the sets, tables and figures go
 to ``results/tuning/`` (ignored by git), so nothing git tracks changes;
-``--write`` regenerates the committed ones (``conf/gains/tuned/`` and
+``--write`` regenerates the committed ones (``conf/gains/single_cost/`` and
 ``results/reference/tuning/``); ``--no-write`` (one pair) writes nothing at
 all.  Explicit ``--out`` and ``--figures`` win over both defaults.
 """
@@ -23,7 +23,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from bench.gains import TUNED_DIR
+from bench.gains import SINGLE_COST_DIR, TUNED_DIR
 from bench.registry import CONTROLLERS, GUIDANCE
 from bench.tune.driver import (
     FIGURES,
@@ -48,7 +48,10 @@ def output_folders(parser: argparse.ArgumentParser, args: argparse.Namespace) ->
     """
     if args.no_write and (args.all or args.study or args.compare or args.fronts):
         parser.error("--no-write tunes one pair only (--all, --study, --compare and --fronts write tables)")
-    args.out = args.out or (TUNED_DIR if args.write else SCRATCH / "gains")
+    if args.fronts:
+        args.out = args.out or (TUNED_DIR if args.write else SCRATCH / "gains")
+    else:
+        args.out = args.out or (SINGLE_COST_DIR if args.write else SCRATCH / "single_cost")
     args.figures = args.figures or (FIGURES if args.write else SCRATCH)
     for flag, folder in (("--out", args.out), ("--figures", args.figures)):
         blocker = next((p for p in (folder, *folder.parents) if p.exists()), None)
@@ -60,7 +63,7 @@ def output_folders(parser: argparse.ArgumentParser, args: argparse.Namespace) ->
 
 def _fronts(args: argparse.Namespace, command: str) -> None:
     """``--fronts``: compute the fronts (all pairs, or one) and, with ``--write``, the selected sets."""
-    from bench.tune.front_run import run_fronts, table2_first
+    from bench.tune.front_run import run_fronts, table2_first, write_fallbacks
     from bench.tune.selection import FRONTS_DIR
 
     if args.guidance or args.controller:
@@ -74,6 +77,9 @@ def _fronts(args: argparse.Namespace, command: str) -> None:
     root = FRONTS_DIR if args.write else args.out.parent / "fronts"
     run_fronts(plants, pairs, command, root=root, tuned_root=args.out, skip_existing=args.resume,
                log=sys.stdout)
+    fallbacks = write_fallbacks(plants, pairs, root, args.out)
+    if fallbacks:
+        print(f"{len(fallbacks)} pairs without a front: single-cost sets copied, labelled, to {args.out}")
     if not args.write:
         print(f"fronts in {root}, selected sets in {args.out} (--write regenerates conf/gains/)")
 
@@ -97,14 +103,15 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--population", type=int, default=POPULATION)
     parser.add_argument("--generations", type=int, default=GENERATIONS)
     parser.add_argument("--out", type=Path, default=None,
-                        help=f"root folder of the tuned sets (default {SCRATCH / 'gains'}; "
-                             f"with --write {TUNED_DIR})")
+                        help=f"root folder of the sets (default {SCRATCH}/single_cost, with --fronts "
+                             f"{SCRATCH}/gains; with --write {SINGLE_COST_DIR}, with --fronts {TUNED_DIR})")
     parser.add_argument("--figures", type=Path, default=None,
                         help=f"folder of tables and figures (default {SCRATCH}; with --write {FIGURES})")
     writes = parser.add_mutually_exclusive_group()
     writes.add_argument("--write", action="store_true",
-                        help="regenerate the committed sets, tables and figures (conf/gains/tuned, "
-                             "results/reference/tuning)")
+                        help="regenerate the committed sets, tables and figures (conf/gains/single_cost "
+                             "and results/reference/tuning; with --fronts conf/gains/fronts and "
+                             "conf/gains/tuned)")
     writes.add_argument("--no-write", action="store_true",
                         help="tune one pair and print the result; write no file at all")
     args = parser.parse_args(argv)
@@ -147,7 +154,7 @@ def main(argv: list[str] | None = None) -> int:
             path, final = write_set(result, args.plant, args.guidance, args.controller, command,
                                     root=args.out)
             print(f"frozen set (rounded, cost {final:.4f}): {path}"
-                  + ("" if args.write else " (gains=tuned reads conf/gains/tuned: --write regenerates it)"))
+                  + ("" if args.write else " (conf/gains/single_cost: --write regenerates it)"))
     except (ValueError, OSError) as err:
         from bench.app import usage_message
 

@@ -15,10 +15,10 @@ from typing import Any, TextIO
 
 from omegaconf import OmegaConf
 
-from bench.gains import TUNED_DIR, tuned_path
+from bench.gains import SINGLE_COST_DIR, TUNED_DIR, load_tuned, tuned_path
 from bench.results import write_text
 from bench.tune.fronts import compute_front, evaluate_sets, front_record, write_front
-from bench.tune.selection import DEFAULT_EFFORT, FRONTS_DIR, front_path, select
+from bench.tune.selection import DEFAULT_EFFORT, FRONTS_DIR, front_path, load_front, select
 
 SELECTED_HEADER = """\
 # Tuned gain set selected from the tracking-effort front (docs/tuning.md); do not edit by hand.
@@ -36,6 +36,35 @@ def selected_set(front: dict[str, Any], front_file: str, effort: float = DEFAULT
                            "level_met": point["level_met"], "front_index": point["index"],
                            "tuning": point["tuning"], "front_date": prov["date"],
                            "front_command": prov["command"], "code_version": prov["code_version"]}}
+
+
+FALLBACK_HEADER = """\
+# FALLBACK: this pair has no tracking-effort front yet, so gains=tuned uses a copy of its single-cost
+# set (conf/gains/single_cost/, one weighted cost; docs/tuning.md). Do not edit by hand; computing the
+# front (depthbench-tune --fronts --write --resume) replaces it.
+"""
+
+FALLBACK_KIND = "single-cost set (fallback: no front)"
+"""The ``provenance.kind`` of a fallback copy."""
+
+
+def write_fallbacks(plants: Sequence[str], pairs: Sequence[tuple[str, str]], front_root: Path = FRONTS_DIR,
+                    tuned_root: Path = TUNED_DIR, single_root: Path = SINGLE_COST_DIR) -> list[Path]:
+    """Copy, labelled, the single-cost set of every pair without a front (or with an empty one)."""
+    written = []
+    for plant in plants:
+        for g, c in pairs:
+            path = front_path(plant, g, c, front_root)
+            if path.is_file() and load_front(path)["points"]:
+                continue
+            data = load_tuned(tuned_path(plant, g, c, single_root))
+            data["provenance"] = {"kind": FALLBACK_KIND,
+                                  "copied_from": f"conf/gains/single_cost/{plant}/{g}-{c}.yaml",
+                                  **data["provenance"]}
+            out = tuned_path(plant, g, c, tuned_root)
+            write_text(out, FALLBACK_HEADER + OmegaConf.to_yaml(OmegaConf.create(data)))
+            written.append(out)
+    return written
 
 
 def write_selected(front: dict[str, Any], front_root: Path, tuned_root: Path = TUNED_DIR) -> Path:

@@ -1,4 +1,4 @@
-"""Writing a tuned set: ``conf/gains/tuned/<plant>/<guidance>-<controller>.yaml`` with its provenance."""
+"""Writing a single-cost set: ``conf/gains/single_cost/<plant>/<pair>.yaml``, with its provenance."""
 
 from __future__ import annotations
 
@@ -9,15 +9,16 @@ from typing import Any
 import scipy
 from omegaconf import OmegaConf
 
-from bench.gains import TUNED_DIR, tuned_path
+from bench.gains import SINGLE_COST_DIR, tuned_path
 from bench.results import versions, write_text
 from bench.tune import cost
 from bench.tune.search import DE_SETTINGS, TUNING_SCENARIO, TuneResult
 
 HEADER = """\
-# Tuned gain set, written by depthbench-tune (docs/tuning.md); do not edit by hand.
-# Regenerate every set with: depthbench-tune --all
-# Selected with gains=tuned; explicit overrides (e.g. controller.kp=1) still win.
+# Single-cost tuned set, written by depthbench-tune (docs/tuning.md); do not edit by hand.
+# Regenerate every set with: depthbench-tune --all --write
+# gains=tuned reads conf/gains/tuned/ (selected from the fronts); a copy of this set stands in
+# there, labelled, only where a pair has no front.
 """
 
 
@@ -54,7 +55,7 @@ def provenance(result: TuneResult, final_cost: float, command: str) -> dict[str,
 
 
 def write_set(result: TuneResult, plant: str, guidance: str, controller: str, command: str,
-              root: Path = TUNED_DIR) -> tuple[Path, float]:
+              root: Path = SINGLE_COST_DIR) -> tuple[Path, float]:
     """Freeze ``result`` (4 significant digits, then re-scored); returns the file and its final cost."""
     values = result.best_values()
     p = result.problem

@@ -20,7 +20,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from bench.gains import load_tuned, tuned_path
+from bench.gains import SINGLE_COST_DIR, load_tuned, tuned_path
 from bench.results import atomic_write, write_table, write_text
 from bench.tune.driver import PLANTS, history_frame, matrix_pairs, plot_convergence, tune_pair
 from bench.tune.search import TUNING_SCENARIO, Problem
@@ -51,7 +51,7 @@ def overfitting(pairs: Iterable[tuple[str, str]], plants: Sequence[str]) -> pd.D
     rows = []
     for plant in plants:
         for g, c in pairs:
-            tuned = load_tuned(tuned_path(plant, g, c))
+            tuned = load_tuned(tuned_path(plant, g, c, SINGLE_COST_DIR))
             tuned_values = {"guidance": tuned["guidance"], "controller": tuned["controller"]}
             tuning, evaluation = _problems(plant, g, c)
             empty = {"guidance": {}, "controller": {}}

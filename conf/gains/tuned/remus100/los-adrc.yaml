@@ -1,12 +1,14 @@
-# Tuned gain set, written by depthbench-tune (docs/tuning.md); do not edit by hand.
-# Regenerate every set with: depthbench-tune --all
-# Selected with gains=tuned; explicit overrides (e.g. controller.kp=1) still win.
+# FALLBACK: this pair has no tracking-effort front yet, so gains=tuned uses a copy of its single-cost
+# set (conf/gains/single_cost/, one weighted cost; docs/tuning.md). Do not edit by hand; computing the
+# front (depthbench-tune --fronts --write --resume) replaces it.
 guidance:
   lookahead: 3.466
 controller:
   wc: 0.8839
   wo_ratio: 2.0
 provenance:
+  kind: 'single-cost set (fallback: no front)'
+  copied_from: conf/gains/single_cost/remus100/los-adrc.yaml
   command: depthbench-tune --all
   cost:
     formula: 'mean|z - z_ref| + w_rate * mean|d(delta)/dt| + w_sat * (time at the

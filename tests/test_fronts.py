@@ -1,0 +1,215 @@
+"""Tracking-effort fronts: Pareto tools, objectives, selection rule, restarts, fallbacks and the report."""
+
+from __future__ import annotations
+
+import warnings
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+from bench.api import compose_config
+from bench.config_check import ConfigError
+from bench.gains import SINGLE_COST_DIR, load_tuned, tuned_path
+from bench.tune.edges import box_of, decide, edge_side
+from bench.tune.objectives import slew_rate
+from bench.tune.pareto import coverage, dominated_by_front, dominates, hypervolume, nondominated
+from bench.tune.selection import FRONTS_DIR, front_path, load_front, select
+from bench.tune.space import boxes_for
+
+# -- Pareto tools ----------------------------------------------------------------------------------
+
+
+def test_nondominated_keeps_the_front_once_and_drops_nan_rows():
+    p = np.array([[1, 5], [5, 1], [3, 3], [4, 4], [1, 5], [np.nan, 0], [0.5, 9]])
+    assert nondominated(p).tolist() == [True, True, True, False, False, False, True]
+
+
+def test_hypervolume_of_a_hand_computed_staircase():
+    # strips against (10, 10): (10 - 1) x (10 - 5) = 45 and (10 - 5) x (5 - 1) = 20
+    assert hypervolume([[1, 5], [5, 1]]) == 65.0
+    assert hypervolume([[1, 5], [5, 1], [6, 6], [20, 0.1]]) == 65.0  # dominated and outside points: nothing
+    assert hypervolume(np.empty((0, 2))) == 0.0
+
+
+def test_dominance_and_coverage():
+    assert dominates([1, 1], [1, 2]) and not dominates([1, 2], [1, 2]) and not dominates([0, 3], [1, 2])
+    front = np.array([[1, 1], [0.5, 3]])
+    assert dominated_by_front([2, 3], front) == 2
+    assert coverage(front, np.array([[2, 3], [0.1, 0.1]])) == 0.5
+
+
+# -- objectives --------------------------------------------------------------------------------------
+
+
+def test_slew_rate_counts_the_step_into_the_window():
+    delta = np.array([[0.0, 1.0, 3.0, 3.0]])
+    mask = np.array([False, True, True, True])
+    # |1 - 0| + |3 - 1| + |3 - 3| = 3 over 3 instants of 0.5 s
+    assert slew_rate(delta, mask, 0.5).tolist() == [2.0]
+
+
+# -- selection rule ----------------------------------------------------------------------------------
+
+def _front(points: list[tuple[float, float]], g: str = "alos", c: str = "adrc") -> dict:
+    def point(i: int, f1: float, f2: float) -> dict:
+        ev = {"depth_aae_cm": f1 / 2, "slew_deg_s": f2, "ok": 10, "converges": 10,
+              "seeds_depth_aae_cm": [f1 / 2] * 10, "seeds_slew_deg_s": [f2] * 10}
+        values = {"guidance": {}, "controller": {}}
+        for box in boxes_for(g, c):  # inside every box, different per point
+            values[box.group][box.name] = float(box.value(np.array(0.3 + 0.1 * i if i < 5 else 0.5)))
+        return {**values,
+                "tuning": {"f1_depth_aae_cm": f1, "f2_slew_deg_s": f2, "violation": 0.0}, "evaluation": ev}
+
+    paper = point(99, 6.0, 20.0)
+    return {"plant": "remus100", "guidance": g, "controller": c,
+            "points": [point(i, *p) for i, p in enumerate(points)],
+            "paper": {"tuning": paper["tuning"], "evaluation": paper["evaluation"]},
+            "restarts": [{"seed": 0, "sims": 10, "hypervolume": 1.0, "front": []},
+                         {"seed": 1, "sims": 10, "hypervolume": 3.0, "front": []}],
+            "provenance": {"date": "today", "command": "test", "code_version": {}}}
+
+
+POINTS = [(10.0, 0.5), (5.0, 2.0), (2.0, 8.0), (1.0, 30.0)]
+
+
+@pytest.mark.parametrize(("level", "index", "met"),
+                         [(3, 1, True), (1, 0, True), (0.1, 0, False), (100, 3, True), (8.0, 2, True)])
+def test_select_least_tracking_error_at_or_below_the_effort_level(level, index, met):
+    chosen = select(_front(POINTS), level)
+    assert (chosen["index"], chosen["level_met"]) == (index, met)
+    assert chosen["controller"]["wc"] == _front(POINTS)["points"][index]["controller"]["wc"]
+
+
+def test_select_refuses_a_bad_level_and_an_empty_front():
+    with pytest.raises(ValueError, match="positive number"):
+        select(_front(POINTS), 0)
+    with pytest.raises(ValueError, match="no feasible point"):
+        select(_front([]), 3)
+
+
+def test_a_front_is_data_and_is_checked(tmp_path):
+    path = tmp_path / "f.yaml"
+    path.write_text("points: []\n")
+    with pytest.raises(ValueError, match="must hold the keys"):
+        load_front(path)
+    with pytest.raises(FileNotFoundError, match="depthbench-tune --fronts"):
+        load_front(tmp_path / "missing.yaml")
+
+
+# -- box edges ---------------------------------------------------------------------------------------
+
+def test_edge_rule_widens_within_the_physical_bound_or_calls_the_edge_physical():
+    wc, ratio, ki = box_of("controller", "adrc", "wc"), box_of("controller", "adrc", "wo_ratio"), \
+        box_of("controller", "pid", "ki")
+    assert edge_side(wc, 9.9) == "high" and edge_side(wc, 1.0) is None and edge_side(ratio, 2.0) == "low"
+    assert decide("adrc", wc, "high")["decision"] == "physical"
+    assert decide("adrc", ratio, "low")["decision"] == "widen"
+    assert decide("adrc", ratio, "low")["new_edge"] == 1.0  # a decade down would pass the bound of 1
+    assert decide("pid", ki, "low")["new_edge"] == pytest.approx(ki.low / 10)
+
+
+# -- restarts ----------------------------------------------------------------------------------------
+
+@pytest.mark.slow
+def test_restarts_in_lock_step_equal_a_restart_alone():
+    from bench.tune.moo import run_restarts
+    from bench.tune.search import TUNING_SCENARIO, Problem
+
+    def problem() -> Problem:
+        return Problem.from_config("remus100", "los", "pd", TUNING_SCENARIO)
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        both = run_restarts(problem(), (0, 1), population=6, generations=2)
+        alone = run_restarts(problem(), (1,), population=6, generations=2)
+    assert both[1].sims == alone[0].sims == 2 * 6 * 2
+    for a, b in zip(both[1].evaluated, alone[0].evaluated, strict=True):
+        assert np.array_equal(a.u, b.u) and np.array_equal(a.scores, b.scores, equal_nan=True)
+    assert not np.array_equal(both[0].evaluated[0].u, both[1].evaluated[0].u)  # the seeds differ
+
+
+# -- gains=tuned -------------------------------------------------------------------------------------
+
+def test_tuned_effort_needs_gains_tuned_and_a_number():
+    with pytest.raises(ConfigError, match="needs gains=tuned"):
+        compose_config(["guidance=alos", "controller=adrc", "tuned_effort=3"])
+    with pytest.raises(ConfigError, match="tuned_effort must be a number"):
+        compose_config(["gains=tuned", "guidance=alos", "controller=adrc", "tuned_effort=fast"])
+
+
+def test_tuned_effort_selects_from_the_committed_front():
+    front = load_front(front_path("remus100", "proposed", "proposed"))
+    for level in (1.0, 10.0):
+        point = select(front, level)
+        cfg = compose_config(["gains=tuned", "tuned_effort=" + str(level)])
+        assert cfg.controller.tc == point["controller"]["tc"] and cfg.guidance.tf == point["guidance"]["tf"]
+        assert cfg.gain_set.kind == "front selection" and cfg.gain_set.provenance.effort_level_deg_s == level
+
+
+def test_every_pair_has_a_labelled_tuned_set():
+    from bench.tune.driver import PLANTS, matrix_pairs
+
+    for plant in PLANTS:
+        for g, c in matrix_pairs():
+            data = load_tuned(tuned_path(plant, g, c))
+            kind = data["provenance"]["kind"]
+            has_front = front_path(plant, g, c).is_file()
+            assert kind == ("front selection" if has_front else "single-cost set (fallback: no front)")
+            if has_front:
+                assert data["controller"] == select(load_front(front_path(plant, g, c)))["controller"]
+            else:
+                single = load_tuned(tuned_path(plant, g, c, SINGLE_COST_DIR))
+                assert data["controller"] == single["controller"]
+
+
+def test_fallbacks_copy_the_single_cost_set_only_where_no_front_exists(tmp_path):
+    from bench.tune.front_run import write_fallbacks
+
+    fronts = tmp_path / "fronts"
+    path = front_path("remus100", "alos", "adrc", fronts)
+    path.parent.mkdir(parents=True)
+    path.write_text(yaml.safe_dump(_front(POINTS)))
+    written = write_fallbacks(["remus100"], [("alos", "adrc"), ("alos", "pd")], fronts, tmp_path / "tuned")
+    assert [p.name for p in written] == ["alos-pd.yaml"]
+    data = load_tuned(written[0])
+    assert data["provenance"]["kind"] == "single-cost set (fallback: no front)"
+    single = load_tuned(tuned_path("remus100", "alos", "pd", SINGLE_COST_DIR))
+    assert data["controller"] == single["controller"]
+
+
+# -- report ------------------------------------------------------------------------------------------
+
+def test_report_of_a_constructed_front(tmp_path):
+    from bench.report.fronts import write_report
+
+    fronts = tmp_path / "fronts"
+    path = front_path("remus100", "alos", "adrc", fronts)
+    path.parent.mkdir(parents=True)
+    path.write_text(yaml.safe_dump(_front(POINTS)))
+    other = front_path("remus100", "los", "pd", fronts)
+    other.write_text(yaml.safe_dump(_front([(1.0, 0.4)], "los", "pd")))
+    md = write_report(fronts, tmp_path / "out")
+    import pandas as pd
+
+    hv = pd.read_csv(tmp_path / "out" / "hypervolume.csv").set_index("controller").loc["adrc"]
+    # tuning points inside (10, 10): (5, 2) and (2, 8): (10-5)(10-2) + (10-2)(2-... ) -> sweep by f1:
+    # (2, 8): 8 x 2 = 16; (5, 2): 5 x 6 = 30; total 46
+    assert hv.hv_tuning == 46.0 and (hv.hv_restart_min, hv.hv_restart_max) == (1.0, 3.0)
+    # evaluation points (f1 / 2, f2): (5, 0.5), (2.5, 2), (1, 8), (0.5, 30): 9 x 2 + 7.5 x 6 + 5 x 1.5 = 70.5
+    assert hv.hv_eval_mean == 70.5
+    assert hv.paper_dominated_by_tuning == 2  # (6, 20) is dominated by (5, 2) and (2, 8)
+    matched = pd.read_csv(tmp_path / "out" / "matched_effort.csv")
+    adrc = matched[matched.controller == "adrc"]
+    assert adrc.set_index("effort_level")["front_index"].to_dict() == {1.0: 0, 3.0: 1, 10.0: 2}
+    assert "| alos-adrc | <= 3 deg/s | 2 | 2.5 |" in md["matched_remus100"]
+    assert (tmp_path / "out" / "fronts_remus100.png").stat().st_size > 10_000
+    dom = pd.read_csv(tmp_path / "out" / "dominance.csv").set_index("controller")
+    # (1, 0.4) dominates all four alos-adrc points; none of them dominates it
+    assert dom.loc["adrc", "dominated_share"] == 1.0 and dom.loc["adrc", "most_dominating_pair"] == "los-pd"
+    assert dom.loc["pd", "dominated_share"] == 0.0
+
+
+def test_committed_front_files_are_where_the_selection_looks():
+    assert FRONTS_DIR == Path(__file__).resolve().parents[1] / "conf" / "gains" / "fronts"
