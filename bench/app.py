@@ -73,8 +73,8 @@ def run_job(cfg: DictConfig, out: Path, label: str) -> tuple[pd.DataFrame, pd.Da
         from bench.plotting import plot_runs
 
         title = (f"{meta['plant']}: guidance {meta['guidance']}, controller {meta['controller']}, "
-                 f"estimator {meta['estimator']} ({traj.batch} seeds; shaded: scoring window)")
-        plot_runs([traj], [label], out / "figure.png", title=title)
+                 f"estimator {meta['estimator']}\n({traj.batch} seeds, seed 0 drawn; shaded: scoring window)")
+        plot_runs([traj], None, out / "figure.png", title=title)
     if cfg.controller._target_ == "controllers.replay.Replay":
         report_replay(cfg, traj, parts["plant"], out)
     return table, summary

@@ -81,7 +81,7 @@ class AggregateSweep(Callback):
             if previews:
                 from bench.plotting import plot_runs
 
-                plot_runs(previews, [t.meta["job"] for t in previews], sweep_dir / "sweep_figure.png",
+                plot_runs(previews, None, sweep_dir / "sweep_figure.png",
                           title=f"sweep {sweep_dir.name}: seed 0 of each job")
         from bench.report import build_report
 

@@ -1,9 +1,9 @@
 """Report figures (PNG and PDF), sized for one column of a paper (3.5 in wide).
 
 One colour per method (guidance + controller), fixed by the registry order
-(:func:`method_colour`), so a method keeps its colour in every figure of
-every report; rows of one method that differ in another column
-(``tf = 6, 10, 13``) share the colour and differ in line style.  Time series
+(:func:`bench.colours.method_colour`), so a method keeps its colour in every
+figure of every report; rows of one method that differ in another column
+(``tf = 6, 10, 13``) get shades of that colour and differ in line style.  Time series
 come from each job's ``bands.parquet`` (minimum, median and maximum over
 seeds per instant, written by ``bench/app.py``) and ``preview.parquet``
 (seed 0); index plots from the report's results table.
@@ -20,8 +20,9 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
-from matplotlib.colors import LogNorm, to_rgb  # noqa: E402
+from matplotlib.colors import LogNorm  # noqa: E402
 
+from bench.colours import STYLES, method_colour, variant_colour  # noqa: E402
 from bench.registry import CONTROLLERS, GUIDANCE  # noqa: E402
 from bench.report.data import Job  # noqa: E402
 from bench.report.tables import INDEX_COLUMNS  # noqa: E402
@@ -31,30 +32,6 @@ COLUMN_WIDTH = 3.5
 """Figure width (in): one column of a two-column paper."""
 FONT = {"font.size": 7, "axes.labelsize": 7, "axes.titlesize": 7, "legend.fontsize": 6,
         "xtick.labelsize": 6, "ytick.labelsize": 6, "lines.linewidth": 1.0}
-STYLES = ("-", "--", ":", "-.")
-HUES = plt.get_cmap("tab10").colors
-"""One hue per controller (registry order)."""
-SHADE = 0.4
-"""How far the guidance laws' shades reach towards black (first law) and white (last law)."""
-
-
-def method_colour(guidance: str, controller: str) -> tuple[float, float, float]:
-    """The colour of a guidance + controller pair, fixed by the registry order.
-
-    The controller picks the hue (tab10, in :data:`CONTROLLERS` order), the
-    guidance law its shade, from darker (first registered law) to lighter
-    (last), so every built-in pair has its own colour and a controller's rows
-    look related.  Names outside the registries get a stable hue from the name.
-    """
-    g, c = GUIDANCE.names(), CONTROLLERS.names()
-    hue = c.index(controller) if controller in c else sum(map(ord, controller))
-    base = np.array(to_rgb(HUES[hue % len(HUES)]))
-    s = g.index(guidance) / max(len(g) - 1, 1) if guidance in g else 0.5
-    if s < 0.5:
-        return tuple(base * (1 - SHADE * (1 - 2 * s)))
-    return tuple(base + (1 - base) * SHADE * (2 * s - 1))
-
-
 FORMATS = ("png", "pdf")
 """Figure formats written by default (PNG at 300 dpi; PDF with vector lines and rasterised bands)."""
 
@@ -70,14 +47,15 @@ def save(fig: plt.Figure, stem: Path, formats: Sequence[str] = FORMATS) -> list[
 class Row:
     """One report row for plotting: its label, colour, line style and stored signals."""
 
-    def __init__(self, job: Job, values: dict[str, str], keys: Sequence[str], style: str) -> None:
+    def __init__(self, job: Job, values: dict[str, str], keys: Sequence[str], style: str,
+                 variant: tuple[int, int] = (0, 1)) -> None:
         self.path = job.path
         self.values = values
         extra = [f"{k.split('.')[-1]}={values[k]}" for k in keys if k not in ("guidance", "controller",
                                                                             "plant")]
         self.label = f"{values['guidance']} + {values['controller']}" + (
             f" ({', '.join(extra)})" if extra else "")
-        self.colour = method_colour(values["guidance"], values["controller"])
+        self.colour = variant_colour(method_colour(values["guidance"], values["controller"]), *variant)
         self.style = style
         self.plant = values.get("plant", "")
         self.meta = job.meta
@@ -101,13 +79,16 @@ class Row:
 def plot_rows(results: pd.DataFrame, keys: Sequence[str], jobs: Sequence[Job]) -> list[Row]:
     """A :class:`Row` per report row (``jobs[i]`` is row ``i``'s job)."""
     first = results.groupby("row", sort=True).first()
-    rows, seen = [], {}
+    found = []
     for i, r in first.iterrows():
         values = {k: str(r[f"key:{k}"]) for k in keys}
         values.setdefault("plant", str(r["plant"]))
-        method = (values["guidance"], values["controller"], values["plant"])
+        found.append((int(i), values, (values["guidance"], values["controller"], values["plant"])))
+    total = {m: sum(1 for *_, other in found if other == m) for *_, m in found}
+    rows, seen = [], {}
+    for i, values, method in found:
         n = seen[method] = seen.get(method, -1) + 1
-        rows.append(Row(jobs[int(i)], values, keys, STYLES[n % len(STYLES)]))
+        rows.append(Row(jobs[i], values, keys, STYLES[n % len(STYLES)], (n, total[method])))
     return rows
 
 
@@ -129,29 +110,53 @@ LAYER_PANELS = TIME_PANELS + (("alpha_hat (deg)", "guidance.alpha_hat", np.degre
                               ("D_hat (deg)", "controller.D_hat", np.degrees(1.0)))
 
 
+SMOOTH_ABOVE = 2
+"""With more rows than this, the elevator panel shows each row's median as a moving mean, no band:
+sensor noise makes the elevator's per-instant spread a band that hides every other row."""
+SMOOTH_WINDOW = 1.0
+"""The elevator panel's moving-mean window (s), centred."""
+
+
+def moving_mean(t: pd.Series, v: pd.Series, window: float = SMOOTH_WINDOW) -> np.ndarray:
+    """Centred moving mean of ``v`` over ``window`` seconds (fewer samples at the ends)."""
+    dt = float(np.median(np.diff(t))) if len(t) > 1 else window
+    n = max(int(round(window / dt)), 1)
+    return pd.Series(np.asarray(v, float)).rolling(n, center=True, min_periods=1).mean().to_numpy()
+
+
 def time_figure(rows: Sequence[Row], panels: Sequence[tuple[str, str, float]], title: str,
                 stem: Path, formats: Sequence[str] = FORMATS) -> list[Path]:
-    """Signals against time, one colour per method: median over seeds, min-max band shaded."""
+    """Signals against time, one colour per method: median over seeds, min-max band shaded.
+
+    With more than :data:`SMOOTH_ABOVE` rows the elevator panel shows a
+    :data:`SMOOTH_WINDOW` moving mean of each median instead (its label says so).
+    """
     rows = [r for r in rows if r.bands() is not None]
     if not rows:
         return []
     with plt.rc_context(FONT):
         fig, axes = plt.subplots(len(panels), 1, figsize=(COLUMN_WIDTH, 1.2 * len(panels) + 0.9),
                                  sharex=True)
+        smooth = len(rows) > SMOOTH_ABOVE
         for r in rows:
             b = r.bands()
             for ax, (_, key, scale) in zip(axes, panels):
                 if f"{key}:median" not in b:
                     continue
+                median = b[f"{key}:median"] * scale
+                if key == "delta_s" and smooth:
+                    ax.plot(b["t"], moving_mean(b["t"], median), color=r.colour, ls=r.style, lw=0.8)
+                    continue
                 ax.fill_between(b["t"], b[f"{key}:min"] * scale, b[f"{key}:max"] * scale,
                                 color=r.colour, alpha=0.25, lw=0, rasterized=True)
-                ax.plot(b["t"], b[f"{key}:median"] * scale, color=r.colour, ls=r.style,
+                ax.plot(b["t"], median, color=r.colour, ls=r.style,
                         lw=0.5 if key == "delta_s" else 1.0, label=r.label if key == "z" else None)
         first = rows[0].bands()
         axes[0].plot(first["t"], first["z_ref:median"], "k--", lw=0.7, label="reference")
         axes[0].invert_yaxis()
-        for ax, (ylabel, _, _) in zip(axes, panels):
-            ax.set_ylabel(ylabel)
+        for ax, (ylabel, key, _) in zip(axes, panels):
+            smoothed = key == "delta_s" and smooth
+            ax.set_ylabel(f"{ylabel}\n{SMOOTH_WINDOW:g} s mean" if smoothed else ylabel)
             _shade(ax, rows[0].meta)
             ax.grid(alpha=0.3, lw=0.4)
         axes[-1].set_xlabel("time (s)")
@@ -170,7 +175,7 @@ def differentiator_figure(row: Row, stem: Path, formats: Sequence[str] = FORMATS
     ze = (p["z"] - p["z_ref"]).to_numpy()
     rate = np.gradient(ze, t)
     with plt.rc_context(FONT):
-        fig, axes = plt.subplots(2, 1, figsize=(COLUMN_WIDTH, 3.2), sharex=True)
+        fig, axes = plt.subplots(2, 1, figsize=(COLUMN_WIDTH, 3.6), sharex=True)
         axes[0].plot(t, (p["z_meas"] - p["z"]) * 1000, color="0.6", lw=0.4, label="measured - true")
         axes[0].plot(t, (p["z_e_hat"] - ze) * 1000, color=row.colour, label="estimated - true")
         axes[0].set_ylabel("depth error (mm)")
@@ -178,9 +183,9 @@ def differentiator_figure(row: Row, stem: Path, formats: Sequence[str] = FORMATS
         axes[1].plot(t, p["z_e_dot_hat"], color=row.colour, ls="--", label="estimated")
         axes[1].set_ylabel("depth-error rate (m/s)")
         axes[1].set_xlabel("time (s)")
-        axes[0].set_title(f"differentiator, {row.plant}, {row.label}, seed 0")
+        fig.suptitle(f"differentiator (seed 0)\n{row.plant}: {row.label}", fontsize=7)
         for ax in axes:
-            ax.legend(loc="upper right", frameon=False)
+            ax.legend(loc="lower left", bbox_to_anchor=(0, 1.0), ncol=2, frameon=False, borderaxespad=0.1)
             ax.grid(alpha=0.3, lw=0.4)
             _shade(ax, row.meta)
         fig.tight_layout()
