@@ -208,15 +208,27 @@ def summarise(table: pd.DataFrame, by: list[str] | None = None) -> pd.DataFrame:
     """Mean, standard deviation and count of ok runs per group, signal and metric.
 
     Rows keep the order of the long table; ``by`` adds grouping columns
-    (e.g. the sweep's override string or the method labels).
+    (e.g. the sweep's override string or the method labels).  A time (unit
+    ``s``, or the ``ordered`` flag) is ``NaN`` for a run that never met its
+    criterion; the ``note`` column says so as the command line does:
+    ``never`` when no ok run met it, ``never in k of n runs`` when some did not
+    (the statistics are then over the others), ``""`` otherwise.
     """
     keys = list(by or []) + ["signal", "metric", "unit"]
     ok = table.assign(ok=table["status"] == "ok")
+    ok["never"] = ok["ok"] & ok["value"].isna() & ok["unit"].isin(TIME_UNITS)
     grouped = ok.groupby(keys, sort=False)
     out = grouped["value"].agg(mean="mean", std="std", min="min", max="max")
     out["ok_runs"] = grouped["ok"].sum().astype(int)
     out["runs"] = grouped["ok"].size()
+    never = grouped["never"].sum().astype(int)
+    out["note"] = [("never" if k == n else f"never in {k} of {n} runs") if k else ""
+                   for k, n in zip(never, out["ok_runs"])]
     return out.reset_index()
+
+
+TIME_UNITS = ("s", "1")
+"""Units of the indices that are ``NaN`` when a run never meets their criterion (times, ``ordered``)."""
 
 
 CONVERGED_FRACTION = 0.10
