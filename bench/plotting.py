@@ -3,8 +3,8 @@
 :func:`plot` returns a :class:`matplotlib.figure.Figure` (a notebook shows it
 inline; nothing is written); :func:`plot_runs` saves the same figure to a
 file (the run's ``figure.png`` and the sweep's ``sweep_figure.png``).  The
-figure is built without :mod:`matplotlib.pyplot`, so it neither changes the
-backend nor stays open in pyplot's list of figures.
+figure is not made through :mod:`matplotlib.pyplot`, so it neither changes the
+backend nor stays open in pyplot's list of figures (a notebook shows it once).
 
 Colours are the report's method colours (:func:`bench.colours.method_colour`);
 variants of one method (a sweep over ``tf``) get shades of it and other line
@@ -38,7 +38,8 @@ MAX_SEED_LINES = 20
 SMOOTH_ABOVE = 2
 """With more trajectories than this in a column, the elevator panel shows a 1 s moving mean."""
 METHOD_KEYS = ("guidance", "controller", "plant", "table2", "experiment")
-"""Override keys a label leaves out: the method and plant are named otherwise, a table row by its method."""
+"""Group choices a label leaves out (the method and plant are named otherwise, a table row by its
+method); a parameter of them (``guidance.tf=6``) stays."""
 _ITEM = re.compile(r",(?=[+~]?[\w./@-]+=)")
 
 
@@ -66,7 +67,7 @@ def job_labels(metas: Sequence[dict]) -> list[str]:
     labels = []
     for meta, its in zip(metas, items):
         extra = [f"{k.split('.')[-1]}={v}" for k, v in its.items() if (k, v) not in shared
-                 and k.lstrip("+~").split(".")[0] not in METHOD_KEYS]
+                 and k.lstrip("+~") not in METHOD_KEYS]
         labels.append(method_label(meta) + (f" ({', '.join(extra)})" if extra else ""))
     return labels
 
@@ -149,6 +150,7 @@ def plot(trajs: Trajectory | Sequence[Trajectory], labels: Sequence[str] | None 
     matplotlib.figure.Figure
         Shown inline by a notebook; ``fig.savefig(path)`` writes it.
     """
+    _notebook_display()
     trajs = [trajs] if isinstance(trajs, Trajectory) else list(trajs)
     if not trajs:
         raise ValueError("plot: no trajectories given")
@@ -197,6 +199,24 @@ def _decorate(axes, traj: Trajectory, panels, smooth: bool, plant: str, name_pla
     if name_plant:
         axes[0].set_title(plant, fontsize=10)
     axes[-1].set_xlabel("time (s)")
+
+
+def _notebook_display() -> None:
+    """In an IPython kernel without a figure formatter yet, register the PNG one (as ``%matplotlib
+    inline`` does), so the returned Figure shows inline; elsewhere, and when set already, nothing."""
+    import sys
+
+    if "IPython" not in sys.modules:
+        return
+    from IPython import get_ipython
+
+    shell = get_ipython()
+    if shell is None or not hasattr(shell, "kernel"):
+        return
+    if Figure not in shell.display_formatter.formatters["image/png"].type_printers:
+        from IPython.core.pylabtools import select_figure_formats
+
+        select_figure_formats(shell, {"png"})
 
 
 def plot_runs(trajs: Sequence[Trajectory], labels: Sequence[str] | None, path: str | Path,

@@ -593,8 +593,13 @@ def kind_of(cls: type) -> str:
                            "bench.plugin.Controller or bench.plugin.Estimator")
 
 
+DOCUMENTATION_CHECKS = ("references",)
+"""Checks of a plug-in's documentation, not of its behaviour: ``check_plugin(strict=False)`` reports
+their failures instead of raising (an experiment in a notebook has no References section yet)."""
+
+
 def check_plugin(cls_or_instance: type | Plugin, plant: VerticalPlane | None = None,
-                 checks: Iterable[str] | None = None) -> dict[str, str]:
+                 checks: Iterable[str] | None = None, strict: bool = True) -> dict[str, str]:
     """Run every conformance check of :data:`CHECKS` on a plug-in class or instance.
 
     Parameters
@@ -606,11 +611,18 @@ def check_plugin(cls_or_instance: type | Plugin, plant: VerticalPlane | None = N
         The plant for ``reset``; default REMUS 100 (``conf/plant/remus100.yaml``).
     checks : iterable of str, optional
         Run only these checks (names in :data:`CHECKS`); default all.
+    strict : bool
+        ``False`` for experiments: a failing documentation check
+        (:data:`DOCUMENTATION_CHECKS`, e.g. no numpydoc References section) is
+        reported as ``"failed (strict=False): <reason>"`` instead of raising;
+        every behavioural check still raises.  Registered and shipped plug-ins
+        are checked with ``strict=True``.
 
     Returns
     -------
     dict
-        ``{check name: "passed" | "skipped: <reason>"}`` for the checks that apply to the kind.
+        ``{check name: "passed" | "skipped: <reason>" | "failed (strict=False): <reason>"}`` for
+        the checks that apply to the kind.
 
     Raises
     ------
@@ -640,7 +652,11 @@ def check_plugin(cls_or_instance: type | Plugin, plant: VerticalPlane | None = N
             results[c.name] = f"skipped: {skip}"
             continue
         except AssertionError as exc:
-            raise PluginCheckError(c.name, label, str(exc).strip() or "assertion failed") from None
+            reason = str(exc).strip() or "assertion failed"
+            if not strict and c.name in DOCUMENTATION_CHECKS:
+                results[c.name] = f"failed (strict=False): {reason}"
+                continue
+            raise PluginCheckError(c.name, label, reason) from None
         except Exception as exc:
             raise PluginCheckError(c.name, label, f"raised {type(exc).__name__}: {exc}") from None
         results[c.name] = "passed"

@@ -217,3 +217,15 @@ def test_docs_list_every_check_in_order():
     doc = (Path(__file__).resolve().parents[1] / "docs" / "plugins.md").read_text()
     rows = re.findall(r"^\| `(\w+)` \| [\w ,]+ \| ", doc, flags=re.MULTILINE)
     assert rows == [c.name for c in CHECKS]
+
+
+def test_strict_false_reports_a_missing_references_section_and_still_checks_behaviour():
+    """An experiment without a References section passes with strict=False, with the failure named;
+    a behavioural fault still raises."""
+    results = check_plugin(NoReferences, checks=["contract", "references", "output_shapes"], strict=False)
+    assert results["contract"] == "passed" and results["output_shapes"] == "passed"
+    assert results["references"].startswith("failed (strict=False): NoReferences docstring lacks")
+    with pytest.raises(PluginCheckError, match="references"):
+        check_plugin(NoReferences, checks=["references"])
+    with pytest.raises(PluginCheckError, match="output_shapes"):
+        check_plugin(WrongShape, checks=["output_shapes"], strict=False)

@@ -1,9 +1,15 @@
-"""``depthbench-report RESULTS_DIR [RESULTS_DIR ...] [--out DIR]``: rebuild a report from stored results."""
+"""``depthbench-report RESULTS_DIR [RESULTS_DIR ...] [--out DIR] [--compare] [--export mat,h5]``.
+
+Rebuilds a report from stored results; ``--compare`` compares two sweeps
+(:mod:`bench.report.compare`); ``--export`` also writes the report's results
+table as ``results.mat`` / ``results.h5`` (:mod:`bench.export`).
+"""
 
 from __future__ import annotations
 
 import argparse
 import sys
+from pathlib import Path
 
 from bench.report.build import build_report
 from bench.report.data import NoResults
@@ -19,9 +25,28 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("folders", nargs="+", metavar="RESULTS_DIR", help="run or sweep folder(s)")
     parser.add_argument("--out", help="output folder (default: RESULTS_DIR/report of the first folder)")
     parser.add_argument("--no-plots", action="store_true", help="tables and report page only")
+    parser.add_argument("--compare", action="store_true",
+                        help="compare exactly two sweeps A B: matched rows, seed-paired differences B - A "
+                             "(compare.md, compare.csv, stacked.csv with a sweep column; default --out: "
+                             "A/report/compare)")
+    parser.add_argument("--export", default="", metavar="FORMATS",
+                        help="also write the results table as mat, h5 or both (comma-separated): "
+                             "results.mat, results.h5 in the output folder")
     args = parser.parse_args(argv)
+    formats = [f for f in args.export.split(",") if f]
+    if set(formats) - {"mat", "h5"}:
+        parser.error(f"--export {args.export}: choose from mat, h5 (comma-separated)")
+    if args.compare and len(args.folders) != 2:
+        parser.error(f"--compare takes exactly two folders (A B), got {len(args.folders)}")
     try:
+        if args.compare:
+            from bench.report.compare import compare_report
+
+            page = compare_report(args.folders, args.out or Path(args.folders[0]) / "report" / "compare")
+            print(f"comparison: {page}")
+            return 0
         out = build_report(args.folders, out=args.out, plots=not args.no_plots)
+        export_results(out, formats)
     except NoResults as exc:
         print(f"depthbench-report: {exc}", file=sys.stderr)
         return 2
@@ -32,6 +57,21 @@ def main(argv: list[str] | None = None) -> int:
         print(path)
     print(f"report: {out / 'report.md'}")
     return 0
+
+
+def export_results(out: Path, formats: list[str]) -> None:
+    """Write the report's ``results.parquet`` as ``results.mat`` and/or ``results.h5`` beside it."""
+    if not formats:
+        return
+    import pandas as pd
+
+    from bench import export
+
+    results = pd.read_parquet(out / "results.parquet")
+    if "mat" in formats:
+        export.save_mat(out / "results.mat", table=results)
+    if "h5" in formats:
+        export.save_hdf5(out / "results.h5", table=results)
 
 
 if __name__ == "__main__":
