@@ -73,8 +73,8 @@ def run_job(job: Job, out: Path, label: str) -> tuple[pd.DataFrame, pd.DataFrame
 
         info = traj.info
         title = (f"{info.plant}: guidance {info.guidance}, controller {info.controller}, "
-                 f"estimator {info.estimator} ({traj.batch} seeds; shaded: scoring window)")
-        plot_runs([traj], [label], out / "figure.png", title=title)
+                 f"estimator {info.estimator}\n({traj.batch} seeds, seed 0 drawn; shaded: scoring window)")
+        plot_runs([traj], None, out / "figure.png", title=title)
     if cfg.controller._target_ == "controllers.replay.Replay":
         report_replay(cfg, traj, job.parts["plant"], out)
     return table, summary

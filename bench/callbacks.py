@@ -41,15 +41,15 @@ def job_dirs(sweep_dir: Path) -> list[Path]:
     return sorted(finished_jobs(sweep_dir), key=_job_key)
 
 
-def load_preview(job_dir: Path) -> tuple[Trajectory, str] | None:
-    """Rebuild the seed-0 trajectory a job saved for figures, with the job's label."""
+def load_preview(job_dir: Path) -> Trajectory | None:
+    """Rebuild the seed-0 trajectory a job saved for figures (its run info names the job)."""
     f, m = job_dir / "preview.parquet", job_dir / "meta.json"
     if not (f.exists() and m.exists()):
         return None
     frame, meta = pd.read_parquet(f), json.loads(m.read_text())
     signals = {c: frame[c].to_numpy()[None, :] for c in frame.columns if c not in ("run", "seed", "t")}
     return Trajectory(frame["t"].to_numpy(), signals, np.array([0]), np.array(["ok"]), [""],
-                      np.array([np.nan]), RunInfo.from_dict(meta)), str(meta.get("job", job_dir.name))
+                      np.array([np.nan]), RunInfo.from_dict(meta))
 
 
 class AggregateSweep(Callback):
@@ -77,12 +77,11 @@ class AggregateSweep(Callback):
         print("\ncombined sweep table (mean ± std over seeds, final window):")
         print(text)
         if config.get("plot", True):
-            previews = [p for p in map(load_preview, jobs) if p is not None]
+            previews = [t for t in map(load_preview, jobs) if t is not None]
             if previews:
                 from bench.plotting import plot_runs
 
-                trajs, labels = zip(*previews, strict=True)
-                plot_runs(list(trajs), list(labels), sweep_dir / "sweep_figure.png",
+                plot_runs(previews, None, sweep_dir / "sweep_figure.png",
                           title=f"sweep {sweep_dir.name}: seed 0 of each job")
         from bench.report import build_report
 

@@ -26,63 +26,26 @@ loops (:func:`analyse`):
   (``z_e = z``, ``z_e_dot = z_dot``; ``theta_e = theta - theta_G``,
   ``theta_e_dot = q - d theta_G / dt``).
 
-Run ``python -m bench.linear`` for the pole table of both plants (paper
-gains, shorter ``tc``).  See ``docs/references.md`` for the equations.
+The blocks the ``linearise()`` methods build are :mod:`bench.linear_blocks`
+(below the plug-ins); the paper's cascade and its pole table are
+:mod:`bench.poles` (``python -m bench.poles``).  See ``docs/references.md``
+for the equations.
 """
 
 from __future__ import annotations
 
-import copy
 import dataclasses
-from collections.abc import Sequence
 
 import control
 import numpy as np
 
+from bench.registry import label
 from plants.vertical import VerticalPlane
 
-__all__ = ["LinearAnalysis", "analyse", "cascade_matrix", "error_controller_system", "guidance_system",
-           "max_real_pole", "pitch_loop_matrix", "state_space"]
+__all__ = ["LinearAnalysis", "analyse", "assemble", "closed_matrix", "linearisation", "max_real",
+           "pitch_loop", "plant_jacobian", "reset_copy"]
 
 W, Q, Z, TH = range(4)
-GUIDANCE_INPUTS = ("z_e", "z_e_dot")
-ERROR_INPUTS = ("theta_e", "theta_e_dot")
-
-
-# -- building blocks the plug-ins' linearise() methods return --------------------------------------
-
-def state_space(a, b, c, d, states: Sequence[str], inputs: Sequence[str],
-                outputs: Sequence[str]) -> control.StateSpace:
-    """A continuous-time :class:`control.StateSpace` with named signals (``a = None``: a static gain).
-
-    Raises
-    ------
-    ValueError
-        When a matrix does not have the shape the signal names give, as when a
-        gain is one value per run (shape ``(B,)``): a linearisation needs one
-        value per gain.
-    """
-    n, m, k = len(states), len(inputs), len(outputs)
-    mats = []
-    for name, value, shape in (("A", a, (n, n)), ("B", b, (n, m)), ("C", c, (k, n)), ("D", d, (k, m))):
-        value = np.zeros(shape) if value is None else np.asarray(value, dtype=float)
-        if value.shape != shape or not np.all(np.isfinite(value)):
-            raise ValueError(f"linearisation {name} must be a finite {shape} matrix for states "
-                             f"{list(states)}, inputs {list(inputs)} and outputs {list(outputs)}, got "
-                             f"shape {value.shape} (per-run gains cannot be linearised: give one value "
-                             "per gain)")
-        mats.append(value)
-    return control.ss(*mats, dt=0, states=list(states) or None, inputs=list(inputs), outputs=list(outputs))
-
-
-def guidance_system(a, b, c, gain_z_e: float, states: Sequence[str]) -> control.StateSpace:
-    """A guidance law's linearisation: ``theta_G = c x + gain_z_e z_e`` (no direct ``z_e_dot`` term)."""
-    return state_space(a, b, c, [[gain_z_e, 0.0]], states, GUIDANCE_INPUTS, ["theta_G"])
-
-
-def error_controller_system(a, b, c, d, states: Sequence[str]) -> control.StateSpace:
-    """An error-feedback controller's linearisation, from ``theta_e, theta_e_dot`` to ``delta``."""
-    return state_space(a, b, c, d, states, ERROR_INPUTS, ["delta"])
 
 
 def linearisation(plugin) -> control.StateSpace | None:
@@ -154,20 +117,20 @@ def plant_jacobian(plant: VerticalPlane) -> tuple[np.ndarray, np.ndarray]:
     return a, b[:, 0]
 
 
-def _reset(plugin, plant: VerticalPlane, h: float):
+def reset_copy(plugin, plant: VerticalPlane, h: float):
     """A reset copy (the caller's object is not modified).
 
     A plug-in given per-run hyper-parameters (arrays, ``bench.perrun``) is reset for
     that many runs, so that :func:`linearisation` reports them as such.
     """
-    obj = copy.deepcopy(plugin)
+    obj = plugin.clone()
     sizes = [np.size(getattr(obj, name)) for name in getattr(obj, "tunable", {})
              if getattr(obj, name, None) is not None]
     obj.reset(plant, h, max(sizes, default=1))
     return obj
 
 
-def _assemble(a: np.ndarray, b: np.ndarray, guidance: control.StateSpace | None,
+def assemble(a: np.ndarray, b: np.ndarray, guidance: control.StateSpace | None,
               controller: control.StateSpace) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The loop of plant (``a``, ``b``), optional guidance and controller, open at the elevator.
 
@@ -218,22 +181,22 @@ def _assemble(a: np.ndarray, b: np.ndarray, guidance: control.StateSpace | None,
     return a_open, b_open, (cc @ xc + dc @ u_c)[0]
 
 
-def _closed(parts: tuple[np.ndarray, np.ndarray, np.ndarray]) -> np.ndarray:
+def closed_matrix(parts: tuple[np.ndarray, np.ndarray, np.ndarray]) -> np.ndarray:
     a_open, b_open, delta = parts
     return a_open + np.outer(b_open, delta)
 
 
-def _pitch_loop(a, b, controller: control.StateSpace) -> tuple[np.ndarray, control.StateSpace]:
+def pitch_loop(a, b, controller: control.StateSpace) -> tuple[np.ndarray, control.StateSpace]:
     """Closed-loop matrix of the pitch loop (depth state dropped) and its loop transfer at the elevator.
 
     The loop closes with positive feedback of ``delta``, so the negative-feedback
     loop transfer function of the margins is ``L = -delta (sI - a_open)^-1 b_open``.
     """
-    a_open, b_open, delta = _assemble(a, b, None, controller)
+    a_open, b_open, delta = assemble(a, b, None, controller)
     keep = [i for i in range(a_open.shape[0]) if i != Z]
     a_open, b_open, delta = a_open[np.ix_(keep, keep)], b_open[keep], delta[keep]
     loop = control.ss(a_open, b_open[:, None], -delta[None, :], [[0.0]], dt=0)
-    return _closed((a_open, b_open, delta)), loop
+    return closed_matrix((a_open, b_open, delta)), loop
 
 
 def analyse(plant: VerticalPlane, guidance, controller, h: float = 0.05) -> LinearAnalysis:
@@ -255,83 +218,15 @@ def analyse(plant: VerticalPlane, guidance, controller, h: float = 0.05) -> Line
         ``None`` fields where a plug-in has no linearisation.
     """
     a, b = plant_jacobian(plant)
-    guid = linearisation(_reset(guidance, plant, h))
-    ctrl = linearisation(_reset(controller, plant, h))
+    guid = linearisation(reset_copy(guidance, plant, h))
+    ctrl = linearisation(reset_copy(controller, plant, h))
     pitch = cascade = None
     gm = pm = wpc = wgc = None
     if ctrl is not None:
-        acl, loop = _pitch_loop(a, b, ctrl)
+        acl, loop = pitch_loop(a, b, ctrl)
         pitch = np.linalg.eigvals(acl)
         gm, pm, _, wpc, wgc, _ = (float(v) for v in control.stability_margins(loop))
         if guid is not None:
-            cascade = np.linalg.eigvals(_closed(_assemble(a, b, guid, ctrl)))
-    return LinearAnalysis(plant.params.name, guidance.label(), controller.label(), np.linalg.eigvals(a),
+            cascade = np.linalg.eigvals(closed_matrix(assemble(a, b, guid, ctrl)))
+    return LinearAnalysis(plant.params.name, label(guidance), label(controller), np.linalg.eigvals(a),
                           pitch, cascade, gm, pm, wpc, wgc)
-
-
-# -- the paper's cascade, for the pole table and tests -------------------------------------------
-
-def pitch_loop_matrix(plant: VerticalPlane, tc: float, sigma: float | None = None,
-                      h: float = 0.05) -> np.ndarray:
-    """State matrix ``[w, q, theta, D_hat]`` of the proposed controller (its own law, reset) on the plant."""
-    from controllers.proposed import ProposedController
-
-    a, b = plant_jacobian(plant)
-    ctrl = _reset(ProposedController(tc=tc, sigma=sigma), plant, h).linearise()
-    return _pitch_loop(a, b, ctrl)[0]
-
-
-def cascade_matrix(plant: VerticalPlane, tc: float, tf: float, lookahead: float,
-                   sigma: float | None = None, h: float = 0.05) -> np.ndarray:
-    """State matrix ``[w, q, z, theta, alpha_hat, D_hat]`` of the proposed guidance and controller."""
-    from controllers.proposed import ProposedController
-    from guidance.proposed import ProposedGuidance
-
-    a, b = plant_jacobian(plant)
-    guid = _reset(ProposedGuidance(tf=tf, lookahead=lookahead), plant, h).linearise()
-    ctrl = _reset(ProposedController(tc=tc, sigma=sigma), plant, h).linearise()
-    return _closed(_assemble(a, b, guid, ctrl))
-
-
-def max_real_pole(acl: np.ndarray) -> float:
-    """Largest real part of the eigenvalues of ``acl`` (positive: unstable)."""
-    return max_real(np.linalg.eigvals(acl))
-
-
-TABLE_TC = (1.0, 2.0, 3.0, 5.0, 9.0)
-"""Controller windows of the pole table: the paper's 9 s and shorter ones."""
-
-
-def pole_table(name: str) -> str:
-    """The pole table of plant ``name`` with the configured proposed guidance and controller."""
-    import warnings
-
-    from hydra.utils import instantiate
-
-    from bench.api import compose_config
-
-    cfg = compose_config([f"plant={name}", "guidance=proposed", "controller=proposed"])
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", UserWarning)  # the trim-elevator notice
-        plant = instantiate(cfg.plant)
-        plant.trim()
-    guidance = instantiate(cfg.guidance)
-    lines = [f"\n{name}: open-loop poles at trim {np.round(np.linalg.eigvals(plant_jacobian(plant)[0]), 3)}",
-             f"{'tc [s]':>7} {'pitch loop: max Re(pole)':>26} "
-             f"{f'cascade tf={guidance.tf:g}, L={guidance.lookahead:g}: max Re(pole)':>34}"]
-    for tc in TABLE_TC:
-        res = analyse(plant, guidance, instantiate(cfg.controller, tc=tc), h=float(cfg.h))
-        pl, cs = max_real(res.pitch_poles), max_real(res.cascade_poles)
-        flag = "" if max(pl, cs) < -1e-9 else "  <- unstable"
-        lines.append(f"{tc:7.1f} {pl:26.3f} {cs:34.3f}{flag}")
-    return "\n".join(lines)
-
-
-def main() -> None:
-    """Print the pole table for both plants at the paper's windows and shorter tc."""
-    for name in ("remus100", "qu_prototype"):
-        print(pole_table(name))
-
-
-if __name__ == "__main__":
-    main()

@@ -57,6 +57,8 @@ class RunInfo:
         Extra row labels (``simulate(labels=...)``, e.g. ``{"gains": "tuned"}``).
     engine : str
         ``"depthbench"``, or ``"reference"`` for the plain loop of ``benchmarks/reference.py``.
+    job : str
+        The sweep job's override string, for a job's trajectory read back (``meta.json``).
     """
 
     plant: str = ""
@@ -76,6 +78,7 @@ class RunInfo:
     disturbance_onset: float | None = None
     labels: Mapping[str, str] = dataclasses.field(default_factory=dict)
     engine: str = "depthbench"
+    job: str = ""
 
     @property
     def dt_log(self) -> float:

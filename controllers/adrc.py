@@ -154,9 +154,9 @@ class ADRC(Controller):
         -------
         control.StateSpace
             States ``z1, z2, z3``; inputs ``theta_ref, theta``; output ``delta``
-            (see :mod:`bench.linear`).
+            (see :mod:`bench.linear_blocks`).
         """
-        from bench.linear import state_space
+        from bench.linear_blocks import state_space
 
         wc, b0 = self.wc_, self.b0_
         a_o, b_o = eso_matrices(self.wo_, b0)

@@ -95,8 +95,8 @@ class PD(Controller):
         Returns
         -------
         control.StateSpace
-            No state; inputs ``theta_e, theta_e_dot``; output ``delta`` (see :mod:`bench.linear`).
+            No state; inputs ``theta_e, theta_e_dot``; output ``delta`` (see :mod:`bench.linear_blocks`).
         """
-        from bench.linear import error_controller_system
+        from bench.linear_blocks import error_controller_system
 
         return error_controller_system(None, None, None, [[self.kp_, self.kd_]], [])

@@ -124,9 +124,9 @@ class PID(Controller):
         -------
         control.StateSpace
             State ``integral``; inputs ``theta_e, theta_e_dot``; output ``delta``
-            (see :mod:`bench.linear`).
+            (see :mod:`bench.linear_blocks`).
         """
-        from bench.linear import error_controller_system
+        from bench.linear_blocks import error_controller_system
 
         return error_controller_system([[0.0]], [[self.ki_, 0.0]], [[1.0]], [[self.kp_, self.kd_]],
                                        ["integral"])

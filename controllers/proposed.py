@@ -104,9 +104,10 @@ class ProposedController(Controller):
         Returns
         -------
         control.StateSpace
-            State ``D_hat``; inputs ``theta_e, theta_e_dot``; output ``delta`` (see :mod:`bench.linear`).
+            State ``D_hat``; inputs ``theta_e, theta_e_dot``; output ``delta``
+            (see :mod:`bench.linear_blocks`).
         """
-        from bench.linear import error_controller_system
+        from bench.linear_blocks import error_controller_system
 
         acc = (-self.c6_, -self.c4_)  # gains per run (arrays) give a 3-D matrix: a clear error
         return error_controller_system([[0.0]], [[self.sigma_ * self.m_theta_ * g for g in acc]], [[1.0]],

@@ -111,9 +111,9 @@ class ALOS(Guidance):
         Returns
         -------
         control.StateSpace
-            State ``alpha_hat``; inputs ``z_e, z_e_dot``; output ``theta_G`` (see :mod:`bench.linear`).
+            State ``alpha_hat``; inputs ``z_e, z_e_dot``; output ``theta_G`` (see :mod:`bench.linear_blocks`).
         """
-        from bench.linear import guidance_system
+        from bench.linear_blocks import guidance_system
 
         return guidance_system([[0.0]], [[self.gamma, 0.0]], [[1.0]], 1.0 / self.lookahead,
                                ["alpha_hat"])

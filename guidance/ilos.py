@@ -96,9 +96,9 @@ class ILOS(Guidance):
         Returns
         -------
         control.StateSpace
-            State ``z_int``; inputs ``z_e, z_e_dot``; output ``theta_G`` (see :mod:`bench.linear`).
+            State ``z_int``; inputs ``z_e, z_e_dot``; output ``theta_G`` (see :mod:`bench.linear_blocks`).
         """
-        from bench.linear import guidance_system
+        from bench.linear_blocks import guidance_system
 
         d = self.lookahead
         return guidance_system([[0.0]], [[1.0 / d, 0.0]], [[self.kappa_ / d]], 1.0 / d, ["z_int"])

@@ -54,8 +54,8 @@ class LOS(Guidance):
         Returns
         -------
         control.StateSpace
-            No state; inputs ``z_e, z_e_dot``; output ``theta_G`` (see :mod:`bench.linear`).
+            No state; inputs ``z_e, z_e_dot``; output ``theta_G`` (see :mod:`bench.linear_blocks`).
         """
-        from bench.linear import guidance_system
+        from bench.linear_blocks import guidance_system
 
         return guidance_system(None, None, None, 1.0 / self.lookahead, [])

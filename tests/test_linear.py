@@ -10,7 +10,7 @@ import pytest
 from hydra.utils import instantiate
 from omegaconf import OmegaConf
 
-from bench.linear import cascade_matrix, max_real_pole, pitch_loop_matrix
+from bench.poles import cascade_matrix, max_real_pole, pitch_loop_matrix
 from bench.scenario import Scenario
 from bench.simulate import simulate
 from controllers.proposed import ProposedController
@@ -97,14 +97,14 @@ def test_pitch_margins_are_where_the_loop_loses_stability(remus):
     """Scaling the controller by the gain margin puts a closed-loop pole on the imaginary axis."""
     import control
 
-    from bench.linear import _pitch_loop, analyse, plant_jacobian
+    from bench.linear import analyse, pitch_loop, plant_jacobian
 
     ctrl = ProposedController(tc=1.0)
     res = analyse(remus, ProposedGuidance(), ctrl)
     assert res.pitch_stable and res.phase_margin > 0 and math.isfinite(res.gain_margin)
     c = copy.deepcopy(ctrl)
     c.reset(remus, 0.05, 1)
-    _, loop = _pitch_loop(*plant_jacobian(remus), c.linearise())
+    _, loop = pitch_loop(*plant_jacobian(remus), c.linearise())
     poles = control.feedback(res.gain_margin * loop, 1).poles()
     assert np.min(np.abs(poles.real)) < 1e-6
     assert np.isclose(np.min(np.abs(np.abs(poles.imag) - res.phase_crossover)), 0.0, atol=1e-6)

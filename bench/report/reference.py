@@ -59,8 +59,8 @@ CLAIMS = REFERENCE / "claims" / "claims.json"
 
 
 def linear_block() -> str:
-    """The README's pole tables (``python -m bench.linear``), computed from the configured gains."""
-    from bench.linear import pole_table
+    """The README's pole tables (``python -m bench.poles``), computed from the configured gains."""
+    from bench.poles import pole_table
 
     return "```text" + "".join(pole_table(name) for name in ("remus100", "qu_prototype")) + "\n```\n"
 

@@ -98,7 +98,7 @@ BOXES: dict[tuple[str, str], tuple[Box, ...]] = {
     ("controller", "proposed"): (
         Box("controller", "tc", 0.3, 30.0, True, "s",
             "planning window: 6 control periods to 30 s; the paper's 9 s and the linearly stable "
-            "tc <= 2-3 s (python -m bench.linear) are inside"),
+            "tc <= 2-3 s (python -m bench.poles) are inside"),
         Box("controller", "sigma", 1e-3, 10.0, True, "1/s",
             "adaptation gain: not given by the paper; the rule's 1/tc for every tc in the box is inside"),
     ),
