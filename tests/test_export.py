@@ -10,7 +10,7 @@ from test_report import SEEDS, write_job
 
 from bench.export import field_name, save_hdf5, save_mat
 from bench.report.cli import main as report_main
-from bench.trajectory import Trajectory
+from bench.trajectory import RunInfo, Trajectory
 
 
 def small_trajectory() -> Trajectory:
@@ -19,8 +19,8 @@ def small_trajectory() -> Trajectory:
                "guidance.alpha_hat": np.array([[0.01, 0.02, 0.03], [0.0, -0.01, np.nan]])}
     return Trajectory(t, signals, np.array([0, 1]), np.array(["ok", "diverged"]),
                       ["", "pitch left the envelope"], np.array([np.nan, 0.1]),
-                      {"plant": "remus100", "guidance": "proposed", "duration": 0.1,
-                       "labels": {"gains": "paper"}, "disturbance_vector": [70.0, 5.0]})
+                      RunInfo(plant="remus100", guidance="proposed", duration=0.1,
+                              labels={"gains": "paper"}, disturbance_vector=(70.0, 5.0)))
 
 
 def test_mat_file_loads_back_with_the_same_values(tmp_path):

@@ -9,7 +9,7 @@ from matplotlib.figure import Figure
 import bench
 from bench.plotting import job_labels
 from bench.tables import summary_text
-from bench.trajectory import Trajectory
+from bench.trajectory import RunInfo, Trajectory
 
 
 def _traj(guidance: str, signals: tuple[str, ...], job: str = "default",
@@ -17,8 +17,8 @@ def _traj(guidance: str, signals: tuple[str, ...], job: str = "default",
     t = np.linspace(0.0, 10.0, 21)
     data = {k: np.vstack([np.sin(t), np.cos(t)]) for k in signals}
     return Trajectory(t, data, np.array([0, 1]), np.array(["ok", "ok"]), ["", ""], np.full(2, np.nan),
-                      {"plant": plant, "guidance": guidance, "controller": "pd", "scenario": "step",
-                       "duration": 10.0, "final_window": 5.0, "job": job})
+                      RunInfo(plant=plant, guidance=guidance, controller="pd", scenario="step",
+                              duration=10.0, final_window=5.0, job=job))
 
 
 def test_plot_returns_a_figure_with_only_the_panels_that_have_data():

@@ -1,7 +1,7 @@
 """Conformance check for per-run hyper-parameters (scalar or one value per run).
 
-:func:`check_per_run_params` is the public check; it complements
-``bench.testing.check_plugin`` and may be called on any plug-in class.
+:func:`check_per_run_params` is the public check; ``check_plugin`` runs it as
+``per_run_params``, and it may be called on any plug-in class.
 """
 
 from __future__ import annotations
@@ -10,10 +10,10 @@ import warnings
 
 import numpy as np
 
+from bench.checks.harness import default_plant
 from bench.plugin import Controller, Estimator, Guidance
 from bench.scenario import Scenario
 from bench.simulate import simulate
-from bench.testing import default_plant
 from bench.trajectory import Trajectory
 
 CHECK_SCENARIO = Scenario(name="per_run_check", kind="step", duration=20.0, final_window=10.0,
