@@ -4,7 +4,7 @@ Every tunable hyper-parameter of a plug-in (the names in its ``tunable``
 class variable) accepts a number or an array of shape ``(B,)``, so that a
 population of candidate gains runs as one batch (:mod:`bench.tune`).  Run
 ``i`` of a batch with an array parameter equals, bit for bit, the run alone
-with the scalar ``value[i]``; :func:`bench.tune.checks.check_per_run_params`
+with the scalar ``value[i]``; :func:`bench.checks.per_run.check_per_run_params`
 tests it.  Two rules make that hold:
 
 * a scalar stays a Python float and an array stays an array, and ``step``

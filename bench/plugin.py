@@ -87,7 +87,7 @@ class Plugin:
     internal_names: ClassVar[tuple[str, ...]] = ()
     #: hyper-parameters that accept one value per run (an array of shape ``(B,)``, see
     #: :mod:`bench.perrun`), each with a typical valid value that changes the closed loop
-    #: (used by :func:`bench.tune.checks.check_per_run_params`)
+    #: (used by :func:`bench.checks.per_run.check_per_run_params`)
     tunable: ClassVar[dict[str, float]] = {}
 
     @classmethod

@@ -7,7 +7,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
-KINDS = ("step", "staircase", "sine")
+SCENARIO_KINDS = ("step", "staircase", "sine")
 
 
 class Scenario:
@@ -47,8 +47,8 @@ class Scenario:
         offset: float = 0.0,
         period: float = 60.0,
     ) -> None:
-        if kind not in KINDS:
-            raise ValueError(f"unknown scenario kind {kind!r}; valid ones are {list(KINDS)}")
+        if kind not in SCENARIO_KINDS:
+            raise ValueError(f"unknown scenario kind {kind!r}; valid ones are {list(SCENARIO_KINDS)}")
         for label, value in (("duration", duration), ("final_window", final_window)):
             if not (math.isfinite(value) and value > 0):
                 raise ValueError(f"scenario {label} must be a positive number of seconds, got {value!r}")

@@ -10,7 +10,7 @@ from bench.perrun import per_run
 from bench.registry import CONTROLLERS, GUIDANCE
 from bench.scenario import Scenario
 from bench.simulate import simulate
-from bench.tune.checks import check_per_run_params
+from bench.checks.per_run import check_per_run_params
 from controllers.adrc import ADRC
 from controllers.pd import PD
 from estimators.plain import Plain
