@@ -39,7 +39,7 @@ from collections.abc import Sequence
 import control
 import numpy as np
 
-from plants.vertical import VerticalPlane
+from plants.plant import VerticalPlane
 
 __all__ = ["LinearAnalysis", "analyse", "cascade_matrix", "error_controller_system", "guidance_system",
            "max_real_pole", "pitch_loop_matrix", "state_space"]

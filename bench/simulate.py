@@ -46,7 +46,7 @@ from plants.backend import fused_steps
 from plants.disturbances import Ballast, no_disturbance
 from plants.sensors import Sensors
 from plants.steps import StepConstants
-from plants.vertical import VerticalPlane
+from plants.plant import VerticalPlane
 
 __all__ = ["BLOCK_MIN_RUNS", "LOG_DTYPES", "LOG_PRESETS", "METRIC_SIGNALS", "NOISE_CHUNK", "Envelope",
            "available_threads", "check_windows", "simulate"]

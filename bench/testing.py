@@ -38,7 +38,7 @@ import numpy as np
 from bench.plugin import ChannelSample, Controller, Estimator, Guidance, Observation, Plugin
 
 if TYPE_CHECKING:
-    from plants.vertical import VerticalPlane
+    from plants.plant import VerticalPlane
 
 H = 0.05
 """Control period (s) of the checks."""

@@ -38,7 +38,7 @@ from bench.trajectory import CORE_SIGNALS, STATUS_DIVERGED, STATUS_OK, Trajector
 from plants.disturbances import Ballast, no_disturbance
 from plants.params import G
 from plants.sensors import Sensors
-from plants.vertical import VerticalPlane
+from plants.plant import VerticalPlane
 
 INTERNAL_SIGNALS = (
     "guidance.alpha_hat", "controller.D_hat", "controller.theta_dd_des",

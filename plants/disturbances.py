@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-import math
+from collections.abc import Sequence
 
 import numpy as np
 
@@ -20,6 +20,8 @@ class Ballast:
 
     Parameters
     ----------
+    Every setting may be a number or an array of shape ``(B,)`` (one per run).
+
     onset : float, default 70.0
         Start of the fill (s).
     fill_time : float, default 5.0
@@ -44,16 +46,21 @@ class Ballast:
     ) -> None:
         for name, value in (("onset", onset), ("fill_time", fill_time),
                             ("mass_fraction", mass_fraction)):
-            if not (math.isfinite(value) and value >= 0):
+            if not np.all(np.isfinite(value) & (np.asarray(value) >= 0)):
                 raise ValueError(f"ballast {name} must be a finite number >= 0, got {value!r}")
-        if mass_fraction > 0.2:
+        if np.any(np.asarray(mass_fraction) > 0.2):
             raise ValueError(
                 f"ballast mass_fraction {mass_fraction} exceeds 0.2 (20 % of the vehicle mass)"
             )
-        if not (math.isfinite(x_fraction) and abs(x_fraction) <= 0.5):
+        if not np.all(np.isfinite(x_fraction) & (np.abs(x_fraction) <= 0.5)):
             raise ValueError(f"ballast x_fraction must lie in [-0.5, 0.5] of the length, got {x_fraction!r}")
-        if not math.isfinite(z_tank):
+        if not np.all(np.isfinite(z_tank)):
             raise ValueError(f"ballast z_tank must be a finite number (m), got {z_tank!r}")
+        settings = (onset, fill_time, mass_fraction, x_fraction, z_tank)
+        sizes = {np.size(v) for v in settings if np.ndim(v)}
+        if len(sizes) > 1 or any(np.ndim(v) > 1 for v in settings):
+            raise ValueError(f"per-run ballast settings must all have one value per run; got sizes "
+                             f"{sorted(sizes)}")
         self.onset = onset
         self.fill_time = fill_time
         self.mass_fraction = mass_fraction
@@ -64,15 +71,33 @@ class Ballast:
         return (f"Ballast(onset={self.onset}, fill_time={self.fill_time}, "
                 f"mass_fraction={self.mass_fraction}, x_fraction={self.x_fraction})")
 
-    def pack(self, params: PlantParams) -> np.ndarray:
-        """Packed vector ``[t_on, t_fill, mass, x, z]`` for the integration kernels."""
-        return np.array([
-            self.onset,
-            self.fill_time,
-            self.mass_fraction * params.m,
-            self.x_fraction * params.length,
-            self.z_tank,
-        ])
+    @property
+    def per_run(self) -> bool:
+        """Whether any setting is an array (one value per run)."""
+        return any(np.ndim(v) for v in (self.onset, self.fill_time, self.mass_fraction, self.x_fraction,
+                                         self.z_tank))
+
+    def pack(self, params: PlantParams | Sequence[PlantParams]) -> np.ndarray:
+        """Packed vector ``[t_on, t_fill, mass, x, z]`` for the integration kernels.
+
+        With one vehicle and scalar settings, shape ``(5,)``; with per-run
+        vehicles (a sequence of parameter sets) or per-run settings, one column
+        per run, ``(5, B)`` (C-contiguous): the water mass is the fraction of
+        each run's own vehicle mass, the tank position of its own length.
+        """
+        if isinstance(params, PlantParams) and not self.per_run:
+            return np.array([self.onset, self.fill_time, self.mass_fraction * params.m,
+                             self.x_fraction * params.length, self.z_tank])
+        runs = [params] if isinstance(params, PlantParams) else list(params)
+        n = max([len(runs)] + [np.size(v) for v in (self.onset, self.fill_time, self.mass_fraction,
+                                                     self.x_fraction, self.z_tank) if np.ndim(v)])
+        if len(runs) not in (1, n):
+            raise ValueError(f"{len(runs)} vehicles for per-run ballast settings of {n} runs")
+        m = np.array([p.m for p in runs], dtype=float)
+        length = np.array([p.length for p in runs], dtype=float)
+        cols = [self.onset, self.fill_time, np.asarray(self.mass_fraction, float) * m,
+                np.asarray(self.x_fraction, float) * length, self.z_tank]
+        return np.ascontiguousarray(np.stack([np.broadcast_to(np.asarray(c, float), (n,)) for c in cols]))
 
 
 def no_disturbance() -> Ballast:

@@ -40,6 +40,8 @@ import math
 
 import numba
 import numpy as np
+from numba.core import types
+from numba.extending import overload
 
 from plants import vertical
 from plants.steps import COMMAND_LOG, MEASURE_LOG, PITCH_LOG, PITCH_ROW, StepConstants
@@ -160,15 +162,96 @@ def _rk4_runs(x, delta, t0, dt, n_sub, p, d):
             x[3, b] = th + sixth * (k1t + 2.0 * k2t + 2.0 * k3t + k4t)
 
 
+@numba.njit(cache=True)
+def _rk4_runs_pr(x, delta, t0, dt, n_sub, p, d):
+    """:func:`_rk4_runs` with one vehicle per run: ``p`` is ``(23, B)``, ``d`` ``(5, B)``.
+
+    The same operations per run as :func:`_rk4_runs` with that run's
+    coefficients (so run ``b`` gets the bits of a fixed-vehicle batch of its
+    own vehicle); the coefficients are read per run and sub-step, and the
+    ballast water per run and stage.
+    """
+    half = 0.5 * dt
+    sixth = dt / 6.0
+    for i in range(n_sub):
+        t = t0 + i * dt
+        for b in range(x.shape[1]):
+            pb = (p[0, b], p[1, b], p[2, b], p[3, b], p[4, b], p[5, b], p[6, b], p[7, b], p[8, b],
+                  p[9, b], p[10, b], p[11, b], p[12, b], p[13, b], p[14, b], p[15, b], p[16, b],
+                  p[17, b], p[18, b], p[19, b], p[20, b], p[21, b], p[22, b])
+            db = (d[0, b], d[1, b], d[2, b], d[3, b], d[4, b])
+            dm1 = _ballast(t, db[0], db[1], db[2])
+            dm2 = _ballast(t + half, db[0], db[1], db[2])
+            dm4 = _ballast(t + dt, db[0], db[1], db[2])
+            w = x[0, b]
+            q = x[1, b]
+            z = x[2, b]
+            th = x[3, b]
+            de = delta[b]
+            k1w, k1q, k1z, k1t = _rhs(w, q, th, de, dm1, pb, db)
+            k2w, k2q, k2z, k2t = _rhs(w + half * k1w, q + half * k1q, th + half * k1t, de, dm2, pb, db)
+            k3w, k3q, k3z, k3t = _rhs(w + half * k2w, q + half * k2q, th + half * k2t, de, dm2, pb, db)
+            k4w, k4q, k4z, k4t = _rhs(w + dt * k3w, q + dt * k3q, th + dt * k3t, de, dm4, pb, db)
+            x[0, b] = w + sixth * (k1w + 2.0 * k2w + 2.0 * k3w + k4w)
+            x[1, b] = q + sixth * (k1q + 2.0 * k2q + 2.0 * k3q + k4q)
+            x[2, b] = z + sixth * (k1z + 2.0 * k2z + 2.0 * k3z + k4z)
+            x[3, b] = th + sixth * (k1t + 2.0 * k2t + 2.0 * k3t + k4t)
+
+
+# -- dispatch on one vehicle (1-D packed vectors) or one per run (2-D) --------------------
+
+def _integrate(x, delta, t0, dt, n_sub, p, d):
+    """RK4 sub-steps of every run: :func:`_rk4_runs` (one vehicle) or :func:`_rk4_runs_pr` (per run)."""
+    raise NotImplementedError("compiled only")  # pragma: no cover - typed by the overload below
+
+
+@overload(_integrate, inline="always")
+def _integrate_typed(x, delta, t0, dt, n_sub, p, d):
+    if p.ndim == 1:
+        def fixed(x, delta, t0, dt, n_sub, p, d):
+            pt, dd = _consts(p, d)
+            _rk4_runs(x, delta, t0, dt, n_sub, pt, dd)
+        return fixed
+
+    def per_run(x, delta, t0, dt, n_sub, p, d):
+        _rk4_runs_pr(x, delta, t0, dt, n_sub, p, d)
+    return per_run
+
+
+def _water(t, d, b):
+    """Ballast water (kg) of run ``b`` at time ``t``: ``d`` one vector ``(5,)`` or one column per run."""
+    raise NotImplementedError("compiled only")  # pragma: no cover
+
+
+@overload(_water, inline="always")
+def _water_typed(t, d, b):
+    if d.ndim == 1:
+        return lambda t, d, b: _ballast(t, d[0], d[1], d[2])
+    return lambda t, d, b: _ballast(t, d[0, b], d[1, b], d[2, b])
+
+
+def _at(v, b):
+    """``v`` for a float, ``v[b]`` for a per-run array."""
+    raise NotImplementedError("compiled only")  # pragma: no cover
+
+
+@overload(_at, inline="always")
+def _at_typed(v, b):
+    if isinstance(v, types.Array):
+        return lambda v, b: v[b]
+    return lambda v, b: v
+
+
 @numba.njit(cache=True, nogil=True)
 def rk4_advance(x, delta, t0, h, n_sub, p, d):
     """Advance states ``x`` (shape ``(4, B)``) over one control period, in place.
 
     ``n_sub`` RK4 sub-steps of ``h / n_sub`` with ``delta`` (shape ``(B,)``)
-    held constant; ballast water evaluated at every stage time.
+    held constant; ballast water evaluated at every stage time.  ``p`` and
+    ``d`` are one vehicle's packed vectors, or ``(23, B)`` and ``(5, B)``:
+    one vehicle per run.
     """
-    pt, dd = _consts(p, d)
-    _rk4_runs(x, delta, t0, h / n_sub, n_sub, pt, dd)
+    _integrate(x, delta, t0, h / n_sub, n_sub, p, d)
     return x
 
 
@@ -194,16 +277,18 @@ _C = _F8[::1]  # engine-owned vectors: contiguous
 _M = _F8[:, ::1]
 _S = _t.int64[::1]
 _BOOL = _t.boolean[::1]
-_K = numba.typeof(StepConstants(0.0, 0.0, 0, 0.0, 0.0, 0.0, 0.0, np.zeros(1), np.zeros(1)))
+_K1 = numba.typeof(StepConstants(0.0, 0.0, 0, 0.0, 0.0, 0.0, 0.0, np.zeros(1), np.zeros(1), 1.0))
+_K2 = numba.typeof(StepConstants(0.0, 0.0, 0, 0.0, np.zeros(1), 0.0, 0.0, np.zeros((1, 1)),
+                                 np.zeros((1, 1)), np.ones(1)))
 _ROWS = (_F8[:, :], _t.float32[:, :])  # the log row: float64 or float32 logs, any layout
 
 
 def _sigs(make):
-    """One signature per log row type."""
-    return [make(row) for row in _ROWS]
+    """One signature per constants type (one vehicle, or per-run) and log row type."""
+    return [make(k, row) for k in (_K1, _K2) for row in _ROWS]
 
 
-@numba.njit(_sigs(lambda row: _t.void(_M, _F8[:, :, ::1], _t.int64, _F8, _F8, _F8, _K, _M, row, _S)),
+@numba.njit(_sigs(lambda k, row: _t.void(_M, _F8[:, :, ::1], _t.int64, _F8, _F8, _F8, k, _M, row, _S)),
             cache=True, nogil=True)
 def measure(x, noise, c, t, z_ref, z_ref_dot, k, out, row, slots):
     """Measurements and the depth channel's sample at control instant ``t``.
@@ -217,7 +302,7 @@ def measure(x, noise, c, t, z_ref, z_ref_dot, k, out, row, slots):
     """
     u = k.u
     d = k.d
-    dm = _ballast(t, d[0], d[1], d[2]) if slots[9] >= 0 else 0.0
+    log_water = slots[9] >= 0
     for b in range(x.shape[1]):
         w = x[0, b]
         q = x[1, b]
@@ -246,10 +331,11 @@ def measure(x, noise, c, t, z_ref, z_ref_dot, k, out, row, slots):
         _log(row, slots[7], b, q_meas)
         if slots[8] >= 0:
             row[slots[8], b] = np.arctan2(w, u)
-        _log(row, slots[9], b, dm)
+        if log_water:
+            row[slots[9], b] = _water(t, d, b)
 
 
-@numba.njit(_sigs(lambda row: _t.int64(_M, _V, _V, _t.boolean, _K, _M, row, _S, _V, _V)),
+@numba.njit(_sigs(lambda k, row: _t.int64(_M, _V, _V, _t.boolean, k, _M, row, _S, _V, _V)),
             cache=True, nogil=True)
 def pitch_sample(x, theta_ref, theta_ref_prev, first, k, out, row, slots, z_e, z_e_dot):
     """The pitch channel's sample once the guidance has given ``theta_ref``.
@@ -300,9 +386,8 @@ def _advance_live(x, delta, t0, z_ref, k, alive, bad):
     Failed runs are NaN (set by the engine) and stay NaN, so every column is
     integrated: a branch per run would stop the vectorisation.
     """
-    pt, dd = _consts(k.p, k.d)
     n_sub = k.n_sub
-    _rk4_runs(x, delta, t0, k.h / n_sub, n_sub, pt, dd)
+    _integrate(x, delta, t0, k.h / n_sub, n_sub, k.p, k.d)
     max_pitch = k.max_pitch
     max_err = k.max_err
     n_bad = 0
@@ -316,13 +401,14 @@ def _advance_live(x, delta, t0, z_ref, k, alive, bad):
     return n_bad
 
 
-@numba.njit(_sigs(lambda row: _t.int64(_M, _V, _C, _C, _V, _V, _F8, _F8, _K, _BOOL, _BOOL, row, _S)),
+@numba.njit(_sigs(lambda k, row: _t.int64(_M, _V, _C, _C, _V, _V, _F8, _F8, k, _BOOL, _BOOL, row, _S)),
             cache=True, nogil=True)
 def command_advance(x, cmd, delta_prev, delta, th_e, th_e_dot, t0, z_ref, k, alive, bad, row, slots):
     """Elevator from the command, logging, RK4 over one period and the envelope test.
 
-    ``delta[b]`` = ``cmd[b]`` clipped to ``+-k.delta_max`` (and moved by at
-    most ``k.rate_step`` from ``delta_prev[b]`` when that is finite); logs
+    ``delta[b]`` = ``cmd[b]`` clipped to ``+-k.delta_max``, then the actuator
+    (:mod:`plants.actuator`): from ``delta_prev[b]`` a move of ``k.lag`` times
+    the gap, at most ``k.rate_step`` (either per run or one value); logs
     :data:`COMMAND_LOG`; then as :func:`advance_checked`.  Returns the number
     of runs that just failed, or -1 (nothing written) on a length mismatch.
     """
@@ -330,12 +416,18 @@ def command_advance(x, cmd, delta_prev, delta, th_e, th_e_dot, t0, z_ref, k, ali
     if cmd.shape[0] != nb or th_e.shape[0] != nb or th_e_dot.shape[0] != nb:
         return -1
     delta_max = k.delta_max
-    rate_step = k.rate_step
     for b in range(nb):
-        # saturation and rate limit, written out here: an inlined helper costs ~20 % speed
+        # saturation and actuator, written out here: an inlined helper costs ~20 % speed
         v = _clip(cmd[b], -delta_max, delta_max)
-        if rate_step < np.inf:
-            v = delta_prev[b] + _clip(v - delta_prev[b], -rate_step, rate_step)
+        rate_step = _at(k.rate_step, b)
+        lag = _at(k.lag, b)
+        if lag < 1.0 or rate_step < np.inf:
+            move = v - delta_prev[b]
+            if lag < 1.0:
+                move = lag * move
+            if rate_step < np.inf:
+                move = _clip(move, -rate_step, rate_step)
+            v = delta_prev[b] + move
         delta[b] = v
         _log(row, slots[0], b, v)
         _log(row, slots[1], b, cmd[b])

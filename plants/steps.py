@@ -23,7 +23,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from plants.vertical import ballast_mass
+from plants.vertical import ballast_mass_runs
 
 MEASURE_LOG = ("z", "z_ref", "theta", "w", "q", "z_meas", "theta_meas", "q_meas", "alpha",
                "ballast_mass")
@@ -49,27 +49,33 @@ class StepConstants(NamedTuple):
         RK4 sub-steps per control period.
     delta_max : float
         Elevator limit (rad).
-    rate_step : float
-        Largest elevator change per control period (rad; ``inf`` without a rate limit).
+    rate_step : float or ndarray
+        Largest elevator change per control period (rad; ``inf`` without a rate limit);
+        one per run (C-contiguous ``(B,)``) when ``p`` is per run.
     max_pitch : float
         Envelope bound on ``|theta|`` (rad).
     max_err : float
         Envelope bound on ``|z - z_ref|`` (m).
     p : ndarray
-        Packed plant parameters, in the order of :data:`plants.params.FIELDS` (C-contiguous float64).
+        Packed plant parameters, in the order of :data:`plants.params.FIELDS` (C-contiguous float64):
+        ``(23,)``, or ``(23, B)`` with one vehicle per run.
     d : ndarray
-        Packed disturbance ``[t_on, t_fill, mass, x, z]`` (C-contiguous float64).
+        Packed disturbance ``[t_on, t_fill, mass, x, z]`` (C-contiguous float64): ``(5,)`` or ``(5, B)``.
+    lag : float or ndarray
+        Servo lag factor ``1 - exp(-h / tau)`` (``1.0`` without a lag; :mod:`plants.actuator`);
+        one per run when ``p`` is per run.
     """
 
     u: float
     h: float
     n_sub: int
     delta_max: float
-    rate_step: float
+    rate_step: float | np.ndarray
     max_pitch: float
     max_err: float
     p: np.ndarray
     d: np.ndarray
+    lag: float | np.ndarray = 1.0
 
 
 def _log(row: np.ndarray, slots: np.ndarray, values) -> None:
@@ -104,7 +110,7 @@ class NumpySteps:
         out[6] = z - z_ref
         out[7] = (-k.u * np.sin(th) + w * np.cos(th)) - z_ref_dot
         _log(row, slots, (z, z_ref, th, w, q, out[2], out[3], out[4], lambda: np.arctan2(w, k.u),
-                          lambda: ballast_mass(t, k.d[0], k.d[1], k.d[2])))
+                          lambda: ballast_mass_runs(t, k.d[0], k.d[1], k.d[2])))
 
     @staticmethod
     def pitch_sample(x, theta_ref, theta_ref_prev, first, k, out, row, slots, z_e, z_e_dot) -> int:
@@ -121,8 +127,12 @@ class NumpySteps:
     def command(cmd, delta_prev, delta, th_e, th_e_dot, k, row, slots) -> None:
         """The command part of :meth:`command_advance`: ``delta`` from ``cmd``, and the logs."""
         new = np.minimum(np.maximum(cmd, -k.delta_max), k.delta_max)  # = np.clip, NaN kept
-        if k.rate_step < math.inf:
-            new = delta_prev + np.clip(new - delta_prev, -k.rate_step, k.rate_step)
+        lagged, limited = np.asarray(k.lag) < 1.0, np.asarray(k.rate_step) < math.inf
+        if np.any(lagged | limited):  # the kernel's operations, run by run (where: others keep new)
+            move = new - delta_prev
+            move = np.where(lagged, k.lag * move, move)
+            move = np.where(limited, np.clip(move, -k.rate_step, k.rate_step), move)
+            new = np.where(lagged | limited, delta_prev + move, new)
         delta[...] = new
         _log(row, slots, (new, cmd, th_e, th_e_dot))
 

@@ -1,4 +1,9 @@
-"""Vertical-plane (heave-pitch) model of a torpedo AUV and its integrator.
+"""Vertical-plane (heave-pitch) model of a torpedo AUV: its equations, RK4 and trim.
+
+This module is the one place the engine's vehicle equations live (the plant
+object, :class:`plants.plant.VerticalPlane`, and the compiled kernels,
+:mod:`plants.kernels`, call them; ``benchmarks/reference.py`` and
+``bench/validate.py`` keep deliberately independent copies to check them).
 
 The model is Prestero's (2001) coupled heave-pitch subset with the origin at
 the centre of buoyancy and the surge speed ``u`` held constant:
@@ -25,15 +30,11 @@ and is evaluated at every RK4 stage.
 from __future__ import annotations
 
 import math
-import numbers
-import warnings
 
 import numpy as np
 from scipy import optimize
 
 from plants.params import G, PlantParams
-
-_WARNED_TRIM: set = set()
 
 DIST_FIELDS = ("t_on", "t_fill", "mass", "x", "z")
 """Order of the packed ballast-disturbance vector."""
@@ -121,19 +122,32 @@ def rhs_sc(w, q, s, c, delta, dm, p, d):
     return w_dot, q_dot, z_dot, q
 
 
+def ballast_mass_runs(t, t_on, t_fill, mass):
+    """:func:`ballast_mass` for per-run arrays ``t_on, t_fill, mass`` (the same operations per run)."""
+    t_on, t_fill, mass = (np.asarray(v, dtype=float) for v in (t_on, t_fill, mass))
+    if t_on.ndim == 0 and t_fill.ndim == 0 and mass.ndim == 0:
+        return ballast_mass(t, float(t_on), float(t_fill), float(mass))
+    ramp = t_fill > 0.0
+    with np.errstate(divide="ignore", invalid="ignore"):
+        frac = np.minimum(np.maximum((t - t_on) / np.where(ramp, t_fill, 1.0), 0.0), 1.0)
+    return mass * np.where(ramp, frac, np.where(t >= t_on, 1.0, 0.0))
+
+
 def rk4_advance_numpy(x, delta, t0, h, n_sub, p, d):
     """Advance states ``x`` (shape ``(4, B)``) over one control period, in place.
 
     Pure-numpy reference path of :func:`plants.kernels.rk4_advance`.
     ``n_sub`` RK4 sub-steps of ``h / n_sub`` with ``delta`` held constant.
+    ``p`` and ``d`` are one vehicle's packed vectors (shapes ``(23,)``, ``(5,)``)
+    or one column per run (``(23, B)``, ``(5, B)``): per-run vehicles.
     """
     dt = h / n_sub
     w, q, z, th = x[0].copy(), x[1].copy(), x[2].copy(), x[3].copy()
     for i in range(n_sub):
         t = t0 + i * dt
-        dm1 = ballast_mass(t, d[0], d[1], d[2])
-        dm2 = ballast_mass(t + 0.5 * dt, d[0], d[1], d[2])
-        dm4 = ballast_mass(t + dt, d[0], d[1], d[2])
+        dm1 = ballast_mass_runs(t, d[0], d[1], d[2])
+        dm2 = ballast_mass_runs(t + 0.5 * dt, d[0], d[1], d[2])
+        dm4 = ballast_mass_runs(t + dt, d[0], d[1], d[2])
         k1 = rhs(w, q, z, th, delta, dm1, p, d)
         k2 = rhs(w + 0.5 * dt * k1[0], q + 0.5 * dt * k1[1], z + 0.5 * dt * k1[2],
                  th + 0.5 * dt * k1[3], delta, dm2, p, d)
@@ -149,136 +163,53 @@ def rk4_advance_numpy(x, delta, t0, h, n_sub, p, d):
     return x
 
 
-class VerticalPlane:
-    """The shared vehicle model: parameters, integrator settings and trim.
 
-    Parameters
-    ----------
-    params : PlantParams
-        Coefficient set (``remus100`` or ``qu_prototype`` configs).
-    dt : float, default 0.01
-        RK4 sub-step (s).  The control period must be an integer multiple.
-    rate_limit_deg : float or None, default None
-        Optional elevator slew-rate limit (deg/s), applied per control period.
-    backend : {"auto", "numba", "numpy"}, default "auto"
-        Integration kernel; ``auto`` uses numba when it is importable.
+
+TRIM_TOL = 1e-9
+"""Largest residual ``max |w_dot|, |q_dot|, |z_dot|`` of an accepted trim."""
+
+
+class TrimError(RuntimeError):
+    """No level-flight trim: the solver did not converge, or the elevator exceeds its limit."""
+
+
+def trim(params: PlantParams, z0: float = 0.0) -> tuple[np.ndarray, float]:
+    """Level-flight trim of one vehicle: ``(w, theta, delta_s)`` with ``w_dot = q_dot = z_dot = 0``.
+
+    A solution is accepted when its residual is below :data:`TRIM_TOL`,
+    whatever the solver's own flag says: MINPACK's ``hybr`` reports "xtol too
+    small" on solutions that have converged to round-off (residual about
+    1e-17), which is a statement about its step, not about the trim.
+
+    Returns
+    -------
+    x0 : ndarray, shape (4,)
+        Trimmed state ``[w, 0, z0, theta]``.
+    delta0 : float
+        Trim elevator (rad).
+
+    Raises
+    ------
+    TrimError
+        If the residual has not converged, or the trim elevator exceeds the limit.
     """
+    p = params.vector()
+    zeros = np.zeros(5)
 
-    def __init__(
-        self,
-        params: PlantParams,
-        dt: float = 0.01,
-        rate_limit_deg: float | None = None,
-        backend: str = "auto",
-    ) -> None:
-        if not (isinstance(dt, (int, float)) and math.isfinite(dt) and dt > 0):
-            raise ValueError(f"plant sub-step dt must be a positive number of seconds, got {dt!r}")
-        if rate_limit_deg is not None and not rate_limit_deg > 0:
-            raise ValueError(
-                f"elevator rate limit must be positive (deg/s) or None, got {rate_limit_deg!r}"
-            )
-        from plants.backend import BACKENDS
+    def residual(v):
+        w, th, de = v
+        w_dot, q_dot, z_dot, _ = rhs(w, 0.0, z0, th, de, 0.0, p, zeros)
+        return [w_dot, q_dot, z_dot]
 
-        if backend not in BACKENDS:
-            raise ValueError(f"unknown backend {backend!r}; valid ones are 'auto', 'numba', 'numpy'")
-        self.params = params
-        self.dt = float(dt)
-        self.rate_limit_deg = rate_limit_deg
-        self.backend = backend
-        self.p = params.vector()
-        self._trim: tuple[np.ndarray, float] | None = None
-
-    # -- convenience accessors used by plug-ins --------------------------------
-    @property
-    def delta_max(self) -> float:
-        """Elevator limit (rad)."""
-        return self.params.delta_max
-
-    @property
-    def u(self) -> float:
-        """Surge speed (m/s)."""
-        return self.params.u
-
-    def __repr__(self) -> str:
-        return f"VerticalPlane({self.params.name!r}, dt={self.dt}, backend={self.backend!r})"
-
-    def substeps(self, h: float) -> int:
-        """Number of RK4 sub-steps in a control period ``h``; ``h/dt`` must be an integer."""
-        if not (isinstance(h, numbers.Real) and math.isfinite(h) and h > 0):
-            raise ValueError(f"control period h must be a positive number of seconds, got {h!r}")
-        n = round(h / self.dt)
-        if n < 1 or abs(n * self.dt - h) > 1e-9 * h:
-            raise ValueError(
-                f"control period h={h} s must be an integer multiple of the plant sub-step "
-                f"dt={self.dt} s"
-            )
-        return n
-
-    def kernel(self):
-        """The RK4 advance function chosen by ``backend`` (:func:`plants.backend.rk4_kernel`)."""
-        from plants.backend import rk4_kernel
-
-        return rk4_kernel(self.backend)
-
-    def derivatives(self, x: np.ndarray, delta, t: float = 0.0, dist: np.ndarray | None = None):
-        """Evaluate the model derivatives for states ``x`` of shape ``(4, ...)``."""
-        d = np.zeros(5) if dist is None else np.asarray(dist, float)
-        dm = ballast_mass(t, d[0], d[1], d[2])
-        return np.array(rhs(x[0], x[1], x[2], x[3], delta, dm, self.p, d))
-
-    def trim(self, z0: float = 0.0) -> tuple[np.ndarray, float]:
-        """Level-flight trim: ``(w, theta, delta_s)`` with ``w_dot = q_dot = z_dot = 0``.
-
-        Returns
-        -------
-        x0 : ndarray, shape (4,)
-            Trimmed state ``[w, 0, z0, theta]``.
-        delta0 : float
-            Trim elevator (rad).
-
-        Raises
-        ------
-        RuntimeError
-            If no trim exists within the elevator limit.
-        """
-
-        if self._trim is not None:
-            x0, de = self._trim
-            x0 = x0.copy()
-            x0[2] = z0
-            return x0, de
-
-        def residual(v):
-            w, th, de = v
-            w_dot, q_dot, z_dot, _ = rhs(w, 0.0, z0, th, de, 0.0, self.p, np.zeros(5))
-            return [w_dot, q_dot, z_dot]
-
-        sol = optimize.root(residual, [0.0, 0.0, 0.0], method="hybr", tol=1e-14)
-        w, th, de = sol.x
-        if not sol.success or np.max(np.abs(residual(sol.x))) > 1e-9:
-            raise RuntimeError(f"trim failed for plant {self.params.name!r}: {sol.message}")
-        if abs(de) > self.delta_max:
-            raise RuntimeError(
-                f"trim elevator {math.degrees(de):.2f} deg exceeds the limit "
-                f"{self.params.delta_max_deg} deg for plant {self.params.name!r}"
-            )
-        if abs(de) > 0.5 * self.delta_max and self.params not in _WARNED_TRIM:
-            _WARNED_TRIM.add(self.params)  # once per parameter set and process
-            warnings.warn(
-                f"plant {self.params.name!r}: trim elevator {math.degrees(de):.2f} deg uses more than "
-                f"half the elevator range ({self.params.delta_max_deg} deg)",
-                stacklevel=2,
-            )
-        self._trim = (np.array([w, 0.0, z0, th]), float(de))
-        return self._trim[0].copy(), float(de)
-
-    def linearise(self, x0: np.ndarray, delta0: float, eps: float = 1e-7):
-        """Central-difference Jacobians ``(A, B)`` of the model at ``(x0, delta0)``."""
-        x0 = np.asarray(x0, float)
-        a = np.zeros((4, 4))
-        for j in range(4):
-            e = np.zeros(4)
-            e[j] = eps
-            a[:, j] = (self.derivatives(x0 + e, delta0) - self.derivatives(x0 - e, delta0)) / (2 * eps)
-        b = (self.derivatives(x0, delta0 + eps) - self.derivatives(x0, delta0 - eps)) / (2 * eps)
-        return a, b.reshape(4, 1)
+    sol = optimize.root(residual, [0.0, 0.0, 0.0], method="hybr", tol=1e-14)
+    w, th, de = sol.x
+    res = float(np.max(np.abs(residual(sol.x))))
+    if not res <= TRIM_TOL:
+        raise TrimError(f"trim failed for plant {params.name!r}: residual {res:.2g} "
+                        f"(solver: {sol.message})")
+    if abs(de) > params.delta_max:
+        raise TrimError(
+            f"trim elevator {math.degrees(de):.2f} deg exceeds the limit "
+            f"{params.delta_max_deg} deg for plant {params.name!r}"
+        )
+    return np.array([w, 0.0, z0, th]), float(de)

@@ -24,6 +24,7 @@ from scipy.integrate import solve_ivp
 
 import plants
 from controllers.replay import DEFAULT_FILE, load_elevator_csv
+from plants import plant as plant_module
 from plants import vertical
 from plants.params import PlantParams
 
@@ -327,7 +328,7 @@ def test_trim_residuals_and_limits(name):
 def test_trim_is_not_trivial():
     """Positively buoyant vehicles need a nonzero trim (Prestero 2001: 7 N for REMUS)."""
     plant = make_plant("remus100")
-    vertical._WARNED_TRIM.clear()  # the warning is issued once per parameter set and process
+    plant_module._WARNED_TRIM.clear()  # the warning is issued once per parameter set and process
     with pytest.warns(UserWarning, match="half the elevator range"):
         _, d0 = plant.trim()
     assert -plant.delta_max < d0 < -0.5 * plant.delta_max  # about -8.7 deg of 13.6
