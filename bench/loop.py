@@ -72,6 +72,9 @@ class Block:
     ``internal_plan`` lists ``(plug-in, [(log row, internal name), ...])`` for
     the plug-in internals that are logged; ``status``, ``t_fail`` and
     ``message`` are this block's slices of the batch's outcome, written in place.
+    ``constants``, ``x0`` and ``delta0``, when set, are this block's own
+    (per-run vehicles: its columns of the coefficients, its trims); else the
+    :class:`Setup`'s hold for every run.
     """
 
     lo: int
@@ -86,6 +89,9 @@ class Block:
     status: np.ndarray
     t_fail: np.ndarray
     message: list
+    constants: StepConstants | None = None
+    x0: np.ndarray | None = None
+    delta0: np.ndarray | None = None
 
 
 def run_block(setup: Setup, blk: Block) -> None:
@@ -97,7 +103,7 @@ def run_block(setup: Setup, blk: Block) -> None:
 
 def _loop(setup: Setup, blk: Block) -> None:
     """The closed loop of one block, with the compiled step helpers or their numpy twins."""
-    k = setup.constants
+    k = setup.constants if blk.constants is None else blk.constants
     h, n_steps, log_every = k.h, setup.n_steps, setup.log_every
     z_ref_list, z_ref_dot_list = setup.z_ref_list, setup.z_ref_dot_list
     est_z, est_th, guidance, controller = blk.est_z, blk.est_th, blk.guidance, blk.controller
@@ -106,12 +112,13 @@ def _loop(setup: Setup, blk: Block) -> None:
     batch = blk.hi - blk.lo
     logging = bool(logs.slot)
 
-    x = setup.initial_state(batch)  # every kernel advances x in place
+    # every kernel advances x in place
+    x = setup.initial_state(batch) if blk.x0 is None else np.ascontiguousarray(blk.x0, dtype=np.float64)
 
     alive = np.ones(batch, dtype=bool)
     dead = None  # mask of the failed runs, once there are any
     bad = np.zeros(batch, dtype=bool)
-    delta = np.full(batch, setup.delta0)
+    delta = np.full(batch, setup.delta0) if blk.delta0 is None else np.array(blk.delta0, dtype=np.float64)
     theta_ref_prev = None
     j = -1
 

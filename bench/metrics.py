@@ -88,15 +88,18 @@ def transient_horizon(traj: Trajectory) -> np.ndarray:
     return traj.t < onset
 
 
-TABLE_COLUMNS = ("run", "seed", "status", "message", "t_fail", "signal", "metric", "unit", "value", "plant",
-                 "guidance", "controller", "estimator", "scenario", "verdict")
+TABLE_COLUMNS = ("run", "seed", "member", "status", "message", "t_fail", "signal", "metric", "unit", "value",
+                 "plant", "guidance", "controller", "estimator", "scenario", "verdict")
 """The columns :func:`compute_metrics` always writes (extra labels follow)."""
 
 
 def compute_metrics(traj: Trajectory) -> pd.DataFrame:
     """The tidy long table of indices: one row per run, signal and metric.
 
-    Columns: ``run, seed, status, message, t_fail, signal, metric, unit, value``
+    Columns: ``run, seed, member, status, message, t_fail, signal, metric, unit, value``
+    (``member``: the population member of each run, ``meta["member"]``; 0 for
+    every run outside a population: its seeds are repeated measurements of one
+    member, ``docs/populations.md``)
     plus the labels in ``traj.meta`` (plant, guidance, controller, estimator,
     scenario), ``verdict``, and one column per extra label the simulation
     recorded (``simulate(labels=...)``, ``meta["labels"]``).  Diverged runs keep
@@ -141,6 +144,7 @@ def _table(traj: Trajectory, rows: dict[tuple[str, str, str], np.ndarray],
     value[np.tile(status != "ok", k)] = np.nan
     columns: dict[str, object] = {
         "run": np.tile(np.arange(b), k), "seed": np.tile(np.asarray(traj.seeds), k),
+        "member": np.tile(np.asarray(traj.meta.get("member", np.zeros(b, dtype=int))), k),
         "status": np.tile(status, k), "message": np.tile(np.array(traj.message, dtype=object), k),
         "t_fail": np.tile(np.asarray(traj.t_fail, float), k),
     }

@@ -32,6 +32,7 @@ import os
 import warnings
 from collections.abc import Iterable, Mapping, Sequence
 from concurrent.futures import ThreadPoolExecutor
+from typing import Any
 
 import numpy as np
 
@@ -44,9 +45,9 @@ from bench.scenario import Scenario
 from bench.trajectory import CORE_SIGNALS, STATUS_OK, Trajectory
 from plants.backend import fused_steps
 from plants.disturbances import Ballast, no_disturbance
+from plants.plant import VerticalPlane
 from plants.sensors import Sensors
 from plants.steps import StepConstants
-from plants.plant import VerticalPlane
 
 __all__ = ["BLOCK_MIN_RUNS", "LOG_DTYPES", "LOG_PRESETS", "METRIC_SIGNALS", "NOISE_CHUNK", "Envelope",
            "available_threads", "check_windows", "simulate"]
@@ -96,6 +97,54 @@ def _clone(plugin, runs: slice | None = None, batch: int | None = None):
             if isinstance(value, np.ndarray) and value.shape == (batch,):
                 setattr(clone, name, value[runs].copy())
     return clone
+
+
+def _vehicle_constants(plant: VerticalPlane, disturbance: Ballast, scenario: Scenario, envelope: Envelope,
+                       h: float, n_sub: int, batch: int) -> tuple[StepConstants, np.ndarray, Any]:
+    """The step helpers' constants and the trimmed start ``(x0, delta0)`` of every run.
+
+    With per-run vehicles, actuator or ballast settings (``plant.per_run``,
+    ``disturbance.per_run``) the packed coefficients and disturbance are one
+    column per run (``(23, B)``, ``(5, B)``), the actuator settings ``(B,)``
+    arrays and the start ``(4, B)`` and ``(B,)``: each vehicle trimmed for itself.
+    """
+    plant.check_batch(batch)
+    per_run = plant.per_run or disturbance.per_run
+    p = plant.packed()
+    dvec = disturbance.pack(plant.flown if plant.vehicles is None else plant.vehicles)
+    x0, delta0 = plant.start(scenario.z0)
+    rate_step, lag = plant.actuator(h, batch)
+    if per_run:
+        p, dvec = (np.array(np.broadcast_to(v.reshape(len(v), -1), (len(v), batch)), order="C")
+                   for v in (p, dvec))
+        rate_step, lag = (np.array(np.broadcast_to(np.asarray(v, float), (batch,)))
+                          for v in (rate_step, lag))
+        if np.ndim(delta0) == 0:
+            x0, delta0 = np.repeat(x0[:, None], batch, axis=1), np.full(batch, delta0)
+    constants = StepConstants(
+        u=float(plant.u), h=float(h), n_sub=int(n_sub), delta_max=float(plant.delta_max),
+        rate_step=rate_step, max_pitch=envelope.max_pitch, max_err=float(envelope.max_depth_error),
+        p=np.ascontiguousarray(p, dtype=np.float64), d=np.ascontiguousarray(dvec, dtype=np.float64), lag=lag)
+    return constants, x0, delta0
+
+
+def _block_start(constants: StepConstants, x0: np.ndarray, delta0, lo: int, hi: int) -> tuple:
+    """A block's own constants and start when they are per run (else ``None``: the shared ones)."""
+    if constants.p.ndim == 1:
+        return None, None, None
+    cut = {name: np.ascontiguousarray(getattr(constants, name)[..., lo:hi])
+           for name in ("p", "d", "rate_step", "lag")}
+    return constants._replace(**cut), np.ascontiguousarray(x0[:, lo:hi]), np.array(delta0[lo:hi])
+
+
+def _onset(dvec: np.ndarray) -> float | None:
+    """The disturbance onset (s): the earliest of the runs that take water on; ``None`` without water.
+
+    With per-run onsets the transient indices are judged before the earliest
+    one (:func:`bench.metrics.transient_horizon`).
+    """
+    water = dvec[2] > 0
+    return float(np.min(dvec[0][water])) if np.any(water) else None
 
 
 def available_threads() -> int:
@@ -240,16 +289,10 @@ def simulate(
                 layer.reset(plant, h, n)
         layers.append((est_z, est_th, guid, ctrl))
 
-    dvec = disturbance.pack(plant.params)
-    x0, delta0 = plant.trim(scenario.z0)
+    constants, x0, delta0 = _vehicle_constants(plant, disturbance, scenario, envelope, h, n_sub, batch)
+    dvec = constants.d
     t_grid = h * np.arange(n_steps)
     z_ref_all, z_ref_dot_all = scenario.reference(t_grid)
-    rate = plant.rate_limit_deg
-    constants = StepConstants(
-        u=float(plant.u), h=float(h), n_sub=int(n_sub), delta_max=float(plant.delta_max),
-        rate_step=math.inf if rate is None else math.radians(rate) * h,
-        max_pitch=envelope.max_pitch, max_err=float(envelope.max_depth_error),
-        p=np.ascontiguousarray(plant.p, dtype=np.float64), d=np.ascontiguousarray(dvec, dtype=np.float64))
     setup = Setup(kernel, fused, envelope, constants, n_steps, log_every, x0, delta0, z_ref_all.tolist(),
                   z_ref_dot_all.tolist())
 
@@ -272,7 +315,8 @@ def simulate(
     for i, (lo, hi) in enumerate(zip(bounds[:-1], bounds[1:], strict=True)):
         plan = [(layers[i][index], pairs) for index, pairs in logged.items()]
         blocks.append(Block(lo, hi, *layers[i], sensors.stream(seeds[lo:hi]), Logs(store[:, :, lo:hi], names),
-                            plan, status[lo:hi], t_fail[lo:hi], ["stayed within the envelope"] * (hi - lo)))
+                            plan, status[lo:hi], t_fail[lo:hi], ["stayed within the envelope"] * (hi - lo),
+                            *_block_start(constants, x0, delta0, lo, hi)))
 
     if len(blocks) == 1:
         run_block(setup, blocks[0])
@@ -299,10 +343,10 @@ def simulate(
         "duration": scenario.duration,
         "final_window": scenario.final_window,
         "step_size": scenario.step_size(),
-        "trim_delta": delta0,
+        "trim_delta": delta0 if np.ndim(delta0) == 0 else np.asarray(delta0).tolist(),
         "u": plant.u,
         "disturbance_vector": dvec.tolist(),
-        "disturbance_onset": float(dvec[0]) if dvec[2] > 0 else None,  # no water: no onset
+        "disturbance_onset": _onset(dvec),
         "labels": labels,
     }
     t_log = t_grid[::log_every]

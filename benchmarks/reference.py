@@ -37,8 +37,8 @@ from bench.scenario import Scenario
 from bench.trajectory import CORE_SIGNALS, STATUS_DIVERGED, STATUS_OK, Trajectory
 from plants.disturbances import Ballast, no_disturbance
 from plants.params import G
-from plants.sensors import Sensors
 from plants.plant import VerticalPlane
+from plants.sensors import Sensors
 
 INTERNAL_SIGNALS = (
     "guidance.alpha_hat", "controller.D_hat", "controller.theta_dd_des",

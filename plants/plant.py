@@ -67,9 +67,10 @@ class VerticalPlane:
         Integration kernel; ``auto`` uses numba when it is importable.
     servo_tau : float, array of shape (B,) or None, default None
         First-order servo time constant (s) of the elevator (:mod:`plants.actuator`).
-    vehicles : sequence of PlantParams, optional
-        One vehicle per run (per-run coefficients); all share ``u`` and
-        ``delta_max_deg`` with ``params``.  ``params`` stays the design model.
+    vehicles : PlantParams or sequence of PlantParams, optional
+        The vehicle flown when it is not ``params``: one for every run, or one
+        per run (per-run coefficients); all share ``u`` and ``delta_max_deg``
+        with ``params``, which stays the design model.
     """
 
     def __init__(
@@ -90,12 +91,14 @@ class VerticalPlane:
         self.dt = float(dt)
         self.backend = backend
         self.p = params.vector()
-        self.vehicles = None if vehicles is None else tuple(vehicles)
-        if self.vehicles is not None:
-            if not self.vehicles:
-                raise ValueError("vehicles must hold at least one parameter set (one per run)")
+        self.flown = vehicles if isinstance(vehicles, PlantParams) else params
+        self.vehicles = None if vehicles is None or isinstance(vehicles, PlantParams) else tuple(vehicles)
+        if self.vehicles is not None and not self.vehicles:
+            raise ValueError("vehicles must hold at least one parameter set (one per run)")
+        if vehicles is not None:
             for field in ("u", "delta_max_deg"):
-                values = {getattr(v, field) for v in self.vehicles} | {getattr(params, field)}
+                flown = self.vehicles or (self.flown,)
+                values = {getattr(v, field) for v in flown} | {getattr(params, field)}
                 if len(values) > 1:
                     raise ValueError(f"per-run vehicles must share {field} with the design model "
                                      f"(one value per batch); got {sorted(values)}")
@@ -150,14 +153,14 @@ class VerticalPlane:
     def packed(self) -> np.ndarray:
         """The coefficients the kernels integrate: ``(23,)``, or ``(23, B)`` with per-run vehicles."""
         if self.vehicles is None:
-            return np.ascontiguousarray(self.p, dtype=np.float64)
+            return np.ascontiguousarray(self.flown.vector(), dtype=np.float64)
         return np.ascontiguousarray(np.stack([v.vector() for v in self.vehicles], axis=1))
 
     def actuator(self, h: float, batch: int) -> tuple:
         """``(rate_step, lag)`` per period (:mod:`plants.actuator`): floats, or ``(batch,)`` arrays."""
         rs, lag = actuator.rate_step(self.rate_limit_deg, h), actuator.lag_factor(self.servo_tau, h)
         if self.per_run:
-            rs, lag = (np.ascontiguousarray(np.broadcast_to(np.asarray(v, float), (batch,)))
+            rs, lag = (np.array(np.broadcast_to(np.asarray(v, float), (batch,)))
                        for v in (rs, lag))
         return rs, lag
 
@@ -202,7 +205,7 @@ class VerticalPlane:
             Naming the first run whose vehicle has no trim.
         """
         if self.vehicles is None:
-            return self.trim(z0)
+            return self.trim(z0) if self.flown is self.params else member_trim(self.flown, z0)
         x0 = np.empty((4, len(self.vehicles)))
         de = np.empty(len(self.vehicles))
         for i, v in enumerate(self.vehicles):
@@ -213,10 +216,11 @@ class VerticalPlane:
         return x0, de
 
     def member(self, i: int) -> VerticalPlane:
-        """Run ``i``'s vehicle and actuator alone (a fixed-vehicle plant; the scalar twin of run ``i``)."""
+        """Run ``i``'s vehicle and actuator alone, same design model (a fixed-vehicle plant: the
+        scalar twin of run ``i``)."""
         pick = [v if np.ndim(v) == 0 else float(v[i]) for v in (self.rate_limit_deg, self.servo_tau)]
-        vehicle = self.params if self.vehicles is None else self.vehicles[i]
-        return VerticalPlane(vehicle, self.dt, pick[0], self.backend, pick[1])
+        vehicle = self.flown if self.vehicles is None else self.vehicles[i]
+        return VerticalPlane(self.params, self.dt, pick[0], self.backend, pick[1], vehicles=vehicle)
 
     def linearise(self, x0: np.ndarray, delta0: float, eps: float = 1e-7):
         """Central-difference Jacobians ``(A, B)`` of the design model at ``(x0, delta0)``."""

@@ -25,7 +25,6 @@ from scipy.integrate import solve_ivp
 import plants
 from controllers.replay import DEFAULT_FILE, load_elevator_csv
 from plants import plant as plant_module
-from plants import vertical
 from plants.params import PlantParams
 
 CONF = Path(__file__).resolve().parents[1] / "conf" / "plant"
