@@ -1,0 +1,124 @@
+"""Populations: members drawn from their own seeds, per-run vehicles bit for bit, trims, failures."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from bench.api import build, compose_config
+from bench.population import load_population, member_means, run_population
+from bench.simulate import simulate
+from plants.disturbances import Ballast
+from plants.plant import TrimError, VerticalPlane, member_trim
+from plants.vertical import trim
+
+SHORT = ["scenario.duration=8", "scenario.final_window=4", "disturbance.onset=2", "disturbance.fill_time=1"]
+
+
+@pytest.fixture(scope="module")
+def parts():
+    return build(compose_config(["guidance=alos", "controller=adrc", *SHORT]))
+
+
+def test_members_do_not_depend_on_size_or_split(parts):
+    """Common random numbers: member i is the same in a population of 5 or 50, or drawn alone."""
+    nominal = parts["plant"].params
+    small = load_population("robustness", size=5).members(nominal)
+    large = load_population("robustness", size=50).members(nominal, ids=[3, 4])
+    assert small[3] == large[0] and small[4] == large[1]
+    assert small[0].vehicle != small[1].vehicle  # different members are different vehicles
+
+
+def test_none_population_is_the_nominal_member(parts):
+    pop = load_population("none")
+    assert pop.is_nominal
+    (m,) = pop.members(parts["plant"].params)
+    assert m.vehicle == parts["plant"].params and m.drawn["net_buoyancy"] == pytest.approx(7.0)
+
+
+def test_net_buoyancy_is_one_quantity(parts):
+    """W stays as published; B moves so that B - W is scaled within +-20 %."""
+    nominal = parts["plant"].params
+    for m in load_population("uniform20", size=20).members(nominal):
+        assert m.vehicle.W == nominal.W
+        assert 0.8 * 7.0 - 1e-12 <= m.vehicle.B - m.vehicle.W <= 1.2 * 7.0 + 1e-12
+
+
+def test_fossen_form_variant(parts):
+    """The Fossen-form member: no Munk moment, no quadratic pitch damping, neutrally buoyant, level trim."""
+    pop = load_population("variants")
+    fossen = [m for m in pop.members(parts["plant"].params) if m.drawn["variant_form"] == "fossen"]
+    assert fossen and all(m.drawn["variant_Mqq"] == "n/a" for m in fossen)
+    v = fossen[0].vehicle
+    assert (v.Muw, v.Mqq, v.W - v.B) == (0.0, 0.0, 0.0)
+    x0, d0 = member_trim(v)
+    assert d0 == 0.0 and np.all(x0 == 0.0)
+
+
+def test_converged_trims_are_accepted(parts):
+    """Every member of a +-20 % population trims (the solver's 'xtol too small' flag on converged
+    solutions used to make about a quarter of them raise)."""
+    nominal = parts["plant"].params
+    for m in load_population("uniform20", size=60).members(nominal):
+        x0, d0 = trim(m.vehicle)
+        assert abs(d0) <= nominal.delta_max
+
+
+def test_untrimmable_member_is_a_status_row(parts):
+    """A member whose buoyancy the elevator cannot hold is recorded as trim_failed, not a crash."""
+    spec = {"name": "heavy", "size": 3, "seed": 1, "vehicle": {"net_buoyancy": {"spread": 30.0}}}
+    pop = load_population(spec)
+    members = pop.members(parts["plant"].params)
+    failing = []
+    for m in members:
+        try:
+            member_trim(m.vehicle)
+        except TrimError:
+            failing.append(m.id)
+    assert failing, "the constructed population should hold an untrimmable member"
+    _, table = run_population(parts, pop, log="metrics")
+    rows = table[table["member"].isin(failing)]
+    assert set(rows["status"]) == {"trim_failed"} and rows["value"].isna().all()
+    assert set(table["member"]) == {0, 1, 2}
+
+
+def test_population_run_equals_scalar_runs_bit_for_bit(parts):
+    """Run i of a population batch is the fixed-vehicle run of its own vehicle, ballast and actuator."""
+    pop = load_population("robustness", size=4)
+    trajs, table = run_population(parts, pop, log="all")
+    (traj,) = trajs
+    base = parts["plant"]
+    for i, m in enumerate(pop.members(base.params)):
+        alone = VerticalPlane(base.params, base.dt, m.actuator["rate_limit_deg"], base.backend,
+                              m.actuator["servo_tau"], vehicles=m.vehicle)
+        b = parts["disturbance"]
+        dist = Ballast(b.onset, b.fill_time, m.ballast["mass_fraction"], m.ballast["x_fraction"], b.z_tank)
+        one = simulate(alone, parts["guidance"], parts["controller"], parts["estimator"], parts["scenario"],
+                       sensors=parts["sensors"], disturbance=dist, seeds=[m.id], envelope=parts["envelope"])
+        for name in ("z", "theta", "q", "w", "delta_s", "delta_cmd"):
+            assert np.array_equal(one[name][0], traj[name][i], equal_nan=True), (i, name)
+    assert set(table["member"]) == {0, 1, 2, 3}
+    assert {"member_Mqq", "member_variant_Mqq", "member_net_buoyancy"} <= set(table.columns)
+
+
+def test_actuator_lag_and_rate_limit():
+    """The servo moves lag x the gap, at most rate x h per period (hand-computed first steps)."""
+    from plants.actuator import lag_factor, rate_step
+
+    assert lag_factor(None, 0.05) == 1.0 and rate_step(None, 0.05) == math.inf
+    assert lag_factor(0.1, 0.05) == pytest.approx(1 - math.exp(-0.5))
+    assert rate_step(30.0, 0.05) == pytest.approx(math.radians(1.5))
+
+
+def test_member_means_aggregates_seeds_within_a_member():
+    table = pd.DataFrame({
+        "plant": "p", "guidance": "g", "controller": "c", "estimator": "e",
+        "member": [0, 0, 1, 1], "signal": "depth", "metric": "AAE", "unit": "cm",
+        "value": [1.0, 3.0, 5.0, 100.0], "status": ["ok", "ok", "ok", "diverged"],
+    })
+    out = member_means(table)
+    assert out["value"].tolist() == [2.0, 5.0]
+    assert out["seeds"].tolist() == [2, 2] and out["seeds_ok"].tolist() == [2, 1]
