@@ -64,13 +64,24 @@ def build(cfg: DictConfig) -> dict[str, Any]:
     return parts
 
 
-def execute(parts: dict[str, Any], seeds, h: float = 0.05, log_every: int = 1, log: str = "all"):
+def execute(parts: dict[str, Any], seeds, h: float = 0.05, log_every: int = 1, log: str = "all",
+            population: Any = None):
     """Simulate built parts and score them: returns ``(trajectory, compute_metrics(trajectory))``.
 
     ``log="metrics"`` keeps only the signals the indices need (large batches).
     The trajectory's ``meta`` holds everything the metrics read, so the table
-    is a function of the trajectory alone.
+    is a function of the trajectory alone.  With a ``population`` (a name, a
+    mapping or a :class:`~bench.population.Population`; not ``none``) its
+    members run instead (:func:`bench.population.run_population`; ``seeds``
+    is then the population's ``seeds_per_member``) and the first element is
+    the list of the batches' trajectories.
     """
+    pop = _population(population)
+    if pop is not None:
+        from bench.population import run_population
+
+        return run_population(parts, pop, h=h, log_every=log_every, log=log,
+                              labels={"gains": parts.get("gains", "paper")})
     traj = simulate(
         parts["plant"], parts["guidance"], parts["controller"], parts["estimator"],
         parts["scenario"], sensors=parts["sensors"], disturbance=parts["disturbance"],
@@ -79,6 +90,21 @@ def execute(parts: dict[str, Any], seeds, h: float = 0.05, log_every: int = 1, l
     )
     traj.meta["gains"] = traj.meta["labels"]["gains"]
     return traj, compute_metrics(traj)
+
+
+def _population(population: Any):
+    """A :class:`~bench.population.Population`, or ``None`` for no population (``none``)."""
+    if population is None:
+        return None
+    from bench.population import Population, load_population
+
+    if isinstance(population, DictConfig):
+        population = OmegaConf.to_container(population)
+    try:
+        pop = population if isinstance(population, Population) else load_population(population)
+    except (ValueError, TypeError) as err:
+        raise ConfigError(f"population: {err}") from None
+    return None if pop.is_nominal else pop
 
 
 def run(
@@ -93,6 +119,7 @@ def run(
     seeds: int | Sequence[int] = 10,
     overrides: Sequence[str] = (),
     h: float | None = None,
+    population: Any = None,
 ) -> tuple[Trajectory, Any]:
     """Run one configuration from Python and return ``(trajectory, metrics table)``.
 
@@ -102,6 +129,10 @@ def run(
     override strings such as ``"guidance.tf=6"``.  ``gains`` selects the gain
     set of named plug-ins: ``"paper"`` (documented defaults) or ``"tuned"``
     (``conf/gains/tuned/<plant>/<guidance>-<controller>.yaml``; overrides win).
+    ``population`` (a name in ``conf/population/``, a mapping or a
+    :class:`~bench.population.Population`) runs its members instead of the one
+    configured vehicle: the result is then ``(trajectories, table)`` with the
+    ``member`` and ``member_<name>`` columns (``docs/populations.md``).
 
     Examples
     --------
@@ -132,7 +163,8 @@ def run(
     parts = build(cfg)
     parts.update(objects)
     check_parts(parts, batch=batch, h=float(cfg.h))
-    return execute(parts, seeds=seed_list, h=cfg.h, log_every=cfg.log_every, log=cfg.log)
+    pop = population if population is not None else cfg.get("population")
+    return execute(parts, seeds=seed_list, h=cfg.h, log_every=cfg.log_every, log=cfg.log, population=pop)
 
 
 def resolved_yaml(cfg: DictConfig) -> str:

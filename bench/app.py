@@ -55,7 +55,9 @@ def run_job(cfg: DictConfig, out: Path, label: str) -> tuple[pd.DataFrame, pd.Da
     write_text(out / "config_resolved.yaml", resolved_yaml(cfg))
     write_versions(out / "versions.json")
     traj, table = execute(parts, seeds=range(int(cfg.seeds)), h=float(cfg.h),
-                          log_every=int(cfg.log_every), log=str(cfg.log))
+                          log_every=int(cfg.log_every), log=str(cfg.log), population=cfg.get("population"))
+    if isinstance(traj, list):  # a population: its first batch stands for the figures
+        traj = traj[0]
     table["job"] = label
     write_table(table, out / "metrics")
     summary = summarise(table, by=["job"])

@@ -16,6 +16,10 @@ machine, for the proposed cascade on the remus100 plant, the default scenario
   extrapolated beyond, marked ``*``), and the engine / reference ratios;
 * a check that the cost is linear in simulated time.
 
+``--vehicles`` measures instead the fixed-vehicle engine against per-run
+vehicles (one ``uniform20`` member per run) at ``B = 10000`` (``--batches``),
+``log="metrics"``, and prints the time ratio.
+
 ``--quick`` runs a short smoke version (fewer batches, 10 s scenario);
 ``--json PATH`` writes every figure.  Timings are the best of a few repeats
 (small batches) and of ``--rounds`` rounds over all configurations.  The
@@ -72,6 +76,13 @@ def _build(spec: dict):
     cfg["backend"] = spec.get("backend", "auto")
     plant = make_plant(**cfg)
     plant.trim()
+    if spec.get("vehicles") == "per_run":  # one vehicle per run: uniform20 members, cycled to the batch
+        from bench.population import load_population
+        from plants.plant import VerticalPlane
+
+        members = load_population("uniform20").members(plant.params)
+        vehicles = [members[i % len(members)].vehicle for i in range(spec["batch"])]
+        plant = VerticalPlane(plant.params, plant.dt, backend=plant.backend, vehicles=vehicles)
     return plant
 
 
@@ -97,7 +108,8 @@ def _worker(spec: dict) -> dict:
             return simulate_reference(*args, seeds=b, h=H)
         return simulate(*args, seeds=b, h=H, log=spec["log"], log_dtype=spec["log_dtype"])
 
-    run(min(batch, 2), Scenario(duration=1.0, final_window=0.5))  # load the compiled kernels
+    run(batch if spec.get("vehicles") == "per_run" else min(batch, 2),
+        Scenario(duration=1.0, final_window=0.5))  # load the compiled kernels
     rss_before = _rss_mb()
     walls, cpus = [], []
     for _ in range(spec["repeats"]):
@@ -294,6 +306,34 @@ def run_benchmark(quick: bool = False, batches=None, duration: float | None = No
             "rounds": rounds}
 
 
+def run_vehicles(batches=(10000,), duration: float = 120.0, rounds: int = 2, echo=print) -> dict:
+    """Fixed-vehicle engine against per-run vehicles (``log="metrics"``): throughput and their ratio.
+
+    The per-run batch flies ``uniform20``'s members (cycled to ``B``), the
+    fixed one the nominal REMUS 100; both with the proposed cascade and the
+    paper's step, every other setting equal.  Best of ``rounds`` interleaved rounds.
+    """
+    base = {"plant": "remus100", "backend": "auto", "duration": float(duration), "log_dtype": "float64",
+            "engine": "engine", "log": "metrics", "repeats": 1}
+    best: dict[tuple, dict] = {}
+    for r in range(rounds):
+        for b in batches:
+            for kind in ("fixed", "per_run"):
+                res = _measure({**base, "batch": b, "vehicles": kind})
+                if (kind, b) not in best or res["wall_s"] < best[(kind, b)]["wall_s"]:
+                    best[(kind, b)] = res
+                echo(f"  round {r + 1}: {kind:8s} vehicles B={b:<6d} "
+                     f"{res['us_per_run_step']:8.3f} us/run-step")
+    out = {}
+    for b in batches:
+        fixed, per = best[("fixed", b)], best[("per_run", b)]
+        ratio = per["wall_s"] / fixed["wall_s"]
+        echo(f"B = {b}: fixed vehicle {_fmt(fixed['run_steps_per_s'])} run-steps/s, per-run vehicles "
+             f"{_fmt(per['run_steps_per_s'])} run-steps/s: per-run takes {ratio:.2f}x the time")
+        out[str(b)] = {"fixed": fixed, "per_run": per, "time_ratio": ratio}
+    return out
+
+
 def _batch_sizes(text: str) -> tuple[int, ...]:
     """Parse ``--batches``: comma-separated positive integers (argparse reports the error)."""
     try:
@@ -329,6 +369,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--duration", type=_positive(float), help="scenario duration in s (default 120)")
     parser.add_argument("--rounds", type=_positive(int),
                         help="rounds over all configurations (default 2; quick 1)")
+    parser.add_argument("--vehicles", action="store_true",
+                        help="only fixed-vehicle against per-run vehicles (log=metrics; default B = 10000)")
     parser.add_argument("--worker", help=argparse.SUPPRESS)
     args = parser.parse_args(argv)
     if args.json and not Path(args.json).resolve().parent.is_dir():  # before minutes of measuring
@@ -336,8 +378,12 @@ def main(argv: list[str] | None = None) -> int:
     if args.worker:
         print(json.dumps(_worker(json.loads(args.worker))))
         return 0
-    figures = run_benchmark(quick=args.quick, batches=args.batches, duration=args.duration,
-                            rounds=args.rounds)
+    if args.vehicles:
+        figures = run_vehicles(batches=args.batches or (10000,), duration=args.duration or 120.0,
+                               rounds=args.rounds or 2)
+    else:
+        figures = run_benchmark(quick=args.quick, batches=args.batches, duration=args.duration,
+                                rounds=args.rounds)
     if args.json:
         from bench.results import write_text
 

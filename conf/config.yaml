@@ -9,6 +9,7 @@ defaults:
   - disturbance: ballast
   - sensors: noisy
   - gains: paper        # gain set: paper (documented defaults) | tuned (conf/gains/tuned/, docs/tuning.md)
+  - population: none    # members (vehicle x scenario) to run: none = the configured one (docs/populations.md)
   - override hydra/sweeper: depthbench  # the basic sweeper, composing each job once
   - _self_
 
