@@ -122,3 +122,25 @@ def test_member_means_aggregates_seeds_within_a_member():
     out = member_means(table)
     assert out["value"].tolist() == [2.0, 5.0]
     assert out["seeds"].tolist() == [2, 2] and out["seeds_ok"].tolist() == [2, 1]
+
+
+def test_chunks_together_equal_the_whole(parts):
+    """A population split into jobs (chunks) gives the same rows as one job."""
+    whole = run_population(parts, load_population("uniform20", size=5), log="metrics")[1]
+    spec = {"name": "uniform20", "size": 5}
+    pieces = [run_population(parts, load_population({**_spec("uniform20"), **spec, "chunks": 2, "chunk": c}),
+                             log="metrics")[1] for c in (0, 1)]
+    joined = pd.concat(pieces, ignore_index=True)
+    key = ["member", "signal", "metric"]
+    a = whole.sort_values(key).reset_index(drop=True)
+    b = joined.sort_values(key).reset_index(drop=True)
+    assert sorted(set(pieces[0]["member"])) == [0, 1] and sorted(set(pieces[1]["member"])) == [2, 3, 4]
+    assert a["value"].equals(b["value"]) and a["verdict"].equals(b["verdict"])
+
+
+def _spec(name):
+    from omegaconf import OmegaConf
+
+    from bench.population.members import POP_DIR
+
+    return OmegaConf.to_container(OmegaConf.load(POP_DIR / f"{name}.yaml"))

@@ -26,6 +26,10 @@ Vehicle models (keys of ``vehicle:``, applied in this order):
 ``net_buoyancy``
     ``spread`` p: the net buoyancy ``B - W`` (one quantity) is multiplied by
     ``1 + U(-p, p)``; ``W`` stays, ``B`` follows.
+
+``chunks`` and ``chunk`` split the members into contiguous parts, one per job
+(``depthbench -m population=robustness population.chunks=4 population.chunk=0,1,2,3``):
+the parts' tables together are the whole population's, row for row.
 """
 
 from __future__ import annotations
@@ -130,6 +134,8 @@ class Population:
     ballast: dict = dataclasses.field(default_factory=dict)
     scenario: dict = dataclasses.field(default_factory=dict)
     description: str = ""
+    chunks: int = 1
+    chunk: int = 0
 
     def __post_init__(self) -> None:
         if isinstance(self.size, bool) or int(self.size) != self.size or self.size < 1:
@@ -137,6 +143,10 @@ class Population:
         if int(self.seeds_per_member) != self.seeds_per_member or self.seeds_per_member < 1:
             raise ValueError(f"population.seeds_per_member must be a positive integer, "
                              f"got {self.seeds_per_member!r}")
+        whole = isinstance(self.chunks, int) and isinstance(self.chunk, int)
+        if not (whole and 0 <= self.chunk < self.chunks):
+            raise ValueError(f"population.chunk must be an integer in 0 .. chunks - 1 = {self.chunks - 1}, "
+                             f"got {self.chunk!r}")
         if self.design not in ("nominal", "member"):
             raise ValueError(f"population.design must be 'nominal' or 'member', got {self.design!r}")
         for key, allowed in (("vehicle", ("variants", "uniform", "groups", "net_buoyancy")),
@@ -215,9 +225,13 @@ class Population:
             names += ["Muw", "Mqq", "Muq", "Zuuds", "Muuds"]
         return list(dict.fromkeys(names))
 
+    def ids(self) -> range:
+        """This job's member ids: part ``chunk`` of ``0 .. size - 1`` cut into ``chunks`` contiguous parts."""
+        return range(self.size * self.chunk // self.chunks, self.size * (self.chunk + 1) // self.chunks)
+
     def members(self, nominal: PlantParams, ids=None) -> list[Member]:
-        """Members ``ids`` (default all ``0 .. size - 1``)."""
-        return [self.member(i, nominal) for i in (range(self.size) if ids is None else ids)]
+        """Members ``ids`` (default this job's chunk, :meth:`ids`: all of them with ``chunks = 1``)."""
+        return [self.member(i, nominal) for i in (self.ids() if ids is None else ids)]
 
 
 def load_population(name_or_mapping: str | Mapping, size: int | None = None) -> Population:
