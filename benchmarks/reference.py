@@ -22,7 +22,7 @@ batched engine; tests require agreement to 1e-9 with ``simulate``) and the
 **speed baseline** of ``depthbench-perf``.  It is deliberately plain: no
 vectorisation, no compilation, no caching of derived constants beyond what a
 straightforward implementation would keep.  Setup (trim by
-:meth:`plants.vertical.VerticalPlane.trim`, the reference signal, the noise
+:meth:`plants.plant.VerticalPlane.trim`, the reference signal, the noise
 draws, the least-squares weights) happens before the loop.
 """
 

@@ -90,7 +90,7 @@ class NumpySteps:
 
     ``kernel(x, delta, t0, h, n_sub, p, d)`` advances the states ``x`` (shape
     ``(4, B)``) in place over one control period (a plant's
-    :meth:`~plants.vertical.VerticalPlane.kernel`).  ``k`` is a
+    :meth:`~plants.plant.VerticalPlane.kernel`).  ``k`` is a
     :class:`StepConstants`.
     """
 
