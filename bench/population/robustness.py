@@ -41,13 +41,24 @@ GAINS = ("paper", "tuned")
 OUT = Path("results/reference/robustness")
 
 
-def member_rows(size: int | None = None, plants=PLANTS, gains=GAINS, pairs=PAIRS, echo=print) -> pd.DataFrame:
-    """Member-level depth AAE and verdict of every plant, gain set and pair."""
+def member_rows(size: int | None = None, plants=PLANTS, gains=GAINS, pairs=PAIRS, echo=print,
+                parts_dir: Path | None = None) -> pd.DataFrame:
+    """Member-level depth AAE and verdict of every plant, gain set and pair.
+
+    With ``parts_dir`` each configuration's rows are also written there as
+    soon as they are computed (``<plant>-<gains>-<pair>.parquet``) and read
+    back instead of recomputed when present, so an interrupted run resumes.
+    """
     pop = load_population("robustness", size=size)
     frames = []
     for plant in plants:
         for gain in gains:
             for guidance, controller in pairs:
+                name = f"{plant}-{gain}-{guidance}+{controller}"
+                part = None if parts_dir is None else Path(parts_dir) / name
+                if part is not None and part.with_suffix(".parquet").is_file():
+                    frames.append(pd.read_parquet(part.with_suffix(".parquet")))
+                    continue
                 t0 = time.perf_counter()
                 cfg = compose_config([f"plant={plant}", f"guidance={guidance}", f"controller={controller}",
                                       "disturbance=ballast", f"gains={gain}", "log=metrics"])
@@ -57,6 +68,9 @@ def member_rows(size: int | None = None, plants=PLANTS, gains=GAINS, pairs=PAIRS
                 table["gains"] = gain
                 table["pair"] = f"{guidance}+{controller}"
                 frames.append(_members(table))
+                if part is not None:
+                    part.parent.mkdir(parents=True, exist_ok=True)
+                    write_table(frames[-1], part, csv=False)
                 echo(f"{plant:13s} gains={gain:6s} {guidance}+{controller}: {len(frames[-1])} members, "
                      f"{time.perf_counter() - t0:.0f} s")
     return pd.concat(frames, ignore_index=True)
@@ -196,12 +210,15 @@ def main(argv=None) -> int:
                                      description=__doc__.split("\n\n")[0])
     parser.add_argument("--size", type=int, default=None, help="members (default: the population's 1000)")
     parser.add_argument("--out", default=str(OUT), help=f"output folder (default {OUT})")
-    parser.add_argument("--plants", default=",".join(PLANTS))
-    parser.add_argument("--gains", default=",".join(GAINS))
+    parser.add_argument("--plants", default=",".join(PLANTS), help="comma-separated plants")
+    parser.add_argument("--gains", default=",".join(GAINS), help="comma-separated gain sets")
     args = parser.parse_args(argv)
     t0 = time.perf_counter()
-    rows = member_rows(args.size, plants=args.plants.split(","), gains=args.gains.split(","))
+    rows = member_rows(args.size, plants=args.plants.split(","), gains=args.gains.split(","),
+                       parts_dir=Path(args.out) / "parts")
     command = "python -m bench.population.robustness" + (f" --size {args.size}" if args.size else "")
+    if args.gains != ",".join(GAINS) or args.plants != ",".join(PLANTS):
+        command += f" --plants {args.plants} --gains {args.gains}"
     write_report(rows, Path(args.out), command, time.perf_counter() - t0)
     print(f"robustness report written to {args.out}")
     return 0
