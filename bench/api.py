@@ -137,11 +137,18 @@ class Job:
         The built groups (``plant``, ``guidance``, ..., ``envelope``) and ``gains``.
     simulation : Prepared
         The engine's prepared run: the plug-ins' reset clones (:func:`bench.simulate.prepare`).
+    population : Population or None
+        A population whose members run instead (:func:`bench.population.run_population`; the
+        prepared nominal run then served as the check).
+    log : str
+        The ``log`` preset of the run (``bench.simulate.simulate(log=...)``).
     """
 
     cfg: DictConfig
     parts: dict[str, Any]
     simulation: Prepared
+    population: Any = None
+    log: str = "all"
 
 
 def _reset_error(role: str, exc: BaseException) -> ConfigError:
@@ -149,7 +156,7 @@ def _reset_error(role: str, exc: BaseException) -> ConfigError:
 
 
 def prepare(cfg: DictConfig, objects: Mapping[str, Any] | None = None, seeds: Sequence[int] | None = None,
-            log_every: int | None = None, log: str | None = None) -> Job:
+            log_every: int | None = None, log: str | None = None, population: Any = None) -> Job:
     """Check and build a composed configuration once: the :class:`Job` that :func:`execute` runs.
 
     Parameters
@@ -160,6 +167,9 @@ def prepare(cfg: DictConfig, objects: Mapping[str, Any] | None = None, seeds: Se
         Plug-in instances that replace built groups (``bench.run(controller=MyLaw())``).
     seeds, log_every, log : optional
         Replace ``range(cfg.seeds)``, ``cfg.log_every`` and ``cfg.log`` for this run.
+    population : optional
+        A population (name, mapping or :class:`~bench.population.Population`) instead of
+        ``cfg.population``.
 
     Raises
     ------
@@ -167,6 +177,7 @@ def prepare(cfg: DictConfig, objects: Mapping[str, Any] | None = None, seeds: Se
         On the first usage error, naming the field (a plug-in's ``reset`` included).
     """
     apply_gain_set(cfg, _task_overrides(cfg))  # a missing tuned set is reported before the other keys
+    pop = _population(cfg.get("population") if population is None else population)
     batch = check_top_level(cfg)
     batch = batch if seeds is None else len(seeds)
     parts = _instantiate(cfg)
@@ -178,16 +189,24 @@ def prepare(cfg: DictConfig, objects: Mapping[str, Any] | None = None, seeds: Se
         sensors=parts["sensors"], disturbance=parts["disturbance"], seeds=seed_list, h=float(cfg.h),
         log_every=int(cfg.log_every if log_every is None else log_every), envelope=parts["envelope"],
         log=str(cfg.log if log is None else log), labels={"gains": parts["gains"]},
-        on_reset_error=_reset_error, own=not objects)  # the parts built here are the job's own
-    return Job(cfg, parts, simulation)
+        on_reset_error=_reset_error, own=not objects and pop is None)  # the job's own parts
+    return Job(cfg, parts, simulation, pop, str(cfg.log if log is None else log))
 
 
 def execute(job: Job) -> tuple[Trajectory, Any]:
     """Run a prepared job and score it: ``(trajectory, compute_metrics(trajectory))``.
 
     The trajectory's :class:`~bench.trajectory.RunInfo` holds everything the
-    metrics read, so the table is a function of the trajectory alone.
+    metrics read, so the table is a function of the trajectory alone.  A
+    population job runs its members (:func:`bench.population.run_population`)
+    and returns the list of its batches' trajectories first.
     """
+    if job.population is not None:
+        from bench.population import run_population
+
+        sim = job.simulation
+        return run_population(job.parts, job.population, h=sim.setup.constants.h,
+                              log_every=sim.setup.log_every, log=job.log, labels=dict(sim.info.labels))
     traj = run_prepared(job.simulation)
     return traj, compute_metrics(traj)
 
@@ -226,6 +245,21 @@ def take_job(cfg: DictConfig) -> Job:
     return prepare(cfg) if job is None else dataclasses.replace(job, cfg=cfg)
 
 
+def _population(population: Any):
+    """A :class:`~bench.population.Population`, or ``None`` for no population (``none``)."""
+    if population is None:
+        return None
+    from bench.population import Population, load_population
+
+    if isinstance(population, DictConfig):
+        population = OmegaConf.to_container(population)
+    try:
+        pop = population if isinstance(population, Population) else load_population(population)
+    except (ValueError, TypeError) as err:
+        raise ConfigError(f"population: {err}") from None
+    return None if pop.is_nominal else pop
+
+
 def run(
     plant: str = "remus100",
     guidance: Any = "proposed",
@@ -238,6 +272,7 @@ def run(
     seeds: int | Sequence[int] = 10,
     overrides: Sequence[str] = (),
     h: float | None = None,
+    population: Any = None,
 ) -> tuple[Trajectory, Any]:
     """Run one configuration from Python and return ``(trajectory, metrics table)``.
 
@@ -247,6 +282,10 @@ def run(
     override strings such as ``"guidance.tf=6"``.  ``gains`` selects the gain
     set of named plug-ins: ``"paper"`` (documented defaults) or ``"tuned"``
     (``conf/gains/tuned/<plant>/<guidance>-<controller>.yaml``; overrides win).
+    ``population`` (a name in ``conf/population/``, a mapping or a
+    :class:`~bench.population.Population`) runs its members instead of the one
+    configured vehicle: the result is then ``(trajectories, table)`` with the
+    ``member`` and ``member_<name>`` columns (``docs/populations.md``).
 
     Examples
     --------
@@ -271,7 +310,7 @@ def run(
     cfg.seeds = seeds if isinstance(seeds, int) else len(seed_list)  # checked as a count
     if h is not None:
         cfg.h = h
-    return execute(prepare(cfg, objects, seeds=seed_list))
+    return execute(prepare(cfg, objects, seeds=seed_list, population=population))
 
 
 def resolved_yaml(cfg: DictConfig) -> str:

@@ -55,6 +55,8 @@ def run_job(job: Job, out: Path, label: str) -> tuple[pd.DataFrame, pd.DataFrame
     write_text(out / "config_resolved.yaml", resolved_yaml(cfg))
     write_versions(out / "versions.json")
     traj, table = execute(job)
+    if isinstance(traj, list):  # a population: its first batch stands for the figures
+        traj = traj[0]
     table["job"] = label
     write_table(table, out / "metrics")
     summary = summarise(table, by=["job"])

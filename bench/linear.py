@@ -40,7 +40,7 @@ import control
 import numpy as np
 
 from bench.registry import label
-from plants.vertical import VerticalPlane
+from plants.plant import VerticalPlane
 
 __all__ = ["LinearAnalysis", "analyse", "assemble", "closed_matrix", "linearisation", "max_real",
            "pitch_loop", "plant_jacobian", "reset_copy"]

@@ -18,7 +18,7 @@ from bench.api import compose_config
 from bench.linear import analyse, assemble, closed_matrix, max_real, pitch_loop, plant_jacobian, reset_copy
 from controllers.proposed import ProposedController
 from guidance.proposed import ProposedGuidance
-from plants.vertical import VerticalPlane
+from plants.plant import VerticalPlane
 
 __all__ = ["TABLE_TC", "cascade_matrix", "main", "max_real_pole", "pitch_loop_matrix", "pole_table"]
 

@@ -48,17 +48,20 @@ class RunInfo:
     step_size : float
         Size of the reference's depth step (m), ``0`` without one.
     trim_delta, u : float
-        Trim elevator (rad) and forward speed (m/s).
-    disturbance_vector : tuple of float
-        The disturbance's packed parameters (``Ballast.pack``).
+        Trim elevator (rad; a tuple, one per run, for per-run vehicles) and forward speed (m/s).
+    disturbance_vector : tuple
+        The disturbance's packed parameters (``Ballast.pack``; one list per parameter when per run).
     disturbance_onset : float or None
-        When the ballast water starts to act (s); ``None`` without water.
+        When the ballast water starts to act (s; the earliest run's); ``None`` without water.
     labels : mapping of str to str
         Extra row labels (``simulate(labels=...)``, e.g. ``{"gains": "tuned"}``).
     engine : str
         ``"depthbench"``, or ``"reference"`` for the plain loop of ``benchmarks/reference.py``.
     job : str
         The sweep job's override string, for a job's trajectory read back (``meta.json``).
+    member : tuple of int
+        The population member of each run (``bench.population``); empty: every run is member 0,
+        its seeds repeated measurements of one member.
     """
 
     plant: str = ""
@@ -72,13 +75,14 @@ class RunInfo:
     duration: float = math.nan
     final_window: float = math.nan
     step_size: float = 0.0
-    trim_delta: float = math.nan
+    trim_delta: float | tuple[float, ...] = math.nan
     u: float = math.nan
     disturbance_vector: tuple[float, ...] = ()
     disturbance_onset: float | None = None
     labels: Mapping[str, str] = dataclasses.field(default_factory=dict)
     engine: str = "depthbench"
     job: str = ""
+    member: tuple[int, ...] = ()
 
     @property
     def dt_log(self) -> float:
@@ -89,6 +93,7 @@ class RunInfo:
         """Plain JSON-ready values (``meta.json`` of a job)."""
         out = dataclasses.asdict(self)
         out["disturbance_vector"] = list(self.disturbance_vector)
+        out["member"] = list(self.member)
         out["labels"] = dict(self.labels)
         return out
 
@@ -97,8 +102,9 @@ class RunInfo:
         """Read :meth:`to_dict`'s values back (keys it does not know are left out)."""
         names = {f.name for f in dataclasses.fields(cls)}
         values = {k: v for k, v in data.items() if k in names}
-        if "disturbance_vector" in values:
-            values["disturbance_vector"] = tuple(values["disturbance_vector"] or ())
+        for key in ("disturbance_vector", "member", "trim_delta"):
+            if isinstance(values.get(key), list):
+                values[key] = tuple(values[key])
         return cls(**values)
 
 

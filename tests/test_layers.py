@@ -17,10 +17,6 @@ from importlinter.cli import lint_imports
 ROOT = Path(__file__).resolve().parents[1]
 PACKAGES = ("bench", "plants", "guidance", "controllers", "estimators", "hydra_plugins", "benchmarks")
 
-ALLOWED_CYCLE = {"plants.backend", "plants.kernels", "plants.steps", "plants.vertical"}
-"""The one cycle left, inside ``plants`` (its engineer is taking it apart); any other cycle fails."""
-
-
 def own(module: str) -> bool:
     """A module of this project (``hydra_plugins`` also holds installed launchers' plug-ins)."""
     return not module.startswith("hydra_plugins.") or module.split(".")[1].startswith("depthbench_")
@@ -46,5 +42,4 @@ def test_no_import_cycles():
             back = graph.find_shortest_chain(importer=imported, imported=importer)
             if back is not None:
                 cycles.add(frozenset(back))
-    unexpected = [sorted(c) for c in cycles if not set(c) <= ALLOWED_CYCLE]
-    assert not unexpected, f"import cycles: {unexpected}"
+    assert not cycles, f"import cycles: {[sorted(c) for c in cycles]}"

@@ -6,11 +6,11 @@ import numpy as np
 import pytest
 from _support import assert_same_run, trimmed_plant
 
+from bench.checks.per_run import check_per_run_params
 from bench.perrun import per_run
 from bench.registry import CONTROLLERS, GUIDANCE
 from bench.scenario import Scenario
 from bench.simulate import simulate
-from bench.checks.per_run import check_per_run_params
 from controllers.adrc import ADRC
 from controllers.pd import PD
 from estimators.plain import Plain

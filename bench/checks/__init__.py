@@ -33,7 +33,7 @@ from bench.checks.suite import CHECKS, PLUGIN_BASES, Check, CheckSkipped, Plugin
 from bench.plugin import Plugin
 
 if TYPE_CHECKING:
-    from plants.vertical import VerticalPlane
+    from plants.plant import VerticalPlane
 
 __all__ = ["CHECKS", "DOCUMENTATION_CHECKS", "PLUGIN_BASES", "Check", "CheckSkipped", "Context",
            "PluginCheckError", "check", "check_plugin", "config_file", "default_plant", "drive", "kind_of",
