@@ -11,6 +11,7 @@ import warnings
 
 import numpy as np
 
+from bench.checks import contract  # noqa: F401  (the contract checks are listed, and run, first)
 from bench.checks.harness import BATCH, Context, H, controller_on, guidance_on, is_open_loop
 from bench.checks.suite import CheckSkipped, check
 
