@@ -112,13 +112,10 @@ def _loop(setup: Setup, blk: Block) -> None:
     batch = blk.hi - blk.lo
     logging = bool(logs.slot)
 
-    # every kernel advances x in place
-    x = setup.initial_state(batch) if blk.x0 is None else np.ascontiguousarray(blk.x0, dtype=np.float64)
-
+    x, delta = _start(setup, blk, batch)  # every kernel advances x in place
     alive = np.ones(batch, dtype=bool)
     dead = None  # mask of the failed runs, once there are any
     bad = np.zeros(batch, dtype=bool)
-    delta = np.full(batch, setup.delta0) if blk.delta0 is None else np.array(blk.delta0, dtype=np.float64)
     theta_ref_prev = None
     j = -1
 
@@ -182,6 +179,13 @@ def _loop(setup: Setup, blk: Block) -> None:
                 break
     if logging:
         logs.finish(j + 1)
+
+
+def _start(setup: Setup, blk: Block, batch: int) -> tuple[np.ndarray, np.ndarray]:
+    """The block's trimmed start: state ``(4, batch)`` (C-contiguous) and elevator ``(batch,)``."""
+    x = setup.initial_state(batch) if blk.x0 is None else np.ascontiguousarray(blk.x0, dtype=np.float64)
+    delta = np.full(batch, setup.delta0) if blk.delta0 is None else np.array(blk.delta0, dtype=np.float64)
+    return x, delta
 
 
 def _pitch_sample(pitch_sample, twins: NumpySteps, args: tuple) -> None:

@@ -79,6 +79,10 @@ def test_builds_from_config(group, name):
     assert keys == set(cls.param_names()), "the config must list every hyper-parameter"
     # constructor stores its parameters verbatim
     assert obj.get_params() == {k: cfg[k] for k in keys}
+    # the config file's values are the constructor's defaults: a Python default changed alone fails here
+    defaults = cls().get_params()
+    differ = {k: (cfg[k], defaults[k]) for k in keys if defaults[k] != cfg[k]}
+    assert not differ, f"{path.name}: config value != constructor default (config, Python): {differ}"
 
 
 # -- law-specific ------------------------------------------------------------------------------
