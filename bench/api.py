@@ -64,7 +64,8 @@ def build(cfg: DictConfig) -> dict[str, Any]:
     return parts
 
 
-def execute(parts: dict[str, Any], seeds, h: float = 0.05, log_every: int = 1, log: str = "all"):
+def execute(parts: dict[str, Any], seeds, h: float = 0.05, log_every: int = 1, log: str = "all",
+            log_dtype: str = "float64"):
     """Simulate built parts and score them: returns ``(trajectory, compute_metrics(trajectory))``.
 
     ``log="metrics"`` keeps only the signals the indices need (large batches).
@@ -74,7 +75,7 @@ def execute(parts: dict[str, Any], seeds, h: float = 0.05, log_every: int = 1, l
     traj = simulate(
         parts["plant"], parts["guidance"], parts["controller"], parts["estimator"],
         parts["scenario"], sensors=parts["sensors"], disturbance=parts["disturbance"],
-        seeds=seeds, h=h, log_every=log_every, envelope=parts["envelope"], log=log,
+        seeds=seeds, h=h, log_every=log_every, envelope=parts["envelope"], log=log, log_dtype=log_dtype,
         labels={"gains": parts.get("gains", "paper")},
     )
     traj.meta["gains"] = traj.meta["labels"]["gains"]
@@ -131,8 +132,10 @@ def run(
     batch = check_top_level(cfg)
     parts = build(cfg)
     parts.update(objects)
-    check_parts(parts, batch=batch, h=float(cfg.h))
-    return execute(parts, seeds=seed_list, h=cfg.h, log_every=cfg.log_every, log=cfg.log)
+    check_parts(parts, batch=batch, h=float(cfg.h), log=str(cfg.log), log_every=int(cfg.log_every),
+                log_dtype=str(cfg.log_dtype))
+    return execute(parts, seeds=seed_list, h=cfg.h, log_every=cfg.log_every, log=cfg.log,
+                   log_dtype=str(cfg.log_dtype))
 
 
 def resolved_yaml(cfg: DictConfig) -> str:

@@ -54,8 +54,8 @@ def run_job(cfg: DictConfig, out: Path, label: str) -> tuple[pd.DataFrame, pd.Da
     parts = build(cfg)  # first: it merges the gain set into cfg
     write_text(out / "config_resolved.yaml", resolved_yaml(cfg))
     write_versions(out / "versions.json")
-    traj, table = execute(parts, seeds=range(int(cfg.seeds)), h=float(cfg.h),
-                          log_every=int(cfg.log_every), log=str(cfg.log))
+    traj, table = execute(parts, seeds=range(int(cfg.seeds)), h=float(cfg.h), log_every=int(cfg.log_every),
+                          log=str(cfg.log), log_dtype=str(cfg.get("log_dtype", "float64")))
     table["job"] = label
     write_table(table, out / "metrics")
     summary = summarise(table, by=["job"])

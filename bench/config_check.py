@@ -29,6 +29,9 @@ from omegaconf import DictConfig, OmegaConf
 LOG_CHOICES = ("all", "metrics", "none")
 """Values of the top-level ``log`` key (the presets of ``bench.simulate.simulate(log=...)``)."""
 
+LOG_DTYPE_CHOICES = ("float64", "float32")
+"""Values of the top-level ``log_dtype`` key (``bench.simulate.simulate(log_dtype=...)``)."""
+
 BOOL_KEYS = ("save_trajectory", "plot", "force")
 """Top-level keys that must be booleans."""
 
@@ -75,9 +78,23 @@ def check_config(cfg: DictConfig) -> None:
     from bench.gains import apply_gain_set
 
     seeds = check_top_level(cfg)
+    check_all_targets(cfg)  # before the gain set's lookup imports a plug-in
     overrides = list(cfg.hydra.overrides.task) if "hydra" in cfg else []
     cfg = apply_gain_set(copy.deepcopy(cfg), overrides)  # a missing tuned set is a usage error
-    check_parts(build_checked(cfg), batch=seeds, h=float(cfg.h))
+    check_parts(build_checked(cfg), batch=seeds, h=float(cfg.h), log=str(cfg.log),
+                log_every=int(cfg.log_every), log_dtype=str(cfg.get("log_dtype", "float64")))
+
+
+def check_all_targets(cfg: DictConfig) -> None:
+    """Every group's ``_target_`` against the allowlist (:mod:`bench.targets`), as a :class:`ConfigError`."""
+    from bench.api import GROUPS
+    from bench.targets import TargetNotAllowed, check_targets
+
+    for group in (*GROUPS, "envelope"):
+        try:
+            check_targets(group, cfg.get(group))
+        except TargetNotAllowed as exc:
+            raise ConfigError(str(exc)) from None
 
 
 def check_top_level(cfg: DictConfig) -> int:
@@ -88,6 +105,10 @@ def check_top_level(cfg: DictConfig) -> int:
     log = cfg.get("log")
     if log not in LOG_CHOICES:
         raise ConfigError(f"log={log!r} is not a valid choice; valid ones are {list(LOG_CHOICES)}")
+    log_dtype = cfg.get("log_dtype", "float64")
+    if log_dtype not in LOG_DTYPE_CHOICES:
+        raise ConfigError(f"log_dtype={log_dtype!r} is not a valid choice; valid ones are "
+                          f"{list(LOG_DTYPE_CHOICES)}")
     for key in BOOL_KEYS:
         value = cfg.get(key, False)
         if not isinstance(value, bool):
@@ -119,6 +140,7 @@ def build_checked(cfg: DictConfig) -> dict[str, Any]:
 
     from bench.api import GROUPS
 
+    check_all_targets(cfg)  # before anything the configuration names is imported
     parts: dict[str, Any] = {}
     for group in (*GROUPS, "envelope"):
         node = cfg[group]
@@ -167,8 +189,9 @@ def _check_types(group: str, node: DictConfig) -> None:
             raise ConfigError(f"{group}.{name} must be a number, got {value!r}")
 
 
-def check_parts(parts: Mapping[str, Any], batch: int, h: float) -> None:
-    """Check the built parts together: periods, windows, onset, replay file, plug-in resets.
+def check_parts(parts: Mapping[str, Any], batch: int, h: float, log: str = "all", log_every: int = 1,
+                log_dtype: str = "float64") -> None:
+    """Check the built parts together: size, periods, windows, onset, replay file, plug-in resets.
 
     Parameters
     ----------
@@ -179,7 +202,11 @@ def check_parts(parts: Mapping[str, Any], batch: int, h: float) -> None:
         Number of runs (the plug-ins are reset for this many).
     h : float
         Control period (s).
+    log, log_every, log_dtype
+        The job's logging (the memory estimate, :mod:`bench.memory`, and the scored instants).
     """
+    from bench.memory import memory_problem
+
     plant, scenario = parts["plant"], parts["scenario"]
     try:
         plant.substeps(h)
@@ -192,6 +219,10 @@ def check_parts(parts: Mapping[str, Any], batch: int, h: float) -> None:
     if window < h:
         raise ConfigError(f"scenario.final_window ({window} s) is shorter than one control period "
                           f"(h = {h} s): no instant to score; make it at least {h}")
+    _check_logged_window(duration, window, h, log_every)
+    problem = memory_problem(parts, batch, h, log, log_every, log_dtype)  # before any reset allocates
+    if problem is not None:
+        raise ConfigError(problem)
     disturbance = parts.get("disturbance")
     onset = getattr(disturbance, "onset", None)
     if onset is not None and getattr(disturbance, "mass_fraction", 0.0) > 0 and onset >= duration:
@@ -218,6 +249,18 @@ def check_parts(parts: Mapping[str, Any], batch: int, h: float) -> None:
         warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
 
 
+def _check_logged_window(duration: float, window: float, h: float, log_every: int) -> None:
+    """The final window must hold a logged instant (``log_every`` decimates them; scored: ``t >= T - W``)."""
+    n_steps = round(duration / h)
+    last = (n_steps - 1) // log_every * log_every * h  # the last logged instant
+    if last < duration - window - 1e-9:
+        start = duration - window
+        largest = n_steps - 1 if (n_steps - 1) * h >= start - 1e-9 else 1
+        raise ConfigError(f"log_every={log_every}: no logged instant falls in the scoring window "
+                          f"[{start:g}, {duration:g}) s (the last is t = {last:g} s), so nothing could be "
+                          f"scored; use log_every <= {largest}")
+
+
 def _prefixed(group: str, exc: BaseException) -> str:
     """The exception's first line, prefixed with the group unless it already names it."""
     text = _one_line(exc)
@@ -230,6 +273,9 @@ def _reset(group: str, plugin: Any, plant: Any, h: float, batch: int) -> None:
         copy.deepcopy(plugin).reset(plant, h, batch)
     except (ValueError, TypeError, FileNotFoundError) as exc:
         raise ConfigError(_prefixed(group, exc)) from exc
+    except ArithmeticError as exc:  # controller.tc=1e-300: 6 / tc**2 overflows to a division by zero
+        raise ConfigError(f"{group}: a parameter is too small or too large for floating point "
+                          f"({type(exc).__name__} in reset: {_one_line(exc)})") from exc
 
 
 def _check_replay(controller: Any, duration: float, h: float) -> None:

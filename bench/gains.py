@@ -11,11 +11,11 @@ keep their values.
 
 from __future__ import annotations
 
+import re
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
-from hydra.utils import get_class
 from omegaconf import DictConfig, OmegaConf, open_dict
 
 import conf
@@ -36,12 +36,32 @@ class MissingGainSet(ConfigError):
 
 
 def plugin_name(node: DictConfig) -> str:
-    """The registered name of the plug-in a config node instantiates (``_target_`` class)."""
-    return get_class(node._target_).name
+    """The registered name of the plug-in a config node instantiates (its ``_target_``, not imported)."""
+    from bench.registry import REGISTRIES
+
+    target = str(node._target_)
+    for registry in REGISTRIES.values():
+        if target in registry.targets():
+            return registry.name_of_target(target)
+    raise ConfigError(f"_target_={target!r} is not a registered plug-in (a tuned set belongs to one)")
+
+
+PLAIN_NAME = re.compile(r"[A-Za-z0-9_][A-Za-z0-9_.-]*")
+"""What a plant or plug-in name must look like to name a tuned set's file (no ``/``, no ``..``)."""
 
 
 def tuned_path(plant: str, guidance: str, controller: str, root: Path = TUNED_DIR) -> Path:
-    """The file holding the tuned set of one plant and pair (under ``root``, default :data:`TUNED_DIR`)."""
+    """The file holding the tuned set of one plant and pair (under ``root``, default :data:`TUNED_DIR`).
+
+    Raises
+    ------
+    ConfigError
+        When a name is not a plain file name (``plant.params.name=../../..`` would read outside ``root``).
+    """
+    for key, name in (("plant.params.name", plant), ("guidance", guidance), ("controller", controller)):
+        if not PLAIN_NAME.fullmatch(name) or ".." in name:
+            raise ConfigError(f"gains=tuned: {key}={name!r} is not a plain name (letters, digits, '_', "
+                              f"'-', '.'; no '..'), so it names no tuned set under {root}")
     return Path(root) / plant / f"{guidance}-{controller}.yaml"
 
 

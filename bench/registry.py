@@ -78,6 +78,11 @@ class Registry:
 
         return deco
 
+    def unregister(self, name: str) -> None:
+        """Remove a name registered in code (a notebook's or a test's class); built-ins stay."""
+        if self._origins.get(name, "").startswith("class "):
+            del self._classes[name], self._origins[name]
+
     def _add(self, name: str, cls: type, origin: str) -> None:
         if name in self._classes and self._classes[name] is not cls:
             raise PluginError(f"{self.kind} {name!r} of {origin} clashes with the {self.kind} of the same "
@@ -109,6 +114,20 @@ class Registry:
         """Sorted names whose class joins ``+experiment=matrix`` (``in_matrix = True``)."""
         load_all()
         return sorted(n for n, cls in self._classes.items() if getattr(cls, "in_matrix", True))
+
+    def targets(self) -> list[str]:
+        """The ``_target_`` of every registered class (``module.QualName``), sorted (the allowlist)."""
+        load_all()
+        return sorted({f"{cls.__module__}.{cls.__qualname__}" for cls in self._classes.values()})
+
+    def name_of_target(self, target: str) -> str:
+        """The registered name of the class whose ``_target_`` is ``target`` (nothing is imported)."""
+        load_all()
+        for name, cls in self._classes.items():
+            if f"{cls.__module__}.{cls.__qualname__}" == target:
+                return name
+        raise ValueError(f"{self.kind}._target_={target!r} is not a registered {self.kind}; "
+                         f"valid ones are {self.targets()}")
 
     def is_builtin(self, name: str) -> bool:
         """Whether ``name`` is one of depthbench's own plug-ins (not an installed package's)."""

@@ -16,6 +16,7 @@ seeds: 10               # number of seed indices 0..seeds-1 (common random numbe
 h: 0.05                 # control period (s); plant.dt is the RK4 sub-step
 log_every: 1            # log every n-th control instant
 log: all                # signals to keep: all | metrics (only what the indices need) | none
+log_dtype: float64      # storage type of the logs: float64 | float32 (half the memory)
 save_trajectory: false  # also write trajectory.parquet (SI units, radians)
 plot: true              # write figure.png (Fig. 3 style)
 report_figures: true    # a sweep's report (bench.report, <sweep>/report/) draws its figures

@@ -18,3 +18,19 @@ def restore_logging():
             h.close()
     root.handlers[:] = handlers
     root.setLevel(level)
+
+
+@pytest.fixture
+def faulty_controller():
+    """``tests/_faulty.FaultyPD`` registered as the controller ``faulty_pd`` for the test's duration.
+
+    Registered, its ``_target_`` (``_faulty.FaultyPD``) passes the allowlist (``bench.targets``)
+    like any plug-in registered in code; an unregistered class is refused.
+    """
+    from _faulty import FaultyPD
+
+    from bench.registry import CONTROLLERS
+
+    CONTROLLERS.register("faulty_pd")(FaultyPD)
+    yield FaultyPD
+    CONTROLLERS.unregister("faulty_pd")

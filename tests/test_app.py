@@ -80,7 +80,7 @@ def test_cli_single_run_writes_results(tmp_path):
     assert not list(run_dir.glob(".*.tmp"))  # atomic writes leave no temporaries
 
 
-@pytest.mark.usefixtures("restore_logging")
+@pytest.mark.usefixtures("restore_logging", "faulty_controller")
 def test_cli_sweep_combined_table_and_failed_job(tmp_path, capsys):
     """A job that raises at run time records an ``error`` row, the sweep goes on, and a rerun retries it.
 

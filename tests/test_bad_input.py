@@ -326,6 +326,26 @@ CATALOGUE = [
     ("controller.file=not_increasing.csv", r"controller.file: .*column 't' must be strictly increasing"),
     ("controller.file=short.csv", r"controller.file: replay file .* ends at t = 10 s, before the run's last"),
     ("controller.file=empty.csv", r"controller.file: replay file .* is empty"),
+    # sizes: the memory a job needs, decimation and floating point
+    ("controller.tc=1e-300", r"controller: a parameter is too small or too large for floating point "
+                             r"\(ZeroDivisionError in reset: float division by zero\)"),
+    ("log_every=100000", r"log_every=100000: no logged instant falls in the scoring window \[60, 120\) s "
+                         r"\(the last is t = 0 s\), so nothing could be scored; use log_every <= 2399"),
+    ("seeds=100000000", r"seeds=100000000, .*log=all \(26 signals\), log_every=1, log_dtype=float64: the job "
+                        r"needs 50.6 TiB .*of memory available; use log=metrics \(17.5 TiB\), "
+                        r"log_dtype=float32 \(27.9 TiB\), at most \d+ seeds per job"),
+    ("scenario.duration=1e9", r"scenario.duration=1e\+09 s at h=0.05 s \(20000000000 instants\).* needs "
+                              r"[\d.]+ TiB \([\d.]+ TiB of logs, 1.7 TiB of time grid\).*; "
+                              r"shorten scenario.duration"),
+    ("log_dtype=float16",
+     r"log_dtype='float16' is not a valid choice; valid ones are \['float64', 'float32'\]"),
+    # data is data: the _target_ allowlist (bench/targets.py), names that are not file names
+    ("envelope._target_=builtins.open", r"envelope._target_='builtins.open' is not allowed: .*"
+                                        r"valid ones here are \['bench.envelope.Envelope'\]"),
+    ("controller._target_=os.system",
+     r"controller._target_='os.system' is not allowed: .*'controllers.adrc.ADRC'"),
+    ("gains=tuned plant.params.name=../../..",
+     r"gains=tuned: plant.params.name='../../..' is not a plain name"),
 ]
 """``(command-line arguments, expected message)``: the catalogue of ``docs/errors.md``."""
 
@@ -459,3 +479,38 @@ def test_the_checks_agree_with_the_simulation():
 
     assert set(NEEDED_SIGNALS) == set(METRIC_SIGNALS)  # status rows exactly when these are missing
     assert set(LOG_CHOICES) == set(LOG_PRESETS)
+
+
+# --------------------------------------------------------------------------------------
+# the memory estimate (bench/memory.py)
+# --------------------------------------------------------------------------------------
+def test_the_log_estimate_is_the_simulation_store():
+    """The logs part of the estimate is what ``simulate`` allocates (26 signals of the default cascade)."""
+    from bench.api import build, compose_config
+    from bench.memory import SCORING_COPIES, job_bytes, signal_names
+
+    parts = build(compose_config(["scenario.duration=4", "scenario.final_window=2"]))
+    names = signal_names(parts, "all")
+    traj = simulate(parts["plant"], parts["guidance"], parts["controller"], parts["estimator"],
+                    parts["scenario"], seeds=3, log_every=2)
+    assert sorted(names) == sorted(traj.signals) and len(names) == 26
+    stored = sum(v.nbytes for v in traj.signals.values())
+    assert stored == 26 * 40 * 3 * 8  # 80 instants, every 2nd logged
+    logs, grid = job_bytes(len(names), 3, 80, 2, 8)
+    assert logs == stored + SCORING_COPIES * 40 * 3 * 8 and grid == 96 * 80
+
+
+def test_memory_problem_gives_the_numbers_and_the_remedies():
+    from bench.api import build, compose_config
+    from bench.memory import memory_problem
+
+    parts = build(compose_config())
+    gib = 1024 ** 3
+    assert memory_problem(parts, 10, 0.05, "all", 1, "float64", available=gib) is None
+    # 1000 seeds x 2400 instants x (26 x 8 + 24) bytes = 556.8e6 bytes = 531.0 MiB
+    text = memory_problem(parts, 1000, 0.05, "all", 1, "float64", available=256 * 1024 ** 2)
+    assert text == ("seeds=1000, scenario.duration=120 s at h=0.05 s (2400 instants), log=all (26 signals), "
+                    "log_every=1, log_dtype=float64: the job needs 531.2 MiB (531.0 MiB of logs, "
+                    "225.0 KiB of time grid), more than the 256.0 MiB of memory available; "
+                    "use log=metrics (183.3 MiB), log_dtype=float32 (293.2 MiB), log_every=3 (177.2 MiB), "
+                    "at most 481 seeds per job")

@@ -56,7 +56,7 @@ def sweep(folder: Path, overrides: list[str]) -> pd.DataFrame:
         return pd.read_parquet(folder / "sweep_metrics.parquet")
 
 
-@pytest.mark.usefixtures("restore_logging")
+@pytest.mark.usefixtures("restore_logging", "faulty_controller")
 def test_faults_in_a_sweep_are_recorded_and_the_other_jobs_are_unchanged(tmp_path):
     base = ["guidance=proposed,los", "controller=pd", "controller._target_=_faulty.FaultyPD"]
     table = sweep(tmp_path / "faulty", [*base, f"+controller.faults=none,{FAULTS}"])

@@ -31,7 +31,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 import scikit_posthocs as sp  # noqa: E402
-from omegaconf import OmegaConf  # noqa: E402
+from omegaconf import DictConfig, OmegaConf  # noqa: E402
 
 from bench.api import build, compose_config, execute  # noqa: E402
 from bench.claims import stats  # noqa: E402
@@ -46,6 +46,8 @@ from bench.claims.schema import (  # noqa: E402
     Entry,
     load_claims,
 )
+from bench.config_check import ConfigError, check_config  # noqa: E402
+from bench.gains import MissingGainSet  # noqa: E402
 from bench.jobstore import source_hash  # noqa: E402
 from bench.results import atomic_write, write_table  # noqa: E402
 
@@ -89,9 +91,9 @@ def run_config(overrides: list[str], seeds: int, cache: Path | None,
 
 def _run_config(overrides: list[str], seeds: int, cache: Path | None) -> pd.DataFrame:
     try:
-        cfg = compose_config(overrides)
-    except Exception as exc:  # Hydra/OmegaConf raise many types; the message says what is missing
-        raise Unavailable(f"cannot compose {' '.join(overrides)}: {str(exc).splitlines()[0]}") from None
+        cfg = checked_config(overrides)
+    except ConfigError as exc:  # a refused configuration is a file error (exit 2), not a skip
+        raise ClaimsFileError(f"refused configuration {' '.join(overrides)}: {exc}") from None
     text = OmegaConf.to_yaml(cfg, resolve=True)
     key = hashlib.sha256(f"{text}\nseeds={seeds}\ncode={source_hash()}".encode()).hexdigest()[:20]
     path = cache / f"{key}.parquet" if cache is not None else None
@@ -256,6 +258,42 @@ def check_experiments(spec: ClaimsFile) -> None:
         if arm.parameter is not None and OmegaConf.select(cfg, arm.parameter) is None:
             raise ClaimsFileError(f"{spec.path}: claim {claim.id!r}: field 'parameter': "
                                   f"{arm.parameter!r} is not a configuration key")
+        check_configurations(spec.path, claim, field_name)
+
+
+def check_configurations(path: Path, claim: Claim, field_name: str) -> None:
+    """Each arm of a claim with overrides or a parameter passes the command line's checks.
+
+    :func:`bench.config_check.check_config` (the ``_target_`` allowlist
+    included) on the first case and scenario of every arm, before anything
+    runs: a refused override is a file error (exit 2), never a silent
+    ``skipped``.  The other configurations are checked when they run
+    (:func:`_run_config`).
+    """
+    plant, gains = claim.cases()[0]
+    for arm in claim.arms:
+        try:
+            checked_config(arm_overrides(claim, plant.split("+")[0], gains, arm, claim.entries[0]))
+        except Unavailable:
+            continue
+        except ConfigError as exc:
+            raise ClaimsFileError(f"{path}: claim {claim.id!r}: field '{field_name}': {exc} "
+                                  f"[{arm.label} on {plant}/{gains}]") from None
+
+
+def checked_config(overrides: list[str]) -> DictConfig:
+    """Compose ``overrides`` and check them as the command line does (a missing tuned set: Unavailable)."""
+    try:
+        cfg = compose_config(overrides)
+    except Exception as exc:  # Hydra/OmegaConf raise many types; the message says what is missing
+        raise Unavailable(f"cannot compose {' '.join(overrides)}: {str(exc).splitlines()[0]}") from None
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", UserWarning)  # trim and td < tc < tf notes: the claims are the point
+        try:
+            check_config(cfg)
+        except MissingGainSet as exc:
+            raise Unavailable(str(exc)) from None
+    return cfg
 
 
 def check_file(path: str | Path, fast: bool = False, out: Path | None = None,

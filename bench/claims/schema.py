@@ -410,6 +410,9 @@ def load_claims(path: str | Path) -> ClaimsFile:
         data = yaml.safe_load(path.read_text(encoding="utf-8"))
     except OSError as exc:
         raise ClaimsFileError(f"{path}: cannot read the claims file ({exc.strerror})") from None
+    except UnicodeDecodeError as exc:
+        raise ClaimsFileError(f"{path}: not a text file (byte {exc.start} is not UTF-8); a claims file "
+                              "is YAML text (docs/claims.md)") from None
     except yaml.YAMLError as exc:
         raise ClaimsFileError(f"{path}: not valid YAML: {str(exc).splitlines()[0]}") from None
     if not isinstance(data, dict) or not isinstance(data.get("claims"), list) or not data["claims"]:

@@ -15,10 +15,9 @@ from collections.abc import Callable, Sequence
 from typing import Any
 
 import numpy as np
-from hydra.utils import instantiate
-from omegaconf import OmegaConf
 
 from bench.report.data import Job
+from bench.targets import instantiate_allowed
 
 LABELS = ("plant", "guidance", "controller")
 """Fields of the analysis that only name its parts (the table has its own columns for them)."""
@@ -35,7 +34,7 @@ def analyse_job(job: Job, analyse: Callable[..., Any]) -> Any:
     """Build the job's plant, guidance and controller from its stored configuration and analyse them."""
     with warnings.catch_warnings():  # REMUS's trim warning is already in the run's log
         warnings.simplefilter("ignore", UserWarning)
-        built = {k: instantiate(OmegaConf.create(job.config[k])) for k in ("plant", "guidance", "controller")}
+        built = {k: instantiate_allowed(k, job.config[k]) for k in ("plant", "guidance", "controller")}
         h = float(job.config.get("h", 0.05))
         return analyse(built["plant"], built["guidance"], built["controller"], h=h)
 

@@ -11,11 +11,10 @@ from typing import Any
 
 import numpy as np
 import yaml
-from hydra.utils import instantiate
-from omegaconf import OmegaConf
 
 from bench.report.data import Job
 from bench.report.linear import linear_section
+from bench.targets import instantiate_allowed
 
 SETUP_GROUPS = ("plant", "scenario", "disturbance", "sensors")
 METHOD_GROUPS = ("guidance", "controller", "estimator")
@@ -109,7 +108,7 @@ def methods_section(jobs: Sequence[Job]) -> list[str]:
             lines.append("")
             lines.append(f"As run: {_params(node)}.")
             for plant_name, plant_node in _unique_plants(jobs, group, node):
-                gains = derived_gains(plant_node, node, job)
+                gains = derived_gains(plant_node, node, job, group)
                 lines.append(f"Derived in `reset()` on {plant_name} (SI units, angles in rad): {gains}.")
             tuned = tuned_provenance(job) if group != "estimator" else ""
             if tuned:
@@ -131,7 +130,7 @@ def _unique_plants(jobs: Sequence[Job], group: str, node: dict[str, Any]) -> lis
     return list(out.items())
 
 
-def derived_gains(plant_node: dict[str, Any], node: dict[str, Any], job: Job) -> str:
+def derived_gains(plant_node: dict[str, Any], node: dict[str, Any], job: Job, group: str) -> str:
     """The scalar attributes a plug-in derives in ``reset`` (names ending in ``_``) on one plant.
 
     These are the gains computed from the plant (``M_theta``, ``b0``, the
@@ -140,8 +139,8 @@ def derived_gains(plant_node: dict[str, Any], node: dict[str, Any], job: Job) ->
     try:
         with warnings.catch_warnings():
             warnings.simplefilter("ignore", UserWarning)
-            plant = instantiate(OmegaConf.create(plant_node))
-            plugin = instantiate(OmegaConf.create(node))
+            plant = instantiate_allowed("plant", plant_node)  # stored data: allowlisted targets only
+            plugin = instantiate_allowed(group, node)
             plugin.reset(plant, float(job.config.get("h", 0.05)), 1)
     except Exception as exc:  # a report never fails on this: it says what went wrong
         return f"not available ({type(exc).__name__}: {exc})"
