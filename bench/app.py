@@ -27,7 +27,7 @@ from omegaconf import DictConfig
 
 from bench.api import build, compose_config, execute, resolved_yaml
 from bench.config_check import ConfigError, check_config, check_output_folder
-from bench.jobstore import MARKER, is_finished, job_key, publish, staging, withdraw
+from bench.jobstore import MARKER, STAGING_PREFIX, is_finished, job_key, publish, staging, withdraw
 from bench.metrics import summarise
 from bench.registry import PluginError, load_all
 from bench.results import write_table, write_text, write_versions
@@ -209,6 +209,10 @@ def task(cfg: DictConfig) -> None:
     with staging(out) as tmp:
         try:
             table, summary = run_job(cfg, tmp, label)
+        except KeyboardInterrupt:
+            if not multirun:  # the staging folder goes with the context; Hydra's files with this
+                discard_run_dir(out, staging_too=True)
+            raise
         except Exception as exc:
             if not multirun:
                 raise
@@ -222,15 +226,22 @@ def task(cfg: DictConfig) -> None:
 def record_failure(out: Path, label: str, key: str, exc: BaseException) -> None:
     """Publish a failed job's ``error`` row and traceback, with an ``error`` marker (never cached)."""
     log.error("job %s failed: %s", label, exc)
-    with staging(out) as tmp:
-        write_text(tmp / "error.txt", traceback.format_exc())
-        write_table(error_row(label, exc), tmp / "metrics")
-        publish(tmp, out, key, "error", label)
+    try:
+        with staging(out) as tmp:
+            write_text(tmp / "error.txt", traceback.format_exc())
+            write_table(error_row(label, exc), tmp / "metrics")
+            publish(tmp, out, key, "error", label)
+    except OSError as write_error:  # a full disk: the job stays unfinished (no marker), the sweep goes on
+        log.error("job %s: its failure could not be recorded (%s); it is rerun next time", label,
+                  one_line_os_error(write_error))
 
 
-def discard_run_dir(out: Path) -> None:
-    """Remove the folder Hydra made for a run refused as a usage error, if it holds only Hydra's files."""
+def discard_run_dir(out: Path, staging_too: bool = False) -> None:
+    """Remove the folder Hydra made for a run refused as a usage error, if it holds only Hydra's files
+    (and, with ``staging_too``, staging folders: an interrupted run's)."""
     hydra_files = [out / ".hydra", *out.glob("*.log")]
+    if staging_too:
+        hydra_files += list(out.glob(f"{STAGING_PREFIX}*"))
     if any(p not in hydra_files for p in out.iterdir()):
         return
     for p in hydra_files:
@@ -302,8 +313,13 @@ def main(argv: Sequence[str] | None = None) -> None:
     try:
         precheck(args)
         app()
+    except KeyboardInterrupt as exc:
+        if debug:
+            raise
+        print(f"depthbench: {interrupted_message(exc)}", file=sys.stderr)
+        sys.exit(130)
     except Exception as exc:
-        message = usage_message(exc)
+        message = one_line_os_error(exc) if isinstance(exc, OSError) else usage_message(exc)
         if debug or message is None:
             raise
         print(f"depthbench: error: {message}", file=sys.stderr)
@@ -333,6 +349,23 @@ def precheck(args: Sequence[str]) -> None:
     cfg = compose_config(overrides)
     check_output_folder(cfg.results_dir, "results_dir")  # before Hydra creates the run folder in it
     check_config(cfg)
+
+
+def interrupted_message(exc: BaseException) -> str:
+    """The one line printed on Ctrl-C: what was kept and how to resume."""
+    sweep_dir = getattr(exc, "sweep_dir", None)
+    if sweep_dir is None:
+        return ("interrupted (Ctrl-C): nothing of this run was published (its folder is removed); "
+                "run the command again to start it over")
+    return (f"interrupted (Ctrl-C): the finished jobs are kept in {sweep_dir}, the unfinished ones left "
+            f"nothing; resume with the same command and hydra.sweep.dir={sweep_dir} (finished jobs are "
+            "skipped)")
+
+
+def one_line_os_error(exc: OSError) -> str:
+    """An OSError in one line: ``No space left on device: /path`` (its reason, then its file)."""
+    reason = exc.strerror or (str(exc).strip().splitlines() or [type(exc).__name__])[0]
+    return f"{reason}: {exc.filename}" if exc.filename else reason
 
 
 def usage_message(exc: BaseException) -> str | None:

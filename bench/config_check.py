@@ -19,6 +19,7 @@ import copy
 import inspect
 import math
 import numbers
+import tempfile
 import warnings
 from collections.abc import Mapping
 from pathlib import Path
@@ -53,12 +54,34 @@ def check_output_folder(folder: str | Path, key: str) -> None:
     Raises
     ------
     ConfigError
-        When ``folder`` or one of its parents is an existing file.
+        When ``folder`` is empty, or it or one of its parents is an existing
+        file, or the nearest existing folder cannot be written (read-only file
+        system, no permission: probed with a temporary file, removed at once).
     """
+    if not str(folder).strip():
+        raise ConfigError(f"{key} is empty: give a folder (an empty one would write to the file system's "
+                          "root, /runs or /multirun)")
     path = Path(folder).absolute()
     blocker = next((p for p in (path, *path.parents) if p.exists()), None)
-    if blocker is not None and not blocker.is_dir():
+    if blocker is None:
+        return
+    if not blocker.is_dir():
         raise ConfigError(f"{key}={folder}: {blocker} is a file, not a folder")
+    try:
+        tempfile.TemporaryFile(dir=blocker).close()
+    except OSError as exc:
+        raise ConfigError(f"{key}={folder}: cannot write in {blocker} ({exc.strerror}); choose a folder "
+                          "you can write to") from None
+
+
+def check_launcher(launcher: DictConfig) -> None:
+    """The launcher's worker count, when it has one (joblib's ``n_jobs``), must be a non-zero integer."""
+    n_jobs = launcher.get("n_jobs") if isinstance(launcher, DictConfig) else None
+    if n_jobs is None:
+        return
+    if isinstance(n_jobs, bool) or not isinstance(n_jobs, numbers.Integral) or n_jobs == 0:
+        raise ConfigError(f"hydra.launcher.n_jobs must be a non-zero integer (the number of parallel jobs; "
+                          f"-1 = one per core), got {n_jobs!r}")
 
 
 def check_config(cfg: DictConfig) -> None:
@@ -113,6 +136,9 @@ def check_top_level(cfg: DictConfig) -> int:
         value = cfg.get(key, False)
         if not isinstance(value, bool):
             raise ConfigError(f"{key} must be true or false, got {value!r}")
+    if "results_dir" in cfg and not str(cfg.results_dir or "").strip():
+        raise ConfigError("results_dir is empty: give a folder (an empty one would write to the file "
+                          "system's root, /runs or /multirun)")
     return seeds
 
 

@@ -319,6 +319,31 @@ def _positive(kind: type) -> Callable[[str], float]:
     return parse
 
 
+def _duration(text: str) -> float:
+    """Parse ``--duration``: finite, and long enough that the half-length run scores one period."""
+    try:
+        value = float(text)
+    except ValueError:
+        value = math.nan
+    if not (math.isfinite(value) and value >= 4 * H):
+        raise argparse.ArgumentTypeError(
+            f"a finite number of seconds >= {4 * H:g} expected (the half-length run's scoring window, "
+            f"a quarter of it, must hold one control period h = {H:g} s), got {text!r}")
+    return value
+
+
+def _json_problem(path: Path) -> str | None:
+    """Why the figures could not be written to ``path`` (checked before measuring), or ``None``."""
+    if path.is_dir():
+        return f"{str(path)!r} is a folder; give a file name such as {str(path / 'perf.json')!r}"
+    folder = path.resolve().parent
+    if not folder.is_dir():
+        return f"folder {str(path.parent)!r} does not exist"
+    if not os.access(folder, os.W_OK):
+        return f"folder {str(path.parent)!r} is not writable"
+    return None
+
+
 def main(argv: list[str] | None = None) -> int:
     """Console entry point ``depthbench-perf``."""
     parser = argparse.ArgumentParser(prog="depthbench-perf", description=__doc__.split("\n\n")[0])
@@ -326,13 +351,15 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--json", metavar="PATH", help="write every figure to this JSON file")
     parser.add_argument("--batches", type=_batch_sizes,
                         help="comma-separated batch sizes (default 1,10,100,1000,10000)")
-    parser.add_argument("--duration", type=_positive(float), help="scenario duration in s (default 120)")
+    parser.add_argument("--duration", type=_duration, help="scenario duration in s (default 120)")
     parser.add_argument("--rounds", type=_positive(int),
                         help="rounds over all configurations (default 2; quick 1)")
     parser.add_argument("--worker", help=argparse.SUPPRESS)
     args = parser.parse_args(argv)
-    if args.json and not Path(args.json).resolve().parent.is_dir():  # before minutes of measuring
-        parser.error(f"argument --json: folder {str(Path(args.json).parent)!r} does not exist")
+    if args.json:  # before minutes of measuring
+        problem = _json_problem(Path(args.json))
+        if problem:
+            parser.error(f"argument --json: {problem}")
     if args.worker:
         print(json.dumps(_worker(json.loads(args.worker))))
         return 0

@@ -514,3 +514,15 @@ def test_memory_problem_gives_the_numbers_and_the_remedies():
                     "225.0 KiB of time grid), more than the 256.0 MiB of memory available; "
                     "use log=metrics (183.3 MiB), log_dtype=float32 (293.2 MiB), log_every=3 (177.2 MiB), "
                     "at most 481 seeds per job")
+
+
+def test_a_binary_claims_file_is_a_usage_error(tmp_path, capsys):
+    from bench.claims import cli
+
+    path = tmp_path / "claims.yaml"
+    path.write_bytes(b"claims:\n\xff\xfe\x00binary")
+    assert cli.main([str(path), "--out", str(tmp_path / "out")]) == 2
+    err = [line for line in capsys.readouterr().err.splitlines() if "error" in line]
+    assert err == [f"depthbench-claims: error: {path}: not a text file (byte 8 is not UTF-8); a claims file "
+                   "is YAML text (docs/claims.md)"]
+    assert not (tmp_path / "out").exists()

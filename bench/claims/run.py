@@ -46,7 +46,7 @@ from bench.claims.schema import (  # noqa: E402
     Entry,
     load_claims,
 )
-from bench.config_check import ConfigError, check_config  # noqa: E402
+from bench.config_check import ConfigError, check_parts, check_top_level  # noqa: E402
 from bench.gains import MissingGainSet  # noqa: E402
 from bench.jobstore import source_hash  # noqa: E402
 from bench.results import atomic_write, write_table  # noqa: E402
@@ -91,7 +91,7 @@ def run_config(overrides: list[str], seeds: int, cache: Path | None,
 
 def _run_config(overrides: list[str], seeds: int, cache: Path | None) -> pd.DataFrame:
     try:
-        cfg = checked_config(overrides)
+        cfg, parts = checked_parts(overrides, seeds)
     except ConfigError as exc:  # a refused configuration is a file error (exit 2), not a skip
         raise ClaimsFileError(f"refused configuration {' '.join(overrides)}: {exc}") from None
     text = OmegaConf.to_yaml(cfg, resolve=True)
@@ -101,10 +101,6 @@ def _run_config(overrides: list[str], seeds: int, cache: Path | None) -> pd.Data
         return pd.read_parquet(path)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", UserWarning)  # trim and td < tc < tf notes: the claims are the point
-        try:
-            parts = build(cfg)
-        except Exception as exc:  # plug-ins reject impossible parameters with ValueError and others
-            raise Unavailable(f"cannot build {' '.join(overrides)}: {exc}") from None
         traj, table = execute(parts, seeds=range(seeds), h=cfg.h, log_every=cfg.log_every, log="metrics")
     onset = traj.meta.get("disturbance_onset")
     table["horizon"] = onset if onset is not None and math.isfinite(onset) else traj.meta["duration"]
@@ -264,8 +260,8 @@ def check_experiments(spec: ClaimsFile) -> None:
 def check_configurations(path: Path, claim: Claim, field_name: str) -> None:
     """Each arm of a claim with overrides or a parameter passes the command line's checks.
 
-    :func:`bench.config_check.check_config` (the ``_target_`` allowlist
-    included) on the first case and scenario of every arm, before anything
+    :func:`checked_parts` (the ``_target_`` allowlist included) on the
+    first case and scenario of every arm, before anything
     runs: a refused override is a file error (exit 2), never a silent
     ``skipped``.  The other configurations are checked when they run
     (:func:`_run_config`).
@@ -273,7 +269,7 @@ def check_configurations(path: Path, claim: Claim, field_name: str) -> None:
     plant, gains = claim.cases()[0]
     for arm in claim.arms:
         try:
-            checked_config(arm_overrides(claim, plant.split("+")[0], gains, arm, claim.entries[0]))
+            checked_parts(arm_overrides(claim, plant.split("+")[0], gains, arm, claim.entries[0]), 1)
         except Unavailable:
             continue
         except ConfigError as exc:
@@ -281,8 +277,16 @@ def check_configurations(path: Path, claim: Claim, field_name: str) -> None:
                                   f"[{arm.label} on {plant}/{gains}]") from None
 
 
-def checked_config(overrides: list[str]) -> DictConfig:
-    """Compose ``overrides`` and check them as the command line does (a missing tuned set: Unavailable)."""
+def checked_parts(overrides: list[str], seeds: int) -> tuple[DictConfig, dict]:
+    """Compose ``overrides``, build and check them as the command line does; the config and its parts.
+
+    The checks of :func:`bench.config_check.check_config` (top-level keys,
+    the ``_target_`` allowlist, the gain set, every group's constructor, the
+    parts together) for ``seeds`` runs logging ``metrics``, building once.
+    A configuration that does not compose or a missing tuned set is
+    :class:`Unavailable` (a skip with its reason); any other refusal is a
+    :class:`~bench.config_check.ConfigError`.
+    """
     try:
         cfg = compose_config(overrides)
     except Exception as exc:  # Hydra/OmegaConf raise many types; the message says what is missing
@@ -290,10 +294,13 @@ def checked_config(overrides: list[str]) -> DictConfig:
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", UserWarning)  # trim and td < tc < tf notes: the claims are the point
         try:
-            check_config(cfg)
+            check_top_level(cfg)
+            parts = build(cfg)  # the allowlist, the gain set, the constructors (bench.api.build)
         except MissingGainSet as exc:
             raise Unavailable(str(exc)) from None
-    return cfg
+        check_parts(parts, batch=seeds, h=float(cfg.h), log="metrics", log_every=int(cfg.log_every),
+                    log_dtype=str(cfg.get("log_dtype", "float64")))
+    return cfg, parts
 
 
 def check_file(path: str | Path, fast: bool = False, out: Path | None = None,

@@ -145,11 +145,16 @@ class DepthbenchSweeper(BasicSweeper):
         self.jobs = []
         progress = JobProgress(sweep_dir, self)
         try:
-            from bench.config_check import check_output_folder
+            from bench.config_check import check_launcher, check_output_folder
 
+            check_output_folder(self.config.get("results_dir", "results"), "results_dir")
             check_output_folder(sweep_dir, "hydra.sweep.dir")  # before Hydra creates it
+            check_launcher(self.config.hydra.launcher)
             with progress:
                 return super().sweep(arguments)
+        except KeyboardInterrupt as exc:
+            exc.sweep_dir = str(sweep_dir)  # the resume hint of bench.app.main
+            raise
         except Exception as exc:
             from bench.config_check import ConfigError
 
