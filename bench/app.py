@@ -27,7 +27,17 @@ from omegaconf import DictConfig
 
 from bench.api import build, compose_config, execute, resolved_yaml
 from bench.config_check import ConfigError, check_config, check_output_folder
-from bench.jobstore import MARKER, STAGING_PREFIX, is_finished, job_key, publish, staging, withdraw
+from bench.jobstore import (
+    MARKER,
+    STAGING_PREFIX,
+    config_hash,
+    job_key,
+    publish,
+    staging,
+    sweep_label,
+    why_recompute,
+    withdraw,
+)
 from bench.metrics import summarise
 from bench.registry import PluginError, load_all
 from bench.results import write_table, write_text, write_versions
@@ -41,7 +51,12 @@ BAND_SIGNALS = ("z", "z_ref", "theta", "theta_ref", "delta_s", "guidance.alpha_h
 
 
 def job_label(hc) -> str:
-    """The job's override string (``default`` for a plain run)."""
+    """The job's override string (``default`` for a plain run); in a sweep, the unique label its
+    sweeper recorded (``jobs.json``: ``-m seeds=2,3`` gives ``seeds=2`` and ``seeds=3``)."""
+    if hc.mode == RunMode.MULTIRUN:
+        label = sweep_label(Path(hc.sweep.dir), int(hc.job.num))
+        if label is not None:
+            return label
     return hc.job.override_dirname or "default"
 
 
@@ -192,11 +207,7 @@ def task(cfg: DictConfig) -> None:
     multirun = hc.mode == RunMode.MULTIRUN
     try:
         key = job_key(cfg)
-        if not cfg.get("force", False) and is_finished(out, key):
-            (out / MARKER).touch()  # confirmed by this sweep (its progress bar counts it)
-            log.info("job %s: already finished with this configuration and code (cached; force=true "
-                     "recomputes)", label)
-            print(f"\njob {label}: cached result in {out} (force=true recomputes)")
+        if reuse(cfg, out, label, key):
             return
         withdraw(out)
         check_config(cfg)
@@ -218,9 +229,30 @@ def task(cfg: DictConfig) -> None:
                 raise
             record_failure(out, label, key, exc)
             return
-        publish(tmp, out, key, "ok", label)
+        publish(tmp, out, key, "ok", label, config_hash(cfg))
     print_summary(table, label, summary)
     print(f"\nresults written to {out}")
+
+
+def reuse(cfg: DictConfig, out: Path, label: str, key: str) -> bool:
+    """Whether the job's folder holds its intact result (then it is skipped); else say why it runs again.
+
+    Reused only when the marker says ``ok`` with this key and every file it
+    lists has the recorded size and SHA-256 (:func:`bench.jobstore.why_recompute`).
+    A folder that held a result is recomputed with its reason printed
+    (``force=true``, configuration or code changed, a file missing or damaged).
+    """
+    reason = "force=true" if cfg.get("force", False) else why_recompute(out, key, config_hash(cfg))
+    if reason is None:
+        (out / MARKER).touch()  # confirmed by this sweep (its progress bar counts it)
+        log.info("job %s: already finished with this configuration and code (cached; force=true "
+                 "recomputes)", label)
+        print(f"\njob {label}: cached result in {out} (force=true recomputes)")
+        return True
+    if (out / MARKER).exists():
+        log.info("job %s: recomputing: %s", label, reason)
+        print(f"\njob {label}: recomputing the result in {out}: {reason}")
+    return False
 
 
 def record_failure(out: Path, label: str, key: str, exc: BaseException) -> None:
@@ -319,7 +351,9 @@ def main(argv: Sequence[str] | None = None) -> None:
         print(f"depthbench: {interrupted_message(exc)}", file=sys.stderr)
         sys.exit(130)
     except Exception as exc:
-        message = one_line_os_error(exc) if isinstance(exc, OSError) else usage_message(exc)
+        message = usage_message(exc)  # Hydra's MissingConfigException is an OSError too: asked first
+        if message is None and isinstance(exc, OSError):
+            message = one_line_os_error(exc)
         if debug or message is None:
             raise
         print(f"depthbench: error: {message}", file=sys.stderr)

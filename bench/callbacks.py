@@ -11,7 +11,7 @@ import pandas as pd
 from hydra.experimental.callback import Callback
 from omegaconf import DictConfig
 
-from bench.jobstore import finished_jobs
+from bench.jobstore import finished_jobs, unlock_sweep
 from bench.metrics import headline_table, summarise
 from bench.results import write_table, write_text
 from bench.trajectory import Trajectory
@@ -63,6 +63,12 @@ class AggregateSweep(Callback):
 
     def on_multirun_end(self, config: DictConfig, **_kwargs: Any) -> None:
         sweep_dir = Path(config.hydra.sweep.dir)
+        try:
+            self._aggregate(config, sweep_dir)
+        finally:
+            unlock_sweep(sweep_dir)  # taken by depthbench's sweeper: the folder is free again
+
+    def _aggregate(self, config: DictConfig, sweep_dir: Path) -> None:
         jobs = job_dirs(sweep_dir)
         table = concat_metrics(jobs)
         if table.empty:

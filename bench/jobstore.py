@@ -28,6 +28,8 @@ import json
 import os
 import secrets
 import shutil
+import signal
+import threading
 from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
@@ -73,17 +75,36 @@ def code_version() -> dict[str, Any]:
             "git_dirty": v.get("git_dirty"), "source_hash": source_hash()}
 
 
-def job_key(cfg: DictConfig) -> str:
-    """The job's key: SHA-256 of its resolved configuration (less :data:`KEY_EXCLUDES`) and code."""
+def _key_config(cfg: DictConfig) -> Any:
+    """The resolved configuration less :data:`KEY_EXCLUDES` (as written where it cannot resolve)."""
     values = OmegaConf.to_container(cfg, resolve=False)
     assert isinstance(values, dict)
     kept = OmegaConf.create({k: v for k, v in values.items() if k not in KEY_EXCLUDES})
     try:
-        resolved = OmegaConf.to_container(kept, resolve=True)
+        return OmegaConf.to_container(kept, resolve=True)
     except Exception:  # an interpolation into what was left out (e.g. hydra): hash it as written
-        resolved = OmegaConf.to_container(kept, resolve=False)
-    text = json.dumps({"config": resolved, "code": code_version()}, sort_keys=True, default=str)
+        return OmegaConf.to_container(kept, resolve=False)
+
+
+def job_key(cfg: DictConfig) -> str:
+    """The job's key: SHA-256 of its resolved configuration (less :data:`KEY_EXCLUDES`) and code."""
+    text = json.dumps({"config": _key_config(cfg), "code": code_version()}, sort_keys=True, default=str)
     return hashlib.sha256(text.encode()).hexdigest()
+
+
+def config_hash(cfg: DictConfig) -> str:
+    """SHA-256 of the configuration part of :func:`job_key` alone (the marker records it, to say why a
+    job is recomputed)."""
+    return hashlib.sha256(json.dumps(_key_config(cfg), sort_keys=True, default=str).encode()).hexdigest()
+
+
+def file_digest(path: Path) -> dict[str, Any]:
+    """``{"size": bytes, "sha256": hex}`` of a file (read in 1 MiB blocks)."""
+    digest = hashlib.sha256()
+    with open(path, "rb") as f:
+        for block in iter(lambda: f.read(1 << 20), b""):
+            digest.update(block)
+    return {"size": Path(path).stat().st_size, "sha256": digest.hexdigest()}
 
 
 def read_marker(folder: Path) -> dict[str, Any] | None:
@@ -96,9 +117,40 @@ def read_marker(folder: Path) -> dict[str, Any] | None:
 
 
 def is_finished(folder: Path, key: str) -> bool:
-    """Whether ``folder`` holds a successful result of the job with this key."""
+    """Whether ``folder`` holds a successful, intact result of the job with this key."""
+    return why_recompute(folder, key) is None
+
+
+def why_recompute(folder: Path, key: str, config: str | None = None) -> str | None:
+    """Why the job with ``key`` must run (again) in ``folder``, or ``None`` when its result can be reused.
+
+    The result is reused only when the marker says ``ok`` with the same key
+    and every published file has the size and SHA-256 the marker recorded.
+    ``config`` (:func:`config_hash`) tells a changed configuration from changed code.
+    """
     marker = read_marker(folder)
-    return marker is not None and marker.get("status") == "ok" and marker.get("key") == key
+    if marker is None:
+        if (Path(folder) / MARKER).exists():
+            return f"its {MARKER} marker is unreadable"
+        return "no finished result (never run, interrupted or killed)"
+    if marker.get("status") != "ok":
+        return f"its last run ended with status {marker.get('status')!r}"
+    if marker.get("key") != key:
+        recorded = (marker.get("code") or {}).get("source_hash")
+        if recorded != code_version()["source_hash"]:
+            return f"the code changed (source hash {str(recorded)[:12]} -> {source_hash()[:12]})"
+        if config is not None and marker.get("config") not in (None, config):
+            return "the configuration changed"
+        return "the configuration or the code changed"
+    for name, recorded in (marker.get("digests") or {}).items():
+        path = Path(folder) / name
+        if not path.is_file():
+            return f"its file {name} is missing"
+        if file_digest(path) != recorded:
+            return f"its file {name} is damaged (size or SHA-256 differs from the marker's)"
+    if "digests" not in marker:
+        return "its marker records no file sizes and hashes (written by an older depthbench)"
+    return None
 
 
 def withdraw(folder: Path) -> None:
@@ -131,33 +183,114 @@ def staging(folder: Path) -> Iterator[Path]:
         shutil.rmtree(tmp, ignore_errors=True)
 
 
-def publish(tmp: Path, folder: Path, key: str, status: str, label: str) -> list[str]:
+def publish(tmp: Path, folder: Path, key: str, status: str, label: str,
+            config: str | None = None) -> list[str]:
     """Move every file of ``tmp`` into ``folder``, then write the marker; return the file names.
 
     ``status`` is ``ok`` or ``error`` (a failed job's status rows are
     published too, so that the sweep table lists the failure; it is never
-    taken from the cache).
+    taken from the cache).  The marker records each file's size and SHA-256
+    (``digests``, checked by :func:`why_recompute` before a result is reused)
+    and ``config`` (:func:`config_hash`).  Ctrl-C during the moves is held
+    until the marker is written: a job is published whole or not at all.
     """
     names = sorted(p.name for p in Path(tmp).iterdir() if p.is_file())
-    for name in names:
-        os.replace(Path(tmp) / name, Path(folder) / name)
-    marker = {"status": status, "key": key, "job": label, "files": names,
-              "finished": datetime.datetime.now().astimezone().isoformat(), "code": code_version()}
-    write_text(Path(folder) / MARKER, json.dumps(marker, indent=2) + "\n")
+    digests = {name: file_digest(Path(tmp) / name) for name in names}
+    with deferred_interrupt():
+        for name in names:
+            os.replace(Path(tmp) / name, Path(folder) / name)
+        marker = {"status": status, "key": key, "config": config, "job": label, "files": names,
+                  "digests": digests, "finished": datetime.datetime.now().astimezone().isoformat(),
+                  "code": code_version()}
+        write_text(Path(folder) / MARKER, json.dumps(marker, indent=2) + "\n")
     return names
+
+
+@contextlib.contextmanager
+def deferred_interrupt() -> Iterator[None]:
+    """Hold a Ctrl-C (SIGINT) until the block is done, then raise it (main thread only; else a no-op)."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    caught: list[int] = []
+    previous = signal.signal(signal.SIGINT, lambda signum, _frame: caught.append(signum))
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, previous)
+    if caught:
+        raise KeyboardInterrupt
+
+
+class SweepLocked(RuntimeError):
+    """Another process holds the sweep folder's lock."""
+
+
+LOCK_FILE = ".depthbench.lock"
+"""The lock file in a sweep folder (:func:`lock_sweep`)."""
+
+_locks: dict[str, Any] = {}
+
+
+def lock_sweep(sweep_dir: Path) -> None:
+    """Take the sweep folder's lock (``filelock``), or raise :class:`SweepLocked` at once.
+
+    Held by this process until :func:`unlock_sweep` (the sweep's aggregation
+    releases it) or until the process ends (the operating system releases it,
+    even after a kill).
+    """
+    from filelock import FileLock, Timeout
+
+    key = str(Path(sweep_dir).absolute())
+    if key in _locks:
+        return
+    Path(sweep_dir).mkdir(parents=True, exist_ok=True)
+    lock = FileLock(Path(sweep_dir) / LOCK_FILE, timeout=0, thread_local=False)
+    try:
+        lock.acquire()
+    except Timeout:
+        raise SweepLocked(f"{sweep_dir} is in use by another sweep (it holds {LOCK_FILE}); wait for it to "
+                          "finish or give another hydra.sweep.dir") from None
+    _locks[key] = lock
+
+
+def unlock_sweep(sweep_dir: Path) -> None:
+    """Release the lock :func:`lock_sweep` took (nothing if this process holds none)."""
+    lock = _locks.pop(str(Path(sweep_dir).absolute()), None)
+    if lock is not None:
+        lock.release()
 
 
 JOBS_FILE = "jobs.json"
 """The list of a sweep's jobs, written into the sweep folder by depthbench's sweeper."""
 
 
-def sweep_jobs(sweep_dir: Path) -> set[str] | None:
-    """Folder names of the jobs listed in the sweep's :data:`JOBS_FILE` (``None`` without one)."""
+def _jobs_file(sweep_dir: Path) -> list[dict[str, Any]] | None:
     try:
         jobs = json.loads((Path(sweep_dir) / JOBS_FILE).read_text())
     except (OSError, ValueError):
         return None
-    return {str(j["num"]) for j in jobs}
+    return jobs if isinstance(jobs, list) else None
+
+
+def sweep_jobs(sweep_dir: Path) -> set[str] | None:
+    """Folder names of the jobs listed in the sweep's :data:`JOBS_FILE` (``None`` without one)."""
+    jobs = _jobs_file(sweep_dir)
+    return None if jobs is None else {str(j["num"]) for j in jobs}
+
+
+def sweep_job_list(sweep_dir: Path) -> list[list[str]] | None:
+    """Each job's overrides, in job order, from the sweep's :data:`JOBS_FILE` (``None`` without one)."""
+    jobs = _jobs_file(sweep_dir)
+    return None if jobs is None else [list(j.get("overrides", [])) for j in jobs]
+
+
+def sweep_label(sweep_dir: Path, num: int) -> str | None:
+    """The unique label the sweeper gave job ``num`` in :data:`JOBS_FILE` (``None`` if not recorded)."""
+    for job in _jobs_file(sweep_dir) or []:
+        if job.get("num") == num and job.get("label"):
+            return str(job["label"])
+    return None
 
 
 def is_published(job: Path) -> bool:

@@ -131,6 +131,7 @@ class DepthbenchSweeper(BasicSweeper):
         super().__init__(max_batch_size=max_batch_size, params=params)
         self.precomposed: PrecomposedConfigLoader | None = None
         self.jobs: list[list[str]] = []
+        self.labels: list[str] = []
 
     def setup(self, *, hydra_context: HydraContext, task_function: TaskFunction, config: DictConfig) -> None:
         self.precomposed = PrecomposedConfigLoader(hydra_context.config_loader)
@@ -142,24 +143,33 @@ class DepthbenchSweeper(BasicSweeper):
         assert self.config is not None
         sweep_dir = Path(self.config.hydra.sweep.dir).absolute()
         created = [p for p in (sweep_dir, *sweep_dir.parents) if not p.exists()]  # by this sweep, if any
-        self.jobs = []
+        self.jobs, self.labels = [], []
         progress = JobProgress(sweep_dir, self)
         try:
-            from bench.config_check import check_launcher, check_output_folder
+            from bench.config_check import ConfigError, check_launcher, check_output_folder
+            from bench.jobstore import SweepLocked, lock_sweep
 
             check_output_folder(self.config.get("results_dir", "results"), "results_dir")
             check_output_folder(sweep_dir, "hydra.sweep.dir")  # before Hydra creates it
             check_launcher(self.config.hydra.launcher)
+            try:
+                lock_sweep(sweep_dir)  # released by the aggregation (bench.callbacks) or at exit
+            except SweepLocked as exc:
+                raise ConfigError(f"hydra.sweep.dir={sweep_dir}: {exc}") from None
+            self._check_same_sweep(self._planned_jobs(arguments))  # before Hydra rewrites multirun.yaml
             with progress:
                 return super().sweep(arguments)
         except KeyboardInterrupt as exc:
             exc.sweep_dir = str(sweep_dir)  # the resume hint of bench.app.main
+            _unlock(sweep_dir)
             raise
         except Exception as exc:
             from bench.config_check import ConfigError
+            from bench.jobstore import LOCK_FILE
 
+            _unlock(sweep_dir)
             if isinstance(exc, (ConfigError, ConfigCompositionException)) and created:
-                _remove_if_only(sweep_dir, {"multirun.yaml"})
+                _remove_if_only(sweep_dir, {"multirun.yaml", LOCK_FILE})
                 for parent in created[1:]:  # empty folders made on the way (e.g. results/multirun)
                     with contextlib.suppress(OSError):
                         parent.rmdir()
@@ -176,6 +186,7 @@ class DepthbenchSweeper(BasicSweeper):
 
         assert self.precomposed is not None and self.config is not None
         self.precomposed.clear()
+        first = len(self.jobs)
         with warnings.catch_warnings(record=True) as caught:  # shown once the whole batch is valid
             warnings.simplefilter("always")
             for overrides in batch:
@@ -186,9 +197,39 @@ class DepthbenchSweeper(BasicSweeper):
                     job = " ".join(overrides) or "(no overrides)"
                     raise ConfigError(f"{exc} [job {len(self.jobs)}: {job}]") from exc
                 self.jobs.append(list(overrides))
+                self.labels.append(cfg.hydra.job.override_dirname or "default")
+        self.labels[first:] = unique_labels(self.jobs, self.labels, first)
         for w in {(str(w.message), w.category, w.filename, w.lineno): w for w in caught}.values():
             warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
         self._write_jobs()
+
+    def _planned_jobs(self, arguments: list[str]) -> list[list[str]]:
+        """Every job's overrides, as the basic sweeper will split ``arguments`` (all batches)."""
+        from hydra.core.override_parser.overrides_parser import OverridesParser
+
+        assert self.hydra_context is not None
+        parser = OverridesParser.create(config_loader=self.hydra_context.config_loader)
+        overrides = parser.parse_overrides([*self._parse_config(), *arguments])
+        return [list(o) for b in self.split_arguments(overrides, None) for o in b]
+
+    def _check_same_sweep(self, planned: list[list[str]]) -> None:
+        """Refuse a sweep folder holding the jobs of another sweep definition, unless ``force=true``.
+
+        The definition is the list of jobs (each one's overrides) of the sweep's
+        ``jobs.json``; the same list resumes (finished jobs are reused).
+        """
+        from bench.config_check import ConfigError
+        from bench.jobstore import JOBS_FILE, sweep_job_list
+
+        assert self.config is not None
+        sweep_dir = Path(self.config.hydra.sweep.dir)
+        recorded = sweep_job_list(sweep_dir)
+        if recorded is None or recorded == planned or self.config.get("force", False) is True:
+            return
+        example = " ".join(recorded[0]) if recorded else "(none)"
+        raise ConfigError(f"hydra.sweep.dir={sweep_dir} holds the jobs of another sweep ({len(recorded)} "
+                          f"jobs in its {JOBS_FILE}, job 0: {example}); give another folder, or force=true "
+                          "to replace them")
 
     def total_jobs(self) -> int:
         """Number of jobs of the whole sweep (known once the sweep has split its arguments)."""
@@ -201,8 +242,36 @@ class DepthbenchSweeper(BasicSweeper):
 
         assert self.config is not None
         sweep_dir = Path(self.config.hydra.sweep.dir)
-        jobs = [{"num": i, "overrides": o} for i, o in enumerate(self.jobs)]
+        jobs = [{"num": i, "overrides": o, "label": label}
+                for i, (o, label) in enumerate(zip(self.jobs, self.labels, strict=True))]
         write_text(sweep_dir / JOBS_FILE, json.dumps(jobs, indent=2) + "\n")
+
+
+def unique_labels(jobs: Sequence[Sequence[str]], labels: Sequence[str], first: int) -> list[str]:
+    """The labels of jobs ``first:``, made unique within the sweep (earlier jobs keep theirs).
+
+    A job's label is Hydra's ``override_dirname`` (``default`` when empty).  Jobs
+    sharing one (``-m seeds=2,3``: ``seeds`` is excluded from it) get the overrides
+    that tell them apart (``seeds=2``, ``seeds=3``); jobs still alike
+    (``-m guidance.tf=6,6``) get their job number (``guidance.tf=6#1``).
+    """
+    out = list(labels)
+    for i in range(first, len(jobs)):
+        others = [j for j in range(len(jobs)) if j != i and labels[j] == labels[i]]
+        if others:
+            extra = ",".join(sorted(o for o in jobs[i] if any(o not in jobs[j] for j in others)))
+            out[i] = extra if labels[i] == "default" and extra else ",".join(filter(None, [labels[i], extra]))
+    candidates = list(out)
+    for i in range(first, len(jobs)):
+        if candidates.count(candidates[i]) > 1:
+            out[i] = f"{candidates[i]}#{i}"
+    return out
+
+
+def _unlock(sweep_dir: Path) -> None:
+    from bench.jobstore import unlock_sweep
+
+    unlock_sweep(sweep_dir)
 
 
 def _remove_if_only(folder: Path, names: set[str]) -> None:
