@@ -30,8 +30,10 @@ from bench.config_check import ConfigError, check_config, check_output_folder
 from bench.jobstore import (
     MARKER,
     STAGING_PREFIX,
+    WRITE_ERRORS,
     config_hash,
     job_key,
+    note_write_error,
     publish,
     staging,
     sweep_label,
@@ -264,8 +266,8 @@ def record_failure(out: Path, label: str, key: str, exc: BaseException) -> None:
             write_table(error_row(label, exc), tmp / "metrics")
             publish(tmp, out, key, "error", label)
     except OSError as write_error:  # a full disk: the job stays unfinished (no marker), the sweep goes on
-        log.error("job %s: its failure could not be recorded (%s); it is rerun next time", label,
-                  one_line_os_error(write_error))
+        text = note_write_error(f"job {label}: its failure could not be recorded", write_error)
+        log.error("%s; it is rerun next time", text)
 
 
 def discard_run_dir(out: Path, staging_too: bool = False) -> None:
@@ -344,7 +346,12 @@ def main(argv: Sequence[str] | None = None) -> None:
     os.environ["HYDRA_FULL_ERROR"] = "1"  # Hydra raises instead of printing: errors are handled here
     try:
         precheck(args)
+        WRITE_ERRORS.clear()
         app()
+        if WRITE_ERRORS:  # written around (the sweep went on): still not what was asked
+            more = f" (and {len(WRITE_ERRORS) - 1} more write errors)" if len(WRITE_ERRORS) > 1 else ""
+            print(f"depthbench: error: {WRITE_ERRORS[0]}{more}", file=sys.stderr)
+            sys.exit(2)
     except KeyboardInterrupt as exc:
         if debug:
             raise

@@ -11,7 +11,7 @@ import pandas as pd
 from hydra.experimental.callback import Callback
 from omegaconf import DictConfig
 
-from bench.jobstore import finished_jobs, unlock_sweep
+from bench.jobstore import finished_jobs, note_write_error, unlock_sweep
 from bench.metrics import headline_table, summarise
 from bench.results import write_table, write_text
 from bench.trajectory import Trajectory
@@ -65,6 +65,8 @@ class AggregateSweep(Callback):
         sweep_dir = Path(config.hydra.sweep.dir)
         try:
             self._aggregate(config, sweep_dir)
+        except OSError as exc:  # Hydra turns a callback's exception into a warning: recorded instead
+            print(f"sweep {sweep_dir}: {note_write_error('the sweep tables could not be written', exc)}")
         finally:
             unlock_sweep(sweep_dir)  # taken by depthbench's sweeper: the folder is free again
 

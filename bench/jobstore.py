@@ -261,6 +261,19 @@ def unlock_sweep(sweep_dir: Path) -> None:
         lock.release()
 
 
+WRITE_ERRORS: list[str] = []
+"""Writes that failed in this process without stopping it (a failure record, the sweep's tables on a full
+disk): :func:`bench.app.main` ends with exit 2 and the first of them."""
+
+
+def note_write_error(what: str, exc: OSError) -> str:
+    """Record a failed write (:data:`WRITE_ERRORS`); return its one-line description."""
+    reason = exc.strerror or (str(exc).strip().splitlines() or [type(exc).__name__])[0]
+    text = f"{what}: {reason}" + (f" ({exc.filename})" if exc.filename else "")
+    WRITE_ERRORS.append(text)
+    return text
+
+
 JOBS_FILE = "jobs.json"
 """The list of a sweep's jobs, written into the sweep folder by depthbench's sweeper."""
 

@@ -36,6 +36,7 @@ import time
 from collections.abc import Callable
 from importlib import resources
 from pathlib import Path
+from typing import NoReturn
 
 H = 0.05
 FULL_BATCHES = (1, 10, 100, 1000, 10000)
@@ -344,9 +345,16 @@ def _json_problem(path: Path) -> str | None:
     return None
 
 
+class _Parser(argparse.ArgumentParser):
+    """argparse with a usage error in one line (``depthbench-perf: error: ...``, exit 2)."""
+
+    def error(self, message: str) -> NoReturn:
+        self.exit(2, f"{self.prog}: error: {message}\n")
+
+
 def main(argv: list[str] | None = None) -> int:
     """Console entry point ``depthbench-perf``."""
-    parser = argparse.ArgumentParser(prog="depthbench-perf", description=__doc__.split("\n\n")[0])
+    parser = _Parser(prog="depthbench-perf", description=__doc__.split("\n\n")[0])
     parser.add_argument("--quick", action="store_true", help="short smoke run (B = 1, 100; 10 s)")
     parser.add_argument("--json", metavar="PATH", help="write every figure to this JSON file")
     parser.add_argument("--batches", type=_batch_sizes,

@@ -526,3 +526,56 @@ def test_a_binary_claims_file_is_a_usage_error(tmp_path, capsys):
     assert err == [f"depthbench-claims: error: {path}: not a text file (byte 8 is not UTF-8); a claims file "
                    "is YAML text (docs/claims.md)"]
     assert not (tmp_path / "out").exists()
+
+
+@pytest.mark.usefixtures("restore_logging")
+@pytest.mark.parametrize("multirun", [False, True])
+def test_an_empty_results_dir_is_refused(tmp_path, monkeypatch, capsys, multirun):
+    """``results_dir=`` would write to ``/runs`` or ``/multirun`` at the file system's root."""
+    from bench.app import main
+
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.delenv("HYDRA_FULL_ERROR", raising=False)
+    with pytest.raises(SystemExit) as info:
+        main([*(["-m", "guidance=los,alos"] if multirun else []), "results_dir=", "seeds=1"])
+    assert info.value.code == 2
+    assert capsys.readouterr().err.strip().splitlines()[-1] == (
+        "depthbench: error: results_dir is empty: give a folder (an empty one would write to the file "
+        "system's root, /runs or /multirun)")
+    assert not Path("/runs").exists() and not Path("/multirun").exists()
+
+
+@pytest.mark.usefixtures("restore_logging")
+def test_a_launcher_with_no_workers_is_refused(tmp_path, monkeypatch, capsys):
+    pytest.importorskip("hydra_plugins.hydra_joblib_launcher")
+    from bench.app import main
+
+    monkeypatch.chdir(tmp_path)
+    with pytest.raises(SystemExit) as info:
+        main(["-m", "guidance=los,alos", "seeds=1", "hydra/launcher=joblib", "hydra.launcher.n_jobs=0",
+              f"hydra.sweep.dir={tmp_path / 'sweep'}"])
+    assert info.value.code == 2
+    assert capsys.readouterr().err.strip().splitlines()[-1] == (
+        "depthbench: error: hydra.launcher.n_jobs must be a non-zero integer (the number of parallel jobs; "
+        "-1 = one per core), got 0")
+    assert not (tmp_path / "sweep").exists()
+
+
+PERF_DURATION = ("argument --duration: a finite number of seconds >= 0.2 expected (the half-length run's "
+                 "scoring window, a quarter of it, must hold one control period h = 0.05 s), got ")
+
+
+@pytest.mark.parametrize("args, message", [
+    (["--duration", "inf"], PERF_DURATION + "'inf'"),
+    (["--duration", "0.001"], PERF_DURATION + "'0.001'"),
+    (["--json", "{tmp}"], "argument --json: '{tmp}' is a folder; give a file name such as '{tmp}/perf.json'"),
+    (["--json", "{tmp}/no/such/x.json"], "argument --json: folder '{tmp}/no/such' does not exist"),
+])
+def test_perf_arguments_are_checked_before_measuring(tmp_path, capsys, args, message):
+    from benchmarks.perf import main
+
+    with pytest.raises(SystemExit) as info:
+        main([a.format(tmp=tmp_path) for a in args])
+    assert info.value.code == 2
+    assert capsys.readouterr().err.strip().splitlines() == [
+        "depthbench-perf: error: " + message.format(tmp=tmp_path)]

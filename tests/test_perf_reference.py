@@ -347,7 +347,9 @@ def test_perf_quick(tmp_path, capsys):
     (["--batches", "abc"], "argument --batches: comma-separated batch sizes >= 1 expected, got 'abc'"),
     (["--batches", "10,-5"], "argument --batches: comma-separated batch sizes >= 1 expected, got '10,-5'"),
     (["--rounds", "0"], "argument --rounds: a positive int expected, got '0'"),
-    (["--duration", "x"], "argument --duration: a positive float expected, got 'x'"),
+    (["--duration", "x"], "argument --duration: a finite number of seconds >= 0.2 expected (the half-length "
+                          "run's scoring window, a quarter of it, must hold one control period h = 0.05 s), "
+                          "got 'x'"),
     (["--json", "no_such_dir/perf.json"], "argument --json: folder 'no_such_dir' does not exist"),
 ])
 def test_perf_bad_arguments(capsys, args, message):

@@ -149,8 +149,8 @@ class DepthbenchSweeper(BasicSweeper):
             from bench.config_check import ConfigError, check_launcher, check_output_folder
             from bench.jobstore import SweepLocked, lock_sweep
 
-            check_output_folder(self.config.get("results_dir", "results"), "results_dir")
             check_output_folder(sweep_dir, "hydra.sweep.dir")  # before Hydra creates it
+            check_output_folder(self.config.get("results_dir", "results"), "results_dir")
             check_launcher(self.config.hydra.launcher)
             try:
                 lock_sweep(sweep_dir)  # released by the aggregation (bench.callbacks) or at exit
