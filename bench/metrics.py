@@ -88,15 +88,18 @@ def transient_horizon(traj: Trajectory) -> np.ndarray:
     return traj.t < onset
 
 
-TABLE_COLUMNS = ("run", "seed", "status", "message", "t_fail", "signal", "metric", "unit", "value", "plant",
-                 "guidance", "controller", "estimator", "scenario", "verdict")
+TABLE_COLUMNS = ("run", "seed", "member", "status", "message", "t_fail", "signal", "metric", "unit", "value",
+                 "plant", "guidance", "controller", "estimator", "scenario", "verdict")
 """The columns :func:`compute_metrics` always writes (extra labels follow)."""
 
 
 def compute_metrics(traj: Trajectory) -> pd.DataFrame:
     """The tidy long table of indices: one row per run, signal and metric.
 
-    Columns: ``run, seed, status, message, t_fail, signal, metric, unit, value``
+    Columns: ``run, seed, member, status, message, t_fail, signal, metric, unit, value``
+    (``member``: the population member of each run, ``meta["member"]``; 0 for
+    every run outside a population: its seeds are repeated measurements of one
+    member, ``docs/populations.md``)
     plus the labels in ``traj.meta`` (plant, guidance, controller, estimator,
     scenario), ``verdict``, and one column per extra label the simulation
     recorded (``simulate(labels=...)``, ``meta["labels"]``).  Diverged runs keep
@@ -141,6 +144,7 @@ def _table(traj: Trajectory, rows: dict[tuple[str, str, str], np.ndarray],
     value[np.tile(status != "ok", k)] = np.nan
     columns: dict[str, object] = {
         "run": np.tile(np.arange(b), k), "seed": np.tile(np.asarray(traj.seeds), k),
+        "member": np.tile(np.asarray(traj.meta.get("member", np.zeros(b, dtype=int))), k),
         "status": np.tile(status, k), "message": np.tile(np.array(traj.message, dtype=object), k),
         "t_fail": np.tile(np.asarray(traj.t_fail, float), k),
     }
@@ -208,15 +212,27 @@ def summarise(table: pd.DataFrame, by: list[str] | None = None) -> pd.DataFrame:
     """Mean, standard deviation and count of ok runs per group, signal and metric.
 
     Rows keep the order of the long table; ``by`` adds grouping columns
-    (e.g. the sweep's override string or the method labels).
+    (e.g. the sweep's override string or the method labels).  A time (unit
+    ``s``, or the ``ordered`` flag) is ``NaN`` for a run that never met its
+    criterion; the ``note`` column says so as the command line does:
+    ``never`` when no ok run met it, ``never in k of n runs`` when some did not
+    (the statistics are then over the others), ``""`` otherwise.
     """
     keys = list(by or []) + ["signal", "metric", "unit"]
     ok = table.assign(ok=table["status"] == "ok")
+    ok["never"] = ok["ok"] & ok["value"].isna() & ok["unit"].isin(TIME_UNITS)
     grouped = ok.groupby(keys, sort=False)
     out = grouped["value"].agg(mean="mean", std="std", min="min", max="max")
     out["ok_runs"] = grouped["ok"].sum().astype(int)
     out["runs"] = grouped["ok"].size()
+    never = grouped["never"].sum().astype(int)
+    out["note"] = [("never" if k == n else f"never in {k} of {n} runs") if k else ""
+                   for k, n in zip(never, out["ok_runs"])]
     return out.reset_index()
+
+
+TIME_UNITS = ("s", "1")
+"""Units of the indices that are ``NaN`` when a run never meets their criterion (times, ``ordered``)."""
 
 
 CONVERGED_FRACTION = 0.10

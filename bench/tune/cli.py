@@ -12,7 +12,7 @@ optimiser (:mod:`bench.tune.search`) on the tuning scenario, and frozen in
 
 Tuning writes only where asked: by default the sets, tables and figures go
 to ``results/tuning/`` (ignored by git), so nothing git tracks changes;
-``--write`` regenerates the committed ones (``conf/gains/tuned/`` and
+``--write`` regenerates the committed ones (``conf/gains/single_cost/`` and
 ``results/reference/tuning/``); ``--no-write`` (one pair) writes nothing at
 all.  Explicit ``--out`` and ``--figures`` win over both defaults.
 """
@@ -21,143 +21,23 @@ from __future__ import annotations
 
 import argparse
 import sys
-import time
-from collections.abc import Sequence
 from pathlib import Path
 
-import pandas as pd
-
-from bench.gains import TUNED_DIR
-from bench.registry import CONTROLLERS, GUIDANCE, Registry
-from bench.results import write_table
-from bench.tune.search import (
-    GENERATIONS,
-    POPULATION,
-    TUNING_SCENARIO,
-    TUNING_SEEDS,
-    Problem,
-    TuneResult,
-    tune,
+from bench.gains import SINGLE_COST_DIR, TUNED_DIR
+from bench.registry import CONTROLLERS, GUIDANCE
+from bench.tune.driver import (
+    FIGURES,
+    PLANTS,
+    SCRATCH,
+    history_frame,
+    matrix_pairs,
+    plot_convergence,
+    run_all,
+    tune_pair,
 )
-from bench.tune.space import BOXES
+from bench.tune.search import GENERATIONS, POPULATION
 
-PLANTS = ("remus100", "qu_prototype")
-"""The plants of the committed sets."""
-
-FIGURES = Path("results/reference/tuning")
-"""Where ``--write`` puts the committed tables and figures (relative to the working directory)."""
-
-SCRATCH = Path("results/tuning")
-"""Where tuning writes without ``--write``: ``gains/`` (sets) and the tables and figures (git-ignored)."""
-
-
-def matrix_names(registry: Registry) -> list[str]:
-    """The registry's matrix plug-ins that have search boxes (:data:`bench.tune.space.BOXES`).
-
-    An installed plug-in without boxes in that documented table (such as the example package) is
-    left out: it can be run with ``gains=paper`` but has no tuned set.
-    """
-    group = "guidance" if registry is GUIDANCE else "controller"
-    return [n for n in registry.matrix_names() if (group, n) in BOXES]
-
-
-def matrix_pairs() -> list[tuple[str, str]]:
-    """Every guidance x closed-loop controller pair of the matrix."""
-    return [(g, c) for g in matrix_names(GUIDANCE) for c in matrix_names(CONTROLLERS)]
-
-
-def _bar(total: int, desc: str, leave: bool = True):
-    """A tqdm bar on a terminal, nothing otherwise."""
-    from tqdm import tqdm
-
-    return tqdm(total=total, desc=desc, leave=leave, disable=not sys.stderr.isatty(), file=sys.stderr)
-
-
-def tune_pair(plant: str, guidance: str, controller: str, seed: int = 0, population: int = POPULATION,
-              generations: int = GENERATIONS, leave: bool = True) -> TuneResult:
-    """Tune one pair on the tuning scenario with a progress bar."""
-    problem = Problem.from_config(plant, guidance, controller, TUNING_SCENARIO)
-    with _bar(generations, f"{plant} {guidance}-{controller} seed {seed}", leave) as bar:
-        def progress(_generation: int, best: float) -> None:
-            bar.update(1)
-            bar.set_postfix(best=f"{best:.4f}", sims=problem.sims)
-
-        return tune(problem, seed=seed, population=population, generations=generations, progress=progress)
-
-
-def history_frame(result: TuneResult, plant: str, guidance: str, controller: str) -> pd.DataFrame:
-    """Best cost after every generation, with the best parameters (one row per generation)."""
-    p = result.problem
-    rows = []
-    for sims, best, u in p.snapshots:
-        row = {"plant": plant, "guidance": guidance, "controller": controller, "seed": result.seed,
-               "sims": sims, "budget_fraction": sims / p.snapshots[-1][0], "best_cost": best}
-        for name, box, ui in zip(p.names, p.boxes, u, strict=True):
-            row[name] = float(box.value(ui))
-        rows.append(row)
-    return pd.DataFrame(rows)
-
-
-def plot_convergence(history: pd.DataFrame, path: Path, title: str) -> None:
-    """Best cost against simulations spent, one line per pair and seed, one panel per guidance law."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    from bench.results import atomic_write
-
-    groups = list(dict.fromkeys(history["guidance"]))
-    fig, axes = plt.subplots(1, len(groups), figsize=(4.2 * len(groups), 3.6), squeeze=False, sharey=True)
-    for ax, g in zip(axes[0], groups, strict=True):
-        sub = history[history["guidance"] == g]
-        for (c, s), line in sub.groupby(["controller", "seed"], sort=False):
-            ax.plot(line["sims"], line["best_cost"], label=f"{c}" + (f" (seed {s})" if s else ""))
-        ax.set_yscale("log")
-        ax.set_title(f"guidance {g}")
-        ax.set_xlabel("closed-loop simulations spent")
-        ax.grid(True, which="both", alpha=0.3)
-        ax.legend(fontsize=7)
-    axes[0][0].set_ylabel("best cost so far (m)")
-    fig.suptitle(title)
-    fig.tight_layout()
-    atomic_write(path, lambda p: fig.savefig(p, format="png", dpi=110))
-    plt.close(fig)
-
-
-def run_all(plants: Sequence[str], out: Path, figures: Path, population: int, generations: int,
-            command: str) -> None:
-    """Tune and freeze every matrix pair on every plant; write the histories and convergence plots."""
-    from bench.tune.frozen import write_set
-
-    pairs = matrix_pairs()
-    start = time.perf_counter()
-    sim_seconds = 0.0
-    histories, summary = [], []
-    with _bar(len(pairs) * len(plants), "pairs") as outer:
-        for plant in plants:
-            for g, c in pairs:
-                result = tune_pair(plant, g, c, population=population, generations=generations, leave=False)
-                path, final = write_set(result, plant, g, c, command, root=out)
-                sim_seconds += result.problem.sim_seconds  # the re-scoring of the rounded set too
-                histories.append(history_frame(result, plant, g, c))
-                summary.append({"plant": plant, "guidance": g, "controller": c,
-                                "paper_cost": result.paper_cost, "final_cost": final,
-                                "sims": result.sims, "wall_s": result.wall_seconds,
-                                "sim_s": result.sim_seconds})
-                outer.update(1)
-                print(f"{plant} {g}-{c}: cost {result.paper_cost:.4f} (paper) -> {final:.4f} (tuned), "
-                      f"{result.sims} sims, {result.wall_seconds:.1f} s -> {path}", flush=True)
-    wall = time.perf_counter() - start
-    history = pd.concat(histories, ignore_index=True)
-    write_table(history, figures / "history")
-    write_table(pd.DataFrame(summary), figures / "summary")
-    for plant in plants:
-        plot_convergence(history[history["plant"] == plant], figures / f"convergence_{plant}.png",
-                         f"{plant}: best tuning cost against simulations spent (optimiser seed 0)")
-    budget = population * generations * len(TUNING_SEEDS)
-    print(f"\n{len(summary)} sets in {wall:.0f} s wall time, {sim_seconds:.0f} s simulating "
-          f"({100 * sim_seconds / wall:.0f} %); budget {budget} simulations per pair")
+__all__ = ["PLANTS", "main", "matrix_pairs"]
 
 
 def output_folders(parser: argparse.ArgumentParser, args: argparse.Namespace) -> bool:
@@ -166,9 +46,12 @@ def output_folders(parser: argparse.ArgumentParser, args: argparse.Namespace) ->
     Checked before minutes of tuning: a folder below a file is refused, and
     ``--no-write`` is for one pair only (the other modes exist to write tables).
     """
-    if args.no_write and (args.all or args.study or args.compare):
-        parser.error("--no-write tunes one pair only (--all, --study and --compare write tables)")
-    args.out = args.out or (TUNED_DIR if args.write else SCRATCH / "gains")
+    if args.no_write and (args.all or args.study or args.compare or args.fronts):
+        parser.error("--no-write tunes one pair only (--all, --study, --compare and --fronts write tables)")
+    if args.fronts:
+        args.out = args.out or (TUNED_DIR if args.write else SCRATCH / "gains")
+    else:
+        args.out = args.out or (SINGLE_COST_DIR if args.write else SCRATCH / "single_cost")
     args.figures = args.figures or (FIGURES if args.write else SCRATCH)
     for flag, folder in (("--out", args.out), ("--figures", args.figures)):
         blocker = next((p for p in (folder, *folder.parents) if p.exists()), None)
@@ -176,6 +59,29 @@ def output_folders(parser: argparse.ArgumentParser, args: argparse.Namespace) ->
             print(f"depthbench-tune: {flag} {folder}: {blocker} is a file, not a folder", file=sys.stderr)
             return False
     return True
+
+
+def _fronts(args: argparse.Namespace, command: str) -> None:
+    """``--fronts``: compute the fronts (all pairs, or one) and, with ``--write``, the selected sets."""
+    from bench.tune.front_run import run_fronts, table2_first, write_fallbacks
+    from bench.tune.selection import FRONTS_DIR
+
+    if args.guidance or args.controller:
+        if not (args.guidance and args.controller):
+            raise ValueError("--fronts for one pair needs both --guidance and --controller")
+        GUIDANCE.get(args.guidance)  # unknown names list the valid ones
+        CONTROLLERS.get(args.controller)
+        plants, pairs = [args.plant], [(args.guidance, args.controller)]
+    else:
+        plants, pairs = list(PLANTS), table2_first(matrix_pairs())
+    root = FRONTS_DIR if args.write else args.out.parent / "fronts"
+    run_fronts(plants, pairs, command, root=root, tuned_root=args.out, skip_existing=args.resume,
+               log=sys.stdout)
+    fallbacks = write_fallbacks(plants, pairs, root, args.out)
+    if fallbacks:
+        print(f"{len(fallbacks)} pairs without a front: single-cost sets copied, labelled, to {args.out}")
+    if not args.write:
+        print(f"fronts in {root}, selected sets in {args.out} (--write regenerates conf/gains/)")
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -187,20 +93,25 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--all", action="store_true", help="tune every matrix pair on both plants")
     parser.add_argument("--study", action="store_true",
                         help="honesty checks: over-fitting, optimiser seeds, budget curve (docs/tuning.md)")
+    parser.add_argument("--fronts", action="store_true",
+                        help="tracking-effort fronts (NSGA-II): every matrix pair on both plants, or the "
+                             "pair given by --plant/--guidance/--controller (docs/tuning.md)")
+    parser.add_argument("--resume", action="store_true", help="with --fronts: skip pairs whose front exists")
     parser.add_argument("--compare", type=Path, metavar="SWEEP_DIR",
                         help="tabulate a gains=paper,tuned sweep folder side by side (docs/tuning.md)")
     parser.add_argument("--seed", type=int, default=0, help="optimiser seed (default 0)")
     parser.add_argument("--population", type=int, default=POPULATION)
     parser.add_argument("--generations", type=int, default=GENERATIONS)
     parser.add_argument("--out", type=Path, default=None,
-                        help=f"root folder of the tuned sets (default {SCRATCH / 'gains'}; "
-                             f"with --write {TUNED_DIR})")
+                        help=f"root folder of the sets (default {SCRATCH}/single_cost, with --fronts "
+                             f"{SCRATCH}/gains; with --write {SINGLE_COST_DIR}, with --fronts {TUNED_DIR})")
     parser.add_argument("--figures", type=Path, default=None,
                         help=f"folder of tables and figures (default {SCRATCH}; with --write {FIGURES})")
     writes = parser.add_mutually_exclusive_group()
     writes.add_argument("--write", action="store_true",
-                        help="regenerate the committed sets, tables and figures (conf/gains/tuned, "
-                             "results/reference/tuning)")
+                        help="regenerate the committed sets, tables and figures (conf/gains/single_cost "
+                             "and results/reference/tuning; with --fronts conf/gains/fronts and "
+                             "conf/gains/tuned)")
     writes.add_argument("--no-write", action="store_true",
                         help="tune one pair and print the result; write no file at all")
     args = parser.parse_args(argv)
@@ -208,7 +119,9 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     command = "depthbench-tune " + " ".join(sys.argv[1:] if argv is None else argv)
     try:
-        if args.all:
+        if args.fronts:
+            _fronts(args, command)
+        elif args.all:
             run_all(PLANTS, args.out, args.figures, args.population, args.generations, command)
         elif args.compare:
             from bench.tune.study import write_comparison
@@ -241,7 +154,7 @@ def main(argv: list[str] | None = None) -> int:
             path, final = write_set(result, args.plant, args.guidance, args.controller, command,
                                     root=args.out)
             print(f"frozen set (rounded, cost {final:.4f}): {path}"
-                  + ("" if args.write else " (gains=tuned reads conf/gains/tuned: --write regenerates it)"))
+                  + ("" if args.write else " (conf/gains/single_cost: --write regenerates it)"))
     except (ValueError, OSError) as err:
         from bench.app import usage_message
 
