@@ -198,7 +198,7 @@ class DepthbenchSweeper(BasicSweeper):
                     raise ConfigError(f"{exc} [job {len(self.jobs)}: {job}]") from exc
                 self.jobs.append(list(overrides))
                 self.labels.append(cfg.hydra.job.override_dirname or "default")
-        self.labels[first:] = unique_labels(self.jobs, self.labels, first)
+        self.labels = unique_labels(self.jobs, self.labels, first)
         for w in {(str(w.message), w.category, w.filename, w.lineno): w for w in caught}.values():
             warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
         self._write_jobs()
