@@ -213,3 +213,26 @@ def test_report_of_a_constructed_front(tmp_path):
 
 def test_committed_front_files_are_where_the_selection_looks():
     assert FRONTS_DIR == Path(__file__).resolve().parents[1] / "conf" / "gains" / "fronts"
+
+
+REPORT_TABLES = ("status", "matched_remus100", "matched_qu_prototype", "hypervolume", "edges", "timing")
+
+
+def test_committed_report_is_the_committed_fronts_report(tmp_path):
+    """results/reference/fronts/ is what python -m bench.report.fronts makes of conf/gains/fronts/ now."""
+    from bench.report.fronts import OUT, write_report
+
+    root = Path(__file__).resolve().parents[1]
+    md = write_report(FRONTS_DIR, tmp_path)
+    for name in REPORT_TABLES:
+        assert (root / OUT / f"{name}.md").read_text() == md[name] + "\n", name
+
+
+@pytest.mark.parametrize("name", REPORT_TABLES)
+def test_docs_hold_the_fronts_tables(name):
+    from bench.report.fronts import OUT
+
+    root = Path(__file__).resolve().parents[1]
+    docs = (root / "docs" / "tuning.md").read_text()
+    table = (root / OUT / f"{name}.md").read_text().strip()
+    assert f"<!-- fronts:{name} -->\n{table}\n<!-- /fronts:{name} -->" in docs

@@ -130,6 +130,40 @@ def edges_table(fronts: Fronts) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
+def timing_table(fronts: Fronts) -> pd.DataFrame:
+    """Per pair: the search's wall time, the time simulating (search and evaluation), the budget, the date."""
+    rows = []
+    for (plant, g, c), f in fronts.items():
+        p = f["provenance"]
+        rows.append({"plant": plant, "guidance": g, "controller": c, "budget": p["budget_simulations"],
+                     "search_wall_s": p["wall_seconds"], "sim_s": p["simulation_seconds"], "date": p["date"],
+                     "command": p["command"]})
+    return pd.DataFrame(rows)
+
+
+def timing_markdown(t: pd.DataFrame) -> str:
+    """One line: how many fronts, their median and range of wall time, and the share simulating."""
+    return (f"{len(t)} fronts, budget {int(t.budget.iloc[0])} simulations each: search wall time per pair "
+            f"median {t.search_wall_s.median():.0f} s, from {t.search_wall_s.min():.0f} s to "
+            f"{t.search_wall_s.max():.0f} s, {t.search_wall_s.sum():.0f} s in all; time simulating, search "
+            f"and evaluation together, {t.sim_s.sum():.0f} s (the evaluation's wall time is not recorded "
+            "apart, so the two are not a share).")
+
+
+def status_markdown(fronts: Fronts) -> str:
+    """Which matrix pairs have a front on each plant, and which use the labelled single-cost fallback."""
+    from bench.tune.driver import matrix_pairs
+
+    lines = []
+    for plant in PLANTS:
+        have = [f"{g}-{c}" for g, c in matrix_pairs() if (plant, g, c) in fronts]
+        missing = [f"{g}-{c}" for g, c in matrix_pairs() if (plant, g, c) not in fronts]
+        lines.append(f"- **{plant}**: fronts for {len(have)} of {len(have) + len(missing)} pairs"
+                     + (f"; no front yet (gains=tuned uses the labelled single-cost fallback): "
+                        f"{', '.join(missing)}" if missing else "") + ".")
+    return "\n".join(lines)
+
+
 def _pm(mean: Any, std: Any, digits: int = 3) -> str:
     if mean is None or not np.isfinite(mean):
         return "diverged"
@@ -251,12 +285,15 @@ def write_report(root: Path = FRONTS_DIR, out: Path = OUT) -> dict[str, str]:
                         ignore_index=True)
     paper = paper_table(fronts.keys(), root)
     hv, dom, edges = hypervolume_table(fronts), dominance_table(fronts), edges_table(fronts)
+    timing = timing_table(fronts)
     for name, table in (("matched_effort", matched), ("paper_sets", paper), ("hypervolume", hv),
-                        ("dominance", dom), ("edges", edges)):
+                        ("dominance", dom), ("edges", edges), ("timing", timing)):
         write_table(table, out / name)
     md = {f"matched_{p}": matched_markdown(matched, paper, p) for p in PLANTS if (matched.plant == p).any()}
     md["hypervolume"] = hypervolume_markdown(hv, dom)
     md["edges"] = edges_markdown(edges) if len(edges) else "No parameter of any front is at a box edge."
+    md["timing"] = timing_markdown(timing)
+    md["status"] = status_markdown(fronts)
     for name, text in md.items():
         write_text(out / f"{name}.md", text + "\n")
     for plant in PLANTS:
@@ -265,14 +302,36 @@ def write_report(root: Path = FRONTS_DIR, out: Path = OUT) -> dict[str, str]:
     return md
 
 
+def update_docs(path: Path, md: dict[str, str]) -> list[str]:
+    """Replace the text between ``<!-- fronts:NAME -->`` and ``<!-- /fronts:NAME -->`` by ``md[NAME]``.
+
+    Returns the names replaced; a marker pair without a table is left as it is.
+    """
+    import re
+
+    text = Path(path).read_text(encoding="utf-8")
+    done = []
+    for name, table in md.items():
+        pattern = re.compile(rf"(<!-- fronts:{name} -->\n).*?(\n<!-- /fronts:{name} -->)", re.S)
+        text, n = pattern.subn(lambda m, t=table: m.group(1) + t + m.group(2), text)
+        if n:
+            done.append(name)
+    write_text(path, text)
+    return done
+
+
 def main(argv: list[str] | None = None) -> int:
     """``python -m bench.report.fronts``: write the report of the committed (or given) fronts."""
     parser = argparse.ArgumentParser(prog="python -m bench.report.fronts", description=__doc__.split("\n")[0])
     parser.add_argument("--fronts", type=Path, default=FRONTS_DIR, help="root folder of the fronts")
     parser.add_argument("--out", type=Path, default=OUT, help="folder of the figures and tables")
+    parser.add_argument("--docs", type=Path, default=None,
+                        help="also put the tables between the <!-- fronts:NAME --> markers of this file")
     args = parser.parse_args(argv)
     try:
         md = write_report(args.fronts, args.out)
+        if args.docs is not None:
+            print("updated in", args.docs, ":", ", ".join(update_docs(args.docs, md)))
     except (ValueError, OSError) as err:
         print(f"bench.report.fronts: {err}", file=sys.stderr)
         return 2
