@@ -312,8 +312,8 @@ def update_docs(path: Path, md: dict[str, str]) -> list[str]:
     text = Path(path).read_text(encoding="utf-8")
     done = []
     for name, table in md.items():
-        pattern = re.compile(rf"(<!-- fronts:{name} -->\n).*?(\n<!-- /fronts:{name} -->)", re.S)
-        text, n = pattern.subn(lambda m, t=table: m.group(1) + t + m.group(2), text)
+        pattern = re.compile(rf"(<!-- fronts:{name} -->\n)(?:.*?\n)?(<!-- /fronts:{name} -->)", re.S)
+        text, n = pattern.subn(lambda m, t=table: m.group(1) + t + "\n" + m.group(2), text)
         if n:
             done.append(name)
     write_text(path, text)
