@@ -242,9 +242,11 @@ def test_update_docs_replaces_only_between_markers_and_is_idempotent(tmp_path):
     from bench.report.fronts import update_docs
 
     doc = tmp_path / "d.md"
-    doc.write_text("a\n<!-- fronts:t -->\n<!-- /fronts:t -->\nb\n<!-- fronts:u -->\nold\n<!-- /fronts:u -->\n")
+    doc.write_text("a\n<!-- fronts:t -->\n<!-- /fronts:t -->\nb\n"
+                   "<!-- fronts:u -->\nold\n<!-- /fronts:u -->\n")
     assert update_docs(doc, {"t": "| x |", "u": "new", "v": "none"}) == ["t", "u"]
     once = doc.read_text()
-    assert once == "a\n<!-- fronts:t -->\n| x |\n<!-- /fronts:t -->\nb\n<!-- fronts:u -->\nnew\n<!-- /fronts:u -->\n"
+    assert once == ("a\n<!-- fronts:t -->\n| x |\n<!-- /fronts:t -->\nb\n"
+                    "<!-- fronts:u -->\nnew\n<!-- /fronts:u -->\n")
     update_docs(doc, {"t": "| x |", "u": "new"})
     assert doc.read_text() == once
