@@ -250,3 +250,21 @@ def test_update_docs_replaces_only_between_markers_and_is_idempotent(tmp_path):
                     "<!-- fronts:u -->\nnew\n<!-- /fronts:u -->\n")
     update_docs(doc, {"t": "| x |", "u": "new"})
     assert doc.read_text() == once
+
+
+def test_a_frozen_front_point_is_reproduced():
+    """The tuning objectives recorded for a front point are what the current engine gives (5 digits)."""
+    from bench.tune.objectives import SIGNALS, tuning_scores
+    from bench.tune.search import TUNING_SCENARIO, Problem
+
+    front = load_front(front_path("remus100", "proposed", "pd"))
+    point = front["points"][len(front["points"]) // 2]
+    problem = Problem.from_config("remus100", "proposed", "pd", TUNING_SCENARIO)
+    values = {g: {k: np.array([v]) for k, v in point[g].items()} for g in ("guidance", "controller")}
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        scores = problem.run(values, 1, tuning_scores, SIGNALS)[0]
+    f = scores[:, :2].mean(axis=0)
+    assert float(f"{f[0]:.5g}") == point["tuning"]["f1_depth_aae_cm"]
+    assert float(f"{f[1]:.5g}") == point["tuning"]["f2_slew_deg_s"]
+    assert scores[:, 2].sum() == 0.0 == point["tuning"]["violation"]
