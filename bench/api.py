@@ -32,7 +32,15 @@ from hydra.core.global_hydra import GlobalHydra
 from omegaconf import DictConfig, OmegaConf
 
 import conf
-from bench.config_check import GROUPS, ConfigError, build_checked, check_parts, check_top_level, prefixed
+from bench.config_check import (
+    GROUPS,
+    ConfigError,
+    build_checked,
+    check_all_targets,
+    check_parts,
+    check_top_level,
+    prefixed,
+)
 from bench.gains import apply_gain_set, hydra_overrides
 from bench.metrics import compute_metrics
 from bench.registry import REGISTRIES, load_all, matrix_list
@@ -176,21 +184,25 @@ def prepare(cfg: DictConfig, objects: Mapping[str, Any] | None = None, seeds: Se
     ConfigError
         On the first usage error, naming the field (a plug-in's ``reset`` included).
     """
+    check_all_targets(cfg)  # before anything the configuration names is imported
     apply_gain_set(cfg, _task_overrides(cfg))  # a missing tuned set is reported before the other keys
     pop = _population(cfg.get("population") if population is None else population)
     batch = check_top_level(cfg)
     batch = batch if seeds is None else len(seeds)
     parts = _instantiate(cfg)
     parts.update(objects or {})
-    check_parts(parts, batch=batch, h=float(cfg.h))
+    log = str(cfg.log if log is None else log)
+    log_every = int(cfg.log_every if log_every is None else log_every)
+    log_dtype = str(cfg.get("log_dtype", "float64"))
+    check_parts(parts, batch=batch, h=float(cfg.h), log=log, log_every=log_every, log_dtype=log_dtype)
     seed_list = range(int(cfg.seeds)) if seeds is None else list(seeds)
     simulation = prepare_simulation(
         parts["plant"], parts["guidance"], parts["controller"], parts["estimator"], parts["scenario"],
         sensors=parts["sensors"], disturbance=parts["disturbance"], seeds=seed_list, h=float(cfg.h),
-        log_every=int(cfg.log_every if log_every is None else log_every), envelope=parts["envelope"],
-        log=str(cfg.log if log is None else log), labels={"gains": parts["gains"]},
+        log_every=log_every, envelope=parts["envelope"], log=log, log_dtype=log_dtype,
+        labels={"gains": parts["gains"]},
         on_reset_error=_reset_error, own=not objects and pop is None)  # the job's own parts
-    return Job(cfg, parts, simulation, pop, str(cfg.log if log is None else log))
+    return Job(cfg, parts, simulation, pop, log)
 
 
 def execute(job: Job) -> tuple[Trajectory, Any]:

@@ -27,7 +27,19 @@ from omegaconf import DictConfig
 
 from bench.api import Job, check_config, compose_config, execute, prepare, resolved_yaml, take_job
 from bench.config_check import ConfigError, check_output_folder
-from bench.jobstore import MARKER, is_finished, job_key, publish, staging, withdraw
+from bench.jobstore import (
+    MARKER,
+    STAGING_PREFIX,
+    WRITE_ERRORS,
+    config_hash,
+    job_key,
+    note_write_error,
+    publish,
+    staging,
+    sweep_label,
+    why_recompute,
+    withdraw,
+)
 from bench.metrics import summarise
 from bench.registry import PluginError, load_all
 from bench.results import write_table, write_text, write_versions
@@ -41,7 +53,12 @@ BAND_SIGNALS = ("z", "z_ref", "theta", "theta_ref", "delta_s", "guidance.alpha_h
 
 
 def job_label(hc) -> str:
-    """The job's override string (``default`` for a plain run)."""
+    """The job's override string (``default`` for a plain run); in a sweep, the unique label its
+    sweeper recorded (``jobs.json``: ``-m seeds=2,3`` gives ``seeds=2`` and ``seeds=3``)."""
+    if hc.mode == RunMode.MULTIRUN:
+        label = sweep_label(Path(hc.sweep.dir), int(hc.job.num))
+        if label is not None:
+            return label
     return hc.job.override_dirname or "default"
 
 
@@ -193,11 +210,7 @@ def task(cfg: DictConfig) -> None:
     multirun = hc.mode == RunMode.MULTIRUN
     try:
         key = job_key(cfg)
-        if not cfg.get("force", False) and is_finished(out, key):
-            (out / MARKER).touch()  # confirmed by this sweep (its progress bar counts it)
-            log.info("job %s: already finished with this configuration and code (cached; force=true "
-                     "recomputes)", label)
-            print(f"\njob {label}: cached result in {out} (force=true recomputes)")
+        if reuse(cfg, out, label, key):
             return
         withdraw(out)
         job = take_job(cfg)  # checked and prepared once (before Hydra started, or by the sweeper)
@@ -210,28 +223,60 @@ def task(cfg: DictConfig) -> None:
     with staging(out) as tmp:
         try:
             table, summary = run_job(job, tmp, label)
+        except KeyboardInterrupt:
+            if not multirun:  # the staging folder goes with the context; Hydra's files with this
+                discard_run_dir(out, staging_too=True)
+            raise
         except Exception as exc:
             if not multirun:
                 raise
             record_failure(out, label, key, exc)
             return
-        publish(tmp, out, key, "ok", label)
+        publish(tmp, out, key, "ok", label, config_hash(cfg))
     print_summary(table, label, summary)
     print(f"\nresults written to {out}")
+
+
+def reuse(cfg: DictConfig, out: Path, label: str, key: str) -> bool:
+    """Whether the job's folder holds its intact result (then it is skipped); else say why it runs again.
+
+    Reused only when the marker says ``ok`` with this key and every file it
+    lists has the recorded size and SHA-256 (:func:`bench.jobstore.why_recompute`).
+    A folder that held a result is recomputed with its reason printed
+    (``force=true``, configuration or code changed, a file missing or damaged).
+    """
+    reason = "force=true" if cfg.get("force", False) else why_recompute(out, key, config_hash(cfg))
+    if reason is None:
+        (out / MARKER).touch()  # confirmed by this sweep (its progress bar counts it)
+        log.info("job %s: already finished with this configuration and code (cached; force=true "
+                 "recomputes)", label)
+        print(f"\njob {label}: cached result in {out} (force=true recomputes)")
+        return True
+    if (out / MARKER).exists():
+        log.info("job %s: recomputing: %s", label, reason)
+        print(f"\njob {label}: recomputing the result in {out}: {reason}")
+    return False
 
 
 def record_failure(out: Path, label: str, key: str, exc: BaseException) -> None:
     """Publish a failed job's ``error`` row and traceback, with an ``error`` marker (never cached)."""
     log.error("job %s failed: %s", label, exc)
-    with staging(out) as tmp:
-        write_text(tmp / "error.txt", traceback.format_exc())
-        write_table(error_row(label, exc), tmp / "metrics")
-        publish(tmp, out, key, "error", label)
+    try:
+        with staging(out) as tmp:
+            write_text(tmp / "error.txt", traceback.format_exc())
+            write_table(error_row(label, exc), tmp / "metrics")
+            publish(tmp, out, key, "error", label)
+    except OSError as write_error:  # a full disk: the job stays unfinished (no marker), the sweep goes on
+        text = note_write_error(f"job {label}: its failure could not be recorded", write_error)
+        log.error("%s; it is rerun next time", text)
 
 
-def discard_run_dir(out: Path) -> None:
-    """Remove the folder Hydra made for a run refused as a usage error, if it holds only Hydra's files."""
+def discard_run_dir(out: Path, staging_too: bool = False) -> None:
+    """Remove the folder Hydra made for a run refused as a usage error, if it holds only Hydra's files
+    (and, with ``staging_too``, staging folders: an interrupted run's)."""
     hydra_files = [out / ".hydra", *out.glob("*.log")]
+    if staging_too:
+        hydra_files += list(out.glob(f"{STAGING_PREFIX}*"))
     if any(p not in hydra_files for p in out.iterdir()):
         return
     for p in hydra_files:
@@ -302,9 +347,21 @@ def main(argv: Sequence[str] | None = None) -> None:
     os.environ["HYDRA_FULL_ERROR"] = "1"  # Hydra raises instead of printing: errors are handled here
     try:
         precheck(args)
+        WRITE_ERRORS.clear()
         app()
+        if WRITE_ERRORS:  # written around (the sweep went on): still not what was asked
+            more = f" (and {len(WRITE_ERRORS) - 1} more write errors)" if len(WRITE_ERRORS) > 1 else ""
+            print(f"depthbench: error: {WRITE_ERRORS[0]}{more}", file=sys.stderr)
+            sys.exit(2)
+    except KeyboardInterrupt as exc:
+        if debug:
+            raise
+        print(f"depthbench: {interrupted_message(exc)}", file=sys.stderr)
+        sys.exit(130)
     except Exception as exc:
-        message = usage_message(exc)
+        message = usage_message(exc)  # Hydra's MissingConfigException is an OSError too: asked first
+        if message is None and isinstance(exc, OSError):
+            message = one_line_os_error(exc)
         if debug or message is None:
             raise
         print(f"depthbench: error: {message}", file=sys.stderr)
@@ -334,6 +391,23 @@ def precheck(args: Sequence[str]) -> None:
     cfg = compose_config(overrides)
     check_output_folder(cfg.results_dir, "results_dir")  # before Hydra creates the run folder in it
     check_config(cfg)
+
+
+def interrupted_message(exc: BaseException) -> str:
+    """The one line printed on Ctrl-C: what was kept and how to resume."""
+    sweep_dir = getattr(exc, "sweep_dir", None)
+    if sweep_dir is None:
+        return ("interrupted (Ctrl-C): nothing of this run was published (its folder is removed); "
+                "run the command again to start it over")
+    return (f"interrupted (Ctrl-C): the finished jobs are kept in {sweep_dir}, the unfinished ones left "
+            f"nothing; resume with the same command and hydra.sweep.dir={sweep_dir} (finished jobs are "
+            "skipped)")
+
+
+def one_line_os_error(exc: OSError) -> str:
+    """An OSError in one line: ``No space left on device: /path`` (its reason, then its file)."""
+    reason = exc.strerror or (str(exc).strip().splitlines() or [type(exc).__name__])[0]
+    return f"{reason}: {exc.filename}" if exc.filename else reason
 
 
 def usage_message(exc: BaseException) -> str | None:

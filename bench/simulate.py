@@ -285,7 +285,7 @@ def prepare(
     The arguments are :func:`simulate`'s; ``stacklevel`` points the
     planning-window warning at the caller's caller.  A plug-in's own check
     in ``reset`` raises here, before anything runs: its ``ValueError``,
-    ``TypeError`` or ``FileNotFoundError`` as it is, or
+    ``TypeError``, ``FileNotFoundError`` or ``ArithmeticError`` as it is, or
     ``on_reset_error(role, exc)`` (``role``: ``"guidance"``, ``"controller"``
     or ``"estimator"``) when given; :func:`bench.api.prepare` makes it a
     usage error naming the group.  With ``own=True`` the plug-ins are the
@@ -382,7 +382,7 @@ def _reset_blocks(plugins: tuple, plant: VerticalPlane, h: float, bounds: list[i
             for role, layer in zip(ROLES, clones, strict=True):
                 try:
                     layer.reset(plant, h, hi - lo)
-                except (ValueError, TypeError, FileNotFoundError) as exc:
+                except (ValueError, TypeError, FileNotFoundError, ArithmeticError) as exc:
                     if on_error is None:
                         raise
                     raise on_error(role, exc) from exc
