@@ -274,3 +274,16 @@ def test_ci_installs_the_example_plugin_with_the_readmes_test_command():
     assert "pip install ./examples/depthbench-example-controller && pytest -q" in command
     assert f"```bash\n{command}\n```" in (root / "README.md").read_text()
     assert (root / "examples/depthbench-example-controller/pyproject.toml").is_file()
+
+
+def test_a_class_has_one_name_and_the_registry_writes_nothing_into_it():
+    reg = Registry("controller", "nowhere", "depthbench.none", Controller)
+
+    class Law(Controller):
+        pass
+
+    reg.register("first")(Law)
+    with pytest.raises(PluginError, match=r"controller 'second' .* already registered as 'first'"):
+        reg.register("second")(Law)
+    assert reg.name_of(Law) == "first" and reg.get("first") is Law and "second" not in reg
+    assert "name" not in vars(Law)
