@@ -269,9 +269,14 @@ def plot_fronts(fronts: Fronts, plant: str, path: Path) -> None:
         axes[1][col].set_xlabel("elevator mean slew rate (deg/s)")
     axes[0][0].set_ylabel("tuning set: depth AAE over [35, 100) s (cm)")
     axes[1][0].set_ylabel("evaluation: depth AAE, final 60 s (cm)")
-    axes[0][0].legend(fontsize=7, title="controller (X = paper set)", title_fontsize=7)
+    from matplotlib.lines import Line2D
+
+    handles = [Line2D([], [], color=colours[c], marker="o", ms=3, label=c) for c in controllers]
+    handles.append(Line2D([], [], color="grey", marker="X", ms=8, mec="k", ls="", label="paper set"))
+    fig.legend(handles=handles, loc="upper center", ncol=len(handles), fontsize=8, title="controller",
+               title_fontsize=8, bbox_to_anchor=(0.5, 0.955))
     fig.suptitle(f"{plant}: tracking-effort fronts of every pair (dotted: effort levels 1, 3, 10 deg/s)")
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0, 1, 0.9))
     atomic_write(path, lambda p: fig.savefig(p, format="png", dpi=100))
     plt.close(fig)
 
