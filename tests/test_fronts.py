@@ -68,7 +68,8 @@ def _front(points: list[tuple[float, float]], g: str = "alos", c: str = "adrc") 
             "paper": {"tuning": paper["tuning"], "evaluation": paper["evaluation"]},
             "restarts": [{"seed": 0, "sims": 10, "hypervolume": 1.0, "front": []},
                          {"seed": 1, "sims": 10, "hypervolume": 3.0, "front": []}],
-            "provenance": {"date": "today", "command": "test", "code_version": {}}}
+            "provenance": {"date": "today", "command": "test", "code_version": {}, "budget_simulations": 20,
+                           "wall_seconds": 2.0, "simulation_seconds": 1.5}}
 
 
 POINTS = [(10.0, 0.5), (5.0, 2.0), (2.0, 8.0), (1.0, 30.0)]
