@@ -141,7 +141,7 @@ def run_population(parts: dict[str, Any], population: Population, h: float = 0.0
                         sensors=_sensors(parts["sensors"], grp[0].scenario.get("noise_scale")),
                         disturbance=_ballast(parts["disturbance"], runs), seeds=seeds, h=h,
                         log_every=log_every, envelope=parts.get("envelope"), log=log, labels=labels)
-        traj.meta["member"] = np.array([m.id for m in runs])
+        traj.meta["member"] = [m.id for m in runs]
         table = compute_metrics(traj)
         table["run"] += run0
         run0 += len(runs)
