@@ -76,6 +76,25 @@ def member_rows(size: int | None = None, plants=PLANTS, gains=GAINS, pairs=PAIRS
     return pd.concat(frames, ignore_index=True)
 
 
+def rows_from_folders(folders) -> pd.DataFrame:
+    """:func:`member_rows` from stored population jobs (their ``metrics.parquet``), for ``depthbench-report
+    --robustness``: a job is one plant, gain set and pair."""
+    frames = []
+    for folder in folders:
+        for path in sorted(Path(folder).rglob("metrics.parquet")):
+            table = pd.read_parquet(path)
+            if "member_variant_Mqq" not in table.columns:
+                continue
+            if "gains" not in table.columns:
+                table["gains"] = "paper"
+            table["pair"] = table["guidance"].astype(str) + "+" + table["controller"].astype(str)
+            frames.append(_members(table))
+    if not frames:
+        raise ValueError(f"no population job with an Mqq variant (population=robustness) under "
+                         f"{list(map(str, folders))}")
+    return pd.concat(frames, ignore_index=True)
+
+
 def _members(table: pd.DataFrame) -> pd.DataFrame:
     """One row per member: verdict, status, drawn parameters and the member-mean depth AAE."""
     first = table.drop_duplicates("member")

@@ -29,6 +29,10 @@ def main(argv: list[str] | None = None) -> int:
                         help="compare exactly two sweeps A B: matched rows, seed-paired differences B - A "
                              "(compare.md, compare.csv, stacked.csv with a sweep column; default --out: "
                              "A/report/compare)")
+    parser.add_argument("--robustness", action="store_true",
+                        help="robustness report of population jobs (population=robustness: shares stabilised "
+                             "and converged in members, ECDF, Mqq x Muw verdict map, ranking flips; "
+                             "docs/populations.md); default --out: RESULTS_DIR/report/robustness")
     parser.add_argument("--export", default="", metavar="FORMATS",
                         help="also write the results table as mat, h5 or both (comma-separated): "
                              "results.mat, results.h5 in the output folder")
@@ -39,6 +43,18 @@ def main(argv: list[str] | None = None) -> int:
     if args.compare and len(args.folders) != 2:
         parser.error(f"--compare takes exactly two folders (A B), got {len(args.folders)}")
     try:
+        if args.robustness:
+            from bench.population.robustness import rows_from_folders, write_report
+
+            try:
+                rows = rows_from_folders(args.folders)
+            except ValueError as exc:
+                raise NoResults(str(exc)) from None
+            out = Path(args.out or Path(args.folders[0]) / "report" / "robustness")
+            command = "depthbench-report " + " ".join(map(str, args.folders)) + " --robustness"
+            write_report(rows, out, command, 0.0)
+            print(f"report: {out / 'report.md'}")
+            return 0
         if args.compare:
             from bench.report.compare import compare_report
 

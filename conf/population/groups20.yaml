@@ -8,3 +8,5 @@ vehicle:
   groups: {added_mass: 0.20, damping: 0.20, lift: 0.20}
   net_buoyancy: {spread: 0.20}
 actuator: {rate_limit_deg: 30.0, servo_tau: 0.1}
+chunks: 1   # split the members into this many jobs (docs/populations.md)
+chunk: 0    # this job's part, 0 .. chunks - 1

@@ -17,3 +17,5 @@ ballast:
   mass_fraction: {uniform: [0.005, 0.025]}
   x_fraction: {uniform: [0.10, 0.40]}
 actuator: {rate_limit_deg: 30.0, servo_tau: 0.1}
+chunks: 1   # split the members into this many jobs (docs/populations.md)
+chunk: 0    # this job's part, 0 .. chunks - 1

@@ -14,3 +14,5 @@ ballast:
   x_fraction: {uniform: [-0.4, 0.4]}
   onset: {choices: [50.0, 70.0, 90.0]}
 actuator: {rate_limit_deg: 30.0, servo_tau: 0.1}
+chunks: 1   # split the members into this many jobs (docs/populations.md)
+chunk: 0    # this job's part, 0 .. chunks - 1

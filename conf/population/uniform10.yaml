@@ -10,3 +10,5 @@ vehicle:
     coefficients: [Zwd, Zqd, Mwd, Mqd, Zww, Zqq, Mww, Mqq, Zuw, Zuq, Muw, Muq, Zuuds, Muuds]
   net_buoyancy: {spread: 0.10}
 actuator: {rate_limit_deg: 30.0, servo_tau: 0.1}
+chunks: 1   # split the members into this many jobs (docs/populations.md)
+chunk: 0    # this job's part, 0 .. chunks - 1

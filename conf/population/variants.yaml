@@ -13,3 +13,5 @@ vehicle:
       choices: {adjusted: nominal, unadjusted: {remus100: -9.4, qu_prototype: -2.2}}
     B:
       choices: {"306": nominal, "308": {remus100: 308.0}}
+chunks: 1   # split the members into this many jobs (docs/populations.md)
+chunk: 0    # this job's part, 0 .. chunks - 1
