@@ -144,3 +144,36 @@ def _spec(name):
     from bench.population.members import POP_DIR
 
     return OmegaConf.to_container(OmegaConf.load(POP_DIR / f"{name}.yaml"))
+
+
+def test_robustness_summary_and_flips_on_constructed_rows():
+    """Shares in members, worst 5 % and ranking flips, hand-computed on four members."""
+    from bench.population.robustness import flips, summary
+
+    rows = pd.DataFrame({
+        "plant": "p", "gains": "paper", "member_variant_Mqq": "adjusted",
+        "pair": ["A"] * 4 + ["B"] * 4, "member": [0, 1, 2, 3] * 2,
+        "depth_AAE_cm": [1.0, 2.0, 3.0, np.nan, 2.0, 1.0, 4.0, 5.0],
+        "verdict": ["converges", "converges", "offset", "diverged", "converges", "converges", "converges",
+                    "offset"],
+    })
+    s = summary(rows).set_index("pair")
+    assert s.loc["A", "N"] == 4 and s.loc["A", "stabilised"] == 0.75 and s.loc["A", "converged"] == 0.5
+    assert s.loc["B", "converged"] == 0.75 and s.loc["A", "median_AAE_cm"] == 2.0
+    f = flips(rows).set_index("pair")
+    # A is best on members 0 and 2, B on 1 and 3 (A diverged there); medians: A 2.0 < B 3.0
+    assert f.loc["A", "best_on"] == 0.5 and f.loc["A", "overall_best"] and f.loc["A", "flip_share"] == 0.5
+
+
+def test_design_member_flies_gains_designed_on_the_members_own_model(parts):
+    """design: member: each member runs with its controllers designed on its own model."""
+    spec = {"name": "own", "size": 2, "seed": 3, "design": "member",
+            "vehicle": {"uniform": {"spread": 0.3, "coefficients": ["Muuds", "Iyy"]}}}
+    pop = load_population(spec)
+    trajs, _ = run_population(parts, pop, log="all")
+    for traj, m in zip(trajs, pop.members(parts["plant"].params)):
+        own = VerticalPlane(m.vehicle, parts["plant"].dt, backend=parts["plant"].backend)
+        one = simulate(own, parts["guidance"], parts["controller"], parts["estimator"], parts["scenario"],
+                       sensors=parts["sensors"], disturbance=parts["disturbance"], seeds=[m.id],
+                       envelope=parts["envelope"])
+        assert np.array_equal(one["delta_s"][0], traj["delta_s"][0], equal_nan=True)
