@@ -22,6 +22,7 @@ Statistics are in members (``docs/populations.md``): N is the number of members.
 from __future__ import annotations
 
 import argparse
+import shutil
 import time
 import warnings
 from pathlib import Path
@@ -168,22 +169,35 @@ def figures(rows: pd.DataFrame, out: Path) -> list[Path]:
     paths.append(out / "ecdf.png")
     fig.savefig(paths[-1], dpi=110)
     plt.close(fig)
-    sub = rows[(rows["plant"] == plants[0]) & (rows["gains"] == gains[0])
-               & (rows["member_variant_Mqq"] == "adjusted")]
-    pairs = sub["pair"].unique()
-    fig, axes = plt.subplots(1, len(pairs), figsize=(3.6 * len(pairs), 3.4), squeeze=False, sharey=True)
+    sub = rows[(rows["plant"] == plants[0]) & (rows["gains"] == gains[0])]
+    pairs = list(sub["pair"].unique())
+    fig, axes = plt.subplots(1, len(pairs) + 1, figsize=(3.3 * (len(pairs) + 1), 3.4), squeeze=False,
+                             sharey=True)
     colours = {"converges": "tab:green", "oscillates": "tab:orange", "offset": "tab:blue",
                "diverged": "tab:red"}
     for ax, pair in zip(axes[0], pairs):
         g = sub[sub["pair"] == pair]
         for verdict, colour in colours.items():
             v = g[g["verdict"] == verdict]
-            ax.scatter(v["member_Mqq"], v["member_Muw"], s=6, c=colour, label=f"{verdict} ({len(v)})")
+            ax.scatter(-v["member_Mqq"], v["member_Muw"], s=4, c=colour, label=f"{verdict} ({len(v)})")
         ax.set_title(pair, fontsize=9)
-        ax.set_xlabel("Mqq [kg m^2/rad^2]")
+    wide = sub.pivot(index="member", columns="pair", values="depth_AAE_cm").fillna(np.inf)
+    best = wide.idxmin(axis=1).where(np.isfinite(wide.min(axis=1)), "all diverged")
+    first = sub.drop_duplicates("member").set_index("member")
+    ax = axes[0][-1]
+    for n, name in enumerate([*pairs, "all diverged"]):
+        members = best.index[best == name]
+        if len(members):
+            ax.scatter(-first.loc[members, "member_Mqq"], first.loc[members, "member_Muw"], s=4,
+                       c="k" if name == "all diverged" else f"C{n}", label=f"{name} ({len(members)})")
+    ax.set_title("best pair (lowest depth AAE)", fontsize=9)
+    for ax in axes[0]:
+        ax.set_xscale("log")
+        ax.set_xlabel("-Mqq [kg m^2/rad^2] (log)")
         ax.legend(fontsize=6)
     axes[0][0].set_ylabel("Muw (Munk) [kg]")
-    fig.suptitle(f"Verdict over Mqq x Muw: {plants[0]}, gains={gains[0]}, Mqq adjusted members", fontsize=10)
+    fig.suptitle(f"Verdict and best pair over Mqq x Muw: {plants[0]}, gains={gains[0]} (both Mqq variants)",
+                 fontsize=10)
     fig.tight_layout()
     paths.append(out / "verdict_map.png")
     fig.savefig(paths[-1], dpi=110)
@@ -239,6 +253,7 @@ def main(argv=None) -> int:
     if args.gains != ",".join(GAINS) or args.plants != ",".join(PLANTS):
         command += f" --plants {args.plants} --gains {args.gains}"
     write_report(rows, Path(args.out), command, time.perf_counter() - t0)
+    shutil.rmtree(Path(args.out) / "parts")  # only an interrupted run resumes from them (never a stale one)
     print(f"robustness report written to {args.out}")
     return 0
 
