@@ -121,13 +121,13 @@ def summary(rows: pd.DataFrame) -> pd.DataFrame:
 
 def flips(rows: pd.DataFrame) -> pd.DataFrame:
     """Per plant, gains and Mqq variant: each pair's share of members it is best on (lowest depth AAE,
-    a diverged run last), against the best by median; ``flip_share`` = members whose best pair is not
-    the overall best."""
+    a diverged run last), against the best by median (diverged members counted as worst);
+    ``flip_share`` = members whose best pair is not the overall best."""
     out = []
     for key, g in rows.groupby(["plant", "gains", "member_variant_Mqq"], sort=False):
         wide = g.pivot(index="member", columns="pair", values="depth_AAE_cm").fillna(np.inf)
         best = wide.idxmin(axis=1)
-        overall = wide.replace(np.inf, np.nan).median().idxmin()
+        overall = wide.median().idxmin()  # a diverged member counts as the worst value
         for pair in wide.columns:
             out.append(dict(zip(["plant", "gains", "Mqq"], key), pair=pair,
                             best_on=float((best == pair).mean()), overall_best=pair == overall,
@@ -229,7 +229,8 @@ def write_report(rows: pd.DataFrame, out: Path, command: str, seconds: float) ->
             "hydrodynamic coefficient and on B - W, Mqq adjusted or unadjusted (own rows), ballast "
             "0.5-2.5 % of the mass at 0.1-0.4 L (every pair with ballast), actuator on (30 deg/s, 0.1 s), "
             "one seed per member; gains designed on the nominal model. N counts members.", "",
-            "## Share stabilised / converged, depth AAE (cm; median and worst 5 %)", "",
+            "## Share stabilised / converged, depth AAE (cm; median and worst 5 % of the members that did "
+            "not diverge)", "",
             _markdown(summ), "",
             "## Where rankings flip (share of members each pair is best on)", "",
             _markdown(flip), "",
