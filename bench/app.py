@@ -27,10 +27,13 @@ from omegaconf import DictConfig
 
 from bench.api import build, compose_config, execute, resolved_yaml
 from bench.config_check import ConfigError, check_config, check_output_folder
+from bench.console import closing_note, quiet_warnings
+from bench.helptext import register_resolver
 from bench.jobstore import MARKER, is_finished, job_key, publish, staging, withdraw
 from bench.metrics import summarise
 from bench.registry import PluginError, load_all
 from bench.results import write_table, write_text, write_versions
+from bench.tables import summary_text
 
 log = logging.getLogger("depthbench")
 
@@ -147,6 +150,7 @@ def print_summary(table: pd.DataFrame, label: str, summary: pd.DataFrame | None 
     """Print the per-index summary of one job (``summary``: its ``summarise(table, by=["job"])``)."""
     s = summarise(table) if summary is None else summary.drop(columns="job")
     s = s[s["signal"].isin(["depth", "pitch", "elevator", "convergence"])]
+    s = s.assign(note=s["note"].where(s["note"] != "never", ""))  # the numbers say "never" already
     runs = table.drop_duplicates("run")
     first = runs.iloc[0]
     print(f"\n{first['plant']} | guidance {first['guidance']} | controller {first['controller']} | "
@@ -158,11 +162,7 @@ def print_summary(table: pd.DataFrame, label: str, summary: pd.DataFrame | None 
     if s.empty:
         print("(no indices: log=none keeps no signals, only each run's status)")
         return
-    timing = s["unit"].isin(["s", "1"])
-    for col in ("mean", "std", "min", "max"):
-        s[col] = [("never" if timing_row else "n/a") if np.isnan(v) else f"{v:.4g}"
-                  for v, timing_row in zip(s[col], timing)]
-    print(s.to_string(index=False))
+    print(summary_text(s).to_string(index=False))
     print("(indices over the final window; times 'never' = the band was not held for 5 s "
           "before the disturbance onset)")
 
@@ -190,13 +190,15 @@ def task(cfg: DictConfig) -> None:
     out = Path(hc.runtime.output_dir)
     label = job_label(hc)
     multirun = hc.mode == RunMode.MULTIRUN
+    console_logging(int(cfg.get("verbose", 0)))
     try:
         key = job_key(cfg)
         if not cfg.get("force", False) and is_finished(out, key):
             (out / MARKER).touch()  # confirmed by this sweep (its progress bar counts it)
             log.info("job %s: already finished with this configuration and code (cached; force=true "
                      "recomputes)", label)
-            print(f"\njob {label}: cached result in {out} (force=true recomputes)")
+            if int(cfg.get("verbose", 0)) >= 1 or not multirun:
+                print(f"\njob {label}: cached result in {out} (force=true recomputes)")
             return
         withdraw(out)
         check_config(cfg)
@@ -215,8 +217,21 @@ def task(cfg: DictConfig) -> None:
             record_failure(out, label, key, exc)
             return
         publish(tmp, out, key, "ok", label)
-    print_summary(table, label, summary)
-    print(f"\nresults written to {out}")
+    verbose = int(cfg.get("verbose", 0))
+    if verbose >= 1:
+        print_summary(table, label, summary)
+        print(f"\nresults written to {out}")
+    elif not multirun:
+        envelope = (float(cfg.envelope.max_pitch_deg), float(cfg.envelope.max_depth_error))
+        print("\n" + closing_note(out, "run", envelope))
+
+
+def console_logging(verbose: int) -> None:
+    """Below ``verbose=2`` the console shows warnings and errors only; the job's ``app.log`` keeps all."""
+    level = logging.INFO if verbose >= 2 else logging.WARNING
+    for handler in logging.getLogger().handlers:
+        if isinstance(handler, logging.StreamHandler) and not isinstance(handler, logging.FileHandler):
+            handler.setLevel(level)
 
 
 def record_failure(out: Path, label: str, key: str, exc: BaseException) -> None:
@@ -292,6 +307,8 @@ def main(argv: Sequence[str] | None = None) -> None:
         load_all()
     except PluginError as exc:
         sys.exit(f"depthbench: {exc}")
+    register_resolver()
+    quiet_warnings()
     args = list(sys.argv[1:] if argv is None else argv)
     debug = "--debug" in args or os.environ.get("HYDRA_FULL_ERROR") == "1"
     args = [a for a in args if a != "--debug"]

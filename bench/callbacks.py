@@ -11,6 +11,7 @@ import pandas as pd
 from hydra.experimental.callback import Callback
 from omegaconf import DictConfig
 
+from bench.console import closing_note
 from bench.jobstore import finished_jobs
 from bench.metrics import headline_table, summarise
 from bench.results import write_table, write_text
@@ -74,8 +75,10 @@ class AggregateSweep(Callback):
         write_table(wide, sweep_dir / "sweep_table")
         text = wide.to_string(index=False)
         write_text(sweep_dir / "sweep_table.txt", text + "\n")
-        print("\ncombined sweep table (mean ± std over seeds, final window):")
-        print(text)
+        verbose = int(config.get("verbose", 0))
+        if verbose >= 2:
+            print("\ncombined sweep table (mean ± std over seeds, final window):")
+            print(text)
         if config.get("plot", True):
             previews = [t for t in map(load_preview, jobs) if t is not None]
             if previews:
@@ -86,7 +89,9 @@ class AggregateSweep(Callback):
         from bench.report import build_report
 
         report = build_report(sweep_dir, plots=bool(config.get("report_figures", True)))
-        print(f"\nsweep results written to {sweep_dir}; report: {report / 'report.md'}")
+        envelope = (float(config.envelope.max_pitch_deg), float(config.envelope.max_depth_error))
+        print("\n" + closing_note(sweep_dir, "sweep", envelope))
+        print(f"report: {report / 'report.md'}")
 
 
 def _job_key(job_dir: Path) -> tuple[int, str]:

@@ -42,8 +42,8 @@ MARKER = "done.json"
 STAGING_PREFIX = ".staging-"
 """Name prefix of the hidden folders a job writes into before publishing."""
 
-KEY_EXCLUDES = ("hydra", "results_dir", "force")
-"""Top-level keys left out of a job's key: where results go, and whether to recompute."""
+KEY_EXCLUDES = ("hydra", "results_dir", "force", "verbose")
+"""Top-level keys left out of a job's key: where results go, whether to recompute, what the console shows."""
 
 SOURCE_PACKAGES = ("bench", "plants", "guidance", "controllers", "estimators", "conf", "hydra_plugins")
 """The folders whose source files make up :func:`source_hash`."""

@@ -10,6 +10,7 @@ defaults:
   - sensors: noisy
   - gains: paper        # gain set: paper (documented defaults) | tuned (conf/gains/tuned/, docs/tuning.md)
   - override hydra/sweeper: depthbench  # the basic sweeper, composing each job once
+  - override hydra/help: depthbench     # depthbench --help (conf/hydra/help/depthbench.yaml)
   - _self_
 
 seeds: 10               # number of seed indices 0..seeds-1 (common random numbers)
@@ -20,6 +21,7 @@ save_trajectory: false  # also write trajectory.parquet (SI units, radians)
 plot: true              # write figure.png (Fig. 3 style)
 report_figures: true    # a sweep's report (bench.report, <sweep>/report/) draws its figures
 results_dir: results    # where runs and sweeps are written (relative to the working directory)
+verbose: 0              # console: 0 headline table, verdicts, files | 1 adds each job's indices | 2 adds logs
 force: false            # recompute jobs whose folder already holds a finished result (docs/scaling.md)
 envelope:
   _target_: bench.envelope.Envelope
@@ -36,7 +38,7 @@ hydra:
     chdir: false
     config:
       override_dirname:
-        exclude_keys: [experiment, seeds, plot, report_figures, save_trajectory, results_dir, force]
+        exclude_keys: [experiment, seeds, plot, report_figures, save_trajectory, results_dir, force, verbose]
   callbacks:
     aggregate_sweep:
       _target_: bench.callbacks.AggregateSweep

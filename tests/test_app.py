@@ -95,7 +95,8 @@ def test_cli_sweep_combined_table_and_failed_job(tmp_path, capsys):
     args = ["-m", "controller=pd", "controller._target_=_faulty.FaultyPD", "+controller.faults=none,raise:0",
             "seeds=3", *SHORT, f"hydra.sweep.dir={folder}"]
     main(args)  # in this process (tests/ is on the path, for _faulty)
-    assert "combined sweep table" in capsys.readouterr().out
+    out = capsys.readouterr().out
+    assert "verdicts (per seed):" in out and "error: the job failed" in out
     table = pd.read_csv(folder / "sweep_table.csv")
     assert table["ok"].tolist() == ["3/3", "0/1"] and table["verdict"].iloc[1] == "error 1"
     metrics = pd.read_parquet(folder / "sweep_metrics.parquet")

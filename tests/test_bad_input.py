@@ -411,7 +411,7 @@ def test_a_good_run_still_runs_after_the_check(tmp_path, monkeypatch, capsys):
     main(["seeds=1", "scenario.duration=2", "scenario.final_window=1", "disturbance=none", "plot=false",
           f"results_dir={tmp_path}"])
     run = next((tmp_path / "runs").iterdir())
-    assert (run / "done.json").exists() and "results written to" in capsys.readouterr().out
+    assert (run / "done.json").exists() and "files in" in capsys.readouterr().out
 
 
 @pytest.mark.parametrize("overrides, seeds, match", [

@@ -217,7 +217,7 @@ def test_cli_runs_a_plugin_from_another_package(tmp_path):
     fake_controller_package(tmp_path / "site")
     env = {"PYTHONPATH": os.pathsep.join([str(tmp_path / "site"), os.environ.get("PYTHONPATH", "")])}
     proc = cli(["controller=fake", "seeds=1", *SHORT, f"results_dir={tmp_path}"], tmp_path, env=env)
-    assert "controller fake |" in proc.stdout
+    assert "+ fake" in proc.stdout
     table = pd.read_parquet(next((tmp_path / "runs").iterdir()) / "metrics.parquet")
     assert set(table.controller) == {"fake"} and set(table.status) == {"ok"}
 

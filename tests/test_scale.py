@@ -50,7 +50,7 @@ def test_launchers_give_bit_identical_metrics(tmp_path, capsys):
     for name, extra in launchers.items():
         folder = tmp_path / name
         out = depthbench([*args, *extra, f"hydra.sweep.dir={folder}"], capsys)
-        assert "combined sweep table" in out
+        assert "verdicts (per seed):" in out
         assert name == "basic" or name in (folder / "multirun.yaml").read_text().lower()
         tables[name] = sweep_metrics(folder)
         assert sorted(tables[name]["job"].unique()) == sorted(tables["basic"]["job"].unique())
@@ -111,7 +111,7 @@ def test_collect_reads_only_finished_jobs_of_this_sweep(tmp_path):
 def test_force_recomputes_finished_jobs(tmp_path, capsys):
     """(Skipping finished jobs is shown by the kill-and-resume test below.)"""
     folder = tmp_path / "sweep"
-    args = ["-m", "controller=pd,pid", "seeds=1", *SHORT, f"hydra.sweep.dir={folder}"]
+    args = ["-m", "controller=pd,pid", "seeds=1", "verbose=1", *SHORT, f"hydra.sweep.dir={folder}"]
     first = depthbench(args, capsys)
     assert "cached result in" not in first
     markers = {j: (folder / j / MARKER).read_text() for j in ("0", "1")}
@@ -139,7 +139,7 @@ def test_the_job_key_follows_the_configuration_and_the_code(monkeypatch):
 # --------------------------------------------------------------------------------------
 # a sweep killed with SIGKILL resumes with no lost, duplicated or half-written rows
 # --------------------------------------------------------------------------------------
-KILL_SWEEP = ["-m", "controller=pd,pid,tsmc", "seeds=100", "log=metrics", "plot=false"]
+KILL_SWEEP = ["-m", "controller=pd,pid,tsmc", "seeds=100", "log=metrics", "plot=false", "verbose=1"]
 
 
 def test_sweep_killed_with_sigkill_resumes_without_lost_or_duplicated_rows(tmp_path):

@@ -154,7 +154,7 @@ def test_sweeper_fallback_only_without_the_plugin(monkeypatch, capsys):
 
 def test_cli_sweep_runs_every_job_with_its_label(tmp_path):
     proc = cli(["-m", "controller=pd,pid", "seeds=1", *SHORT, f"results_dir={tmp_path}"], tmp_path)
-    assert "combined sweep table" in proc.stdout
+    assert "verdicts (per seed):" in proc.stdout and "sweep_table.csv, sweep_table.parquet" in proc.stdout
     sweep = next((tmp_path / "multirun").iterdir())
     table = pd.read_csv(sweep / "sweep_table.csv")
     labels = [f"controller={c},disturbance=none,scenario.duration=12,scenario.final_window=6"

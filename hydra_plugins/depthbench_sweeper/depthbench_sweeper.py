@@ -28,6 +28,7 @@ from __future__ import annotations
 
 import contextlib
 import json
+import logging
 import shutil
 import sys
 import threading
@@ -148,7 +149,7 @@ class DepthbenchSweeper(BasicSweeper):
             from bench.config_check import check_output_folder
 
             check_output_folder(sweep_dir, "hydra.sweep.dir")  # before Hydra creates it
-            with progress:
+            with progress, launch_logging(int(self.config.get("verbose", 0))):
                 return super().sweep(arguments)
         except Exception as exc:
             from bench.config_check import ConfigError
@@ -198,6 +199,21 @@ class DepthbenchSweeper(BasicSweeper):
         sweep_dir = Path(self.config.hydra.sweep.dir)
         jobs = [{"num": i, "overrides": o} for i, o in enumerate(self.jobs)]
         write_text(sweep_dir / JOBS_FILE, json.dumps(jobs, indent=2) + "\n")
+
+
+@contextlib.contextmanager
+def launch_logging(verbose: int):
+    """Below ``verbose=2``, the launchers' per-job lines ("Launching 48 jobs", "#0 : ...") are not shown."""
+    names = ("hydra", "hydra_plugins")
+    levels = {n: logging.getLogger(n).level for n in names}
+    if verbose < 2:
+        for n in names:
+            logging.getLogger(n).setLevel(logging.WARNING)
+    try:
+        yield
+    finally:
+        for n, level in levels.items():
+            logging.getLogger(n).setLevel(level)
 
 
 def _remove_if_only(folder: Path, names: set[str]) -> None:

@@ -1,0 +1,52 @@
+"""depthbench --help is depthbench's own page; every option of every script has a help line."""
+
+from __future__ import annotations
+
+import ast
+import re
+from pathlib import Path
+
+import pytest
+import yaml
+from _support import cli
+
+ROOT = Path(__file__).resolve().parent.parent
+INTERNAL = ("hydra", "gains", "table2", "claims", "suite")
+"""conf/ folders that are not user-facing groups (gains is listed, but its tuned/ sets are internal)."""
+SCRIPTS = ("bench/report/cli.py", "bench/claims/cli.py", "bench/tune/cli.py", "benchmarks/perf.py")
+
+
+@pytest.fixture(scope="module")
+def page(tmp_path_factory) -> str:
+    proc = cli(["--help"], tmp_path_factory.mktemp("help"))
+    return proc.stdout
+
+
+def test_help_lists_every_user_facing_group_and_key_once(page):
+    groups = sorted(p.name for p in (ROOT / "conf").iterdir() if p.is_dir() and p.name not in INTERNAL
+                    and not p.name.startswith("_")) + ["gains"]
+    for group in groups:
+        lines = [line for line in page.splitlines() if re.match(rf"\s+\+?{group}\s", line)]
+        assert len(lines) == 1, f"--help has {len(lines)} lines for the group {group!r}"
+    config = yaml.safe_load((ROOT / "conf" / "config.yaml").read_text())
+    for key in (k for k in config if k not in ("defaults", "hydra")):
+        assert re.search(rf"^\s+{key}\s", page, flags=re.MULTILINE), f"--help has no line for {key!r}"
+
+
+def test_help_hides_internal_groups_and_hydras_stock_page(page):
+    assert "gains/tuned" not in page and "row1_proposed_proposed" not in page
+    assert "powered by Hydra" not in page and "_target_" not in page
+    assert re.search(r"^\s+guidance\s.*alos \| ilos \| los \| proposed", page, flags=re.MULTILINE)
+
+
+def _add_argument_calls(path: Path):
+    for node in ast.walk(ast.parse(path.read_text())):
+        if isinstance(node, ast.Call) and getattr(node.func, "attr", "") == "add_argument":
+            yield node
+
+
+@pytest.mark.parametrize("script", SCRIPTS)
+def test_every_script_option_has_help(script):
+    missing = [ast.unparse(n.args[0]) for n in _add_argument_calls(ROOT / script)
+               if not any(k.arg == "help" for k in n.keywords)]
+    assert missing == [], f"{script}: options without help= {missing}"
