@@ -131,7 +131,8 @@ def file_lines(folder: Path, kind: str = "run") -> list[str]:
         found = sorted(p.name for p in folder.glob(f"{name}*") if p.is_file()) if "." not in name \
             else [name] if (folder / name).is_file() else []
         if found:
-            shown = ", ".join(Path(f).name for f in found)
+            prefix = name.rsplit("/", 1)[0] + "/" if "/" in name else ""
+            shown = ", ".join(prefix + f for f in found)
             lines.append(f"  {shown}: {what}")
     if kind == "sweep":
         jobs = sorted((p for p in folder.iterdir() if p.is_dir() and p.name.isdigit()),
