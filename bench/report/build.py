@@ -9,6 +9,7 @@ import pandas as pd
 
 from bench.report import figures, page, tables
 from bench.report.data import REPORT_DIR, keys_of, load_jobs, results_table
+from bench.report.html import write_html
 from bench.results import write_table, write_text
 
 
@@ -62,4 +63,5 @@ def build_report(folder: str | Path | Sequence[str | Path], out: str | Path | No
     command = command or "depthbench-report " + " ".join(str(f) for f in folders)
     write_text(out / "report.md", page.render(f"Report: {title}", command, jobs, rendered["md"],
                                               written, out))
+    write_html(out / "report.md")
     return out

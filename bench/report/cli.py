@@ -32,6 +32,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--export", default="", metavar="FORMATS",
                         help="also write the results table as mat, h5 or both (comma-separated): "
                              "results.mat, results.h5 in the output folder")
+    parser.add_argument("--open", action="store_true",
+                        help="open the report's self-contained HTML page (report.html) in the web browser")
     args = parser.parse_args(argv)
     formats = [f for f in args.export.split(",") if f]
     if set(formats) - {"mat", "h5"}:
@@ -55,7 +57,11 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     for path in sorted(p for p in out.rglob("*") if p.is_file()):
         print(path)
-    print(f"report: {out / 'report.md'}")
+    print(f"report: {out / 'report.md'} (one file with its figures: {out / 'report.html'})")
+    if args.open:
+        import webbrowser
+
+        webbrowser.open((out / "report.html").resolve().as_uri())
     return 0
 
 

@@ -97,6 +97,8 @@ def methods_section(jobs: Sequence[Job]) -> list[str]:
     """Every method's configured gains (as run) and their documented provenance."""
     lines = ["## Methods, gains and their provenance", ""]
     done: set[tuple[str, str, str]] = set()
+    cited: set[tuple[str, str]] = set()  # each config file's provenance is shown once
+    tuned_cited: set[str] = set()
     for group in METHOD_GROUPS:
         for job in jobs:
             choice = job.choices.get(group, "?")
@@ -112,10 +114,16 @@ def methods_section(jobs: Sequence[Job]) -> list[str]:
                 gains = derived_gains(plant_node, node, job)
                 lines.append(f"Derived in `reset()` on {plant_name} (SI units, angles in rad): {gains}.")
             tuned = tuned_provenance(job) if group != "estimator" else ""
-            if tuned:
+            if tuned and tuned in tuned_cited:
+                lines.append("Tuned gain set (`gains=tuned`); its provenance is given above.")
+            elif tuned:
+                tuned_cited.add(tuned)
                 lines += ["", "Tuned gain set (`gains=tuned`); its provenance:", "", "```text", tuned, "```"]
             notes = provenance(group, choice)
-            if notes:
+            if notes and (group, choice) in cited:
+                lines.append(f"Provenance: `conf/{group}/{choice}.yaml`, quoted above.")
+            elif notes:
+                cited.add((group, choice))
                 lines += ["", f"From `conf/{group}/{choice}.yaml`:", "", "```text", *notes, "```"]
             lines.append("")
     return lines
@@ -167,24 +175,42 @@ def versions_section(jobs: Sequence[Job]) -> list[str]:
     return lines + [""]
 
 
+def verdicts_section(jobs: Sequence[Job]) -> list[str]:
+    """What each verdict that occurs in the jobs means, one line each."""
+    from bench.console import verdict_lines
+
+    verdicts = [str(v) for j in jobs if "verdict" in j.metrics
+                for v in j.metrics.drop_duplicates("run")["verdict"]]
+    env = next((j.config["envelope"] for j in jobs if isinstance(j.config.get("envelope"), dict)), {})
+    lines = verdict_lines(verdicts, float(env.get("max_pitch_deg", 80.0)),
+                          float(env.get("max_depth_error", 50.0)))
+    return ["## Verdicts (per seed)", "", *["- " + " ".join(line.split()) for line in lines], ""]
+
+
 def render(title: str, command: str, jobs: Sequence[Job], table_md: str,
            figures: Sequence[Path], out: Path, linear: bool = True) -> str:
-    """The whole ``report.md`` (``command``: what produced it, quoted on the page)."""
+    """The whole ``report.md`` (``command``: what produced it, quoted on the page).
+
+    The answer first (Table 2, the verdicts in words, the figures), then how it
+    was obtained (linear analysis, setup, each method's gains and provenance,
+    versions).  ``report.html`` beside it is the same page in one file.
+    """
     lines = [f"# {title}", "",
-             f"Built from stored results by `{command}`; the report step simulates nothing.", "",
-             f"Jobs: {len(jobs)}.", ""]
-    lines += setup_section(jobs)
+             f"{len(jobs)} jobs, built from stored results by `{command}` (the report step simulates "
+             "nothing). The same page as one file with its figures: [report.html](report.html).", ""]
     lines += ["## Table 2 (final-window indices)", "",
               "Files: [table.md](table.md), [table.tex](table.tex) (booktabs), [table.csv](table.csv).", "",
               table_md, ""]
-    if linear:
-        lines += linear_section(jobs)
+    lines += verdicts_section(jobs)
     lines += ["## Figures", ""]
     for fig in figures:
         if fig.suffix == ".png":
             rel = fig.relative_to(out)
             pdf = f" ([PDF]({rel.with_suffix('.pdf')}))" if fig.with_suffix(".pdf") in figures else ""
             lines += [f"![{fig.stem}]({rel}){pdf}", ""]
+    if linear:
+        lines += linear_section(jobs)
+    lines += setup_section(jobs)
     lines += methods_section(jobs)
     lines += versions_section(jobs)
     return "\n".join(lines)
