@@ -240,6 +240,24 @@ def test_real_sweep_report(tmp_path):
                  "pitch poles [1/s]", "| remus100 | proposed | proposed | **no** | **no** |"):
         assert part in page, part  # the paper's cascade at tc = 9 s: unstable pitch loop and cascade
     assert (tmp_path / "s" / "report" / "table.md").read_text() == md  # same code in the callback
+    order = [page.index(h) for h in ("## Table 2", "## Verdicts", "## Figures", "## Setup")]
+    assert order == sorted(order)
+    html = (out / "report.html").read_text()
+    assert html.count('src="data:image/png;base64,') == page.count("![") and 'src="fig4_time.png"' not in html
+
+
+def test_the_page_leads_with_the_answer_and_quotes_each_provenance_once(tmp_path):
+    d = tmp_path / "tf"
+    for i, tf in enumerate((6.0, 10.0, 13.0)):
+        write_job(d / str(i), "proposed", "proposed", 30.0 + i, verdict="oscillates", tf=tf,
+                  overrides=(f"guidance.tf={tf:g}",))
+    page = (build_report(d, plots=False) / "report.md").read_text()
+    assert page.index("## Table 2") < page.index("## Verdicts (per seed)") < page.index("## Setup")
+    assert "- oscillates: the final-window depth error exceeds 10% of the step" in page
+    assert page.count("From `conf/guidance/proposed.yaml`:") == 1
+    assert page.count("Provenance: `conf/guidance/proposed.yaml`, quoted above.") == 2
+    html = (d / "report" / "report.html").read_text()
+    assert html.startswith("<!DOCTYPE html>") and "<table>" in html and "<h2>Verdicts (per seed)</h2>" in html
 
 
 def test_matrix_report_draws_heat_maps_with_marked_cells(tmp_path):
