@@ -11,6 +11,7 @@ import argparse
 import sys
 from pathlib import Path
 
+from bench.console import quiet_warnings
 from bench.report.build import build_report
 from bench.report.data import NoResults
 
@@ -35,6 +36,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--open", action="store_true",
                         help="open the report's self-contained HTML page (report.html) in the web browser")
     args = parser.parse_args(argv)
+    quiet_warnings()
     formats = [f for f in args.export.split(",") if f]
     if set(formats) - {"mat", "h5"}:
         parser.error(f"--export {args.export}: choose from mat, h5 (comma-separated)")

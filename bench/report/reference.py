@@ -116,12 +116,15 @@ def replace_folder(source: Path, target: Path) -> None:
 
 def regenerate(names: list[str], reference: Path = REFERENCE) -> None:
     """Run the sweeps ``names`` into a temporary folder and write their reports under ``reference``."""
-    with tempfile.TemporaryDirectory(prefix="depthbench-reference-") as tmp:
+    from bench.console import progress
+
+    with tempfile.TemporaryDirectory(prefix="depthbench-reference-") as tmp, \
+            progress(len(names), "reference sweeps", unit="sweep") as bar:
         for name in names:
             sweep = Path(tmp) / name
             args = [sys.executable, "-m", "bench", *EXPERIMENTS[name], f"results_dir={tmp}",
                     f"hydra.sweep.dir={sweep}"]
-            print(f"running: {command(name)}", flush=True)
+            bar.write(f"running: {command(name)}")
             subprocess.run(args, check=True, cwd=ROOT, stdout=subprocess.DEVNULL)
             out = reference / name
             staging = Path(tmp) / f"{name}-report"
@@ -130,7 +133,8 @@ def regenerate(names: list[str], reference: Path = REFERENCE) -> None:
             if name == "table2":
                 append_claims(staging / "report.md")
             replace_folder(staging, out)
-            print(f"wrote {out}", flush=True)
+            bar.update()
+            bar.write(f"wrote {out}")
 
 
 def append_claims(page: Path, claims: Path = CLAIMS) -> None:

@@ -23,6 +23,7 @@ import argparse
 import sys
 from pathlib import Path
 
+from bench.console import quiet_warnings
 from bench.gains import SINGLE_COST_DIR, TUNED_DIR
 from bench.registry import CONTROLLERS, GUIDANCE
 from bench.tune.driver import (
@@ -117,6 +118,7 @@ def main(argv: list[str] | None = None) -> int:
     writes.add_argument("--no-write", action="store_true",
                         help="tune one pair and print the result; write no file at all")
     args = parser.parse_args(argv)
+    quiet_warnings()
     if not output_folders(parser, args):
         return 2
     command = "depthbench-tune " + " ".join(sys.argv[1:] if argv is None else argv)
