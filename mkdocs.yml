@@ -38,11 +38,13 @@ nav:
   - Home: index.md
   - Results: results.md
   - Using depthbench:
+      - Commands, keys and files: usage.md
       - Reports: report.md
       - Notebooks and export: notebooks.md
       - Scaling out and resuming: scaling.md
       - Usage errors: errors.md
   - Methods and evidence:
+      - What is inside: inside.md
       - Add your own method: plugins.md
       - Claims ledger: claims.md
       - Equal-budget tuning: tuning.md

@@ -172,10 +172,10 @@ def test_closed_loop_smoke_estimator(plant, estimator):
 
 
 def test_readme_quotes_the_shared_gain_rule():
-    """README's "Fair baselines" numbers are what controllers.tuning computes."""
+    """docs/results.md's "Fair baselines" numbers are what controllers.tuning computes."""
     from pathlib import Path
 
-    text = " ".join((Path(__file__).resolve().parents[1] / "README.md").read_text().split())
+    text = " ".join((Path(__file__).resolve().parents[1] / "docs" / "results.md").read_text().split())
     assert f"tc = 9 s ({tuning.target_bandwidth():.3f} rad/s)" in text
     assert f"PD poles at (s + {tuning.rule_frequency('pd'):.3f})^2" in text
     assert f"PID at (s + {tuning.rule_frequency('pid'):.3f})^3" in text

@@ -180,8 +180,8 @@ def test_nothing_cites_files_outside_the_repository():
 
 
 def test_readme_conventions_quote_the_configs():
-    """README's "Conventions and decisions" numbers are the committed configs' values."""
-    text = " ".join((ROOT / "README.md").read_text().split())
+    """docs/inside.md's "Conventions and decisions" numbers are the committed configs' values."""
+    text = " ".join((ROOT / "docs" / "inside.md").read_text().split())
     remus = yaml.safe_load((CONF / "plant" / "remus100.yaml").read_text())["params"]
     noisy = yaml.safe_load((CONF / "sensors" / "noisy.yaml").read_text())
     ballast = yaml.safe_load((CONF / "disturbance" / "ballast.yaml").read_text())

@@ -1,4 +1,4 @@
-"""The README's "What is inside" table lists exactly the modules and sub-packages in the tree."""
+"""The package table of docs/inside.md ("What is inside") lists exactly the modules and sub-packages."""
 
 from __future__ import annotations
 
@@ -12,9 +12,9 @@ PACKAGES = ("plants", "estimators", "guidance", "controllers", "bench", "benchma
 
 
 def table_rows() -> dict[str, str]:
-    """``package -> holds`` cells of the README's package table."""
-    text = ROOT.joinpath("README.md").read_text()
-    section = text.split("## What is inside", 1)[1].split("\n## ", 1)[0]
+    """``package -> holds`` cells of the package table of ``docs/inside.md`` (before its first section)."""
+    text = ROOT.joinpath("docs", "inside.md").read_text()
+    section = text.split("\n## ", 1)[0]
     return dict(re.findall(r"^\| `([\w-]+)/` \| (.*) \|$", section, flags=re.MULTILINE))
 
 
@@ -36,7 +36,7 @@ def named(package: str, cell: str) -> set[str]:
 @pytest.mark.parametrize("package", PACKAGES)
 def test_package_table_lists_every_module(package):
     rows = table_rows()
-    assert package in rows, f"README's package table has no row for {package}/"
+    assert package in rows, f"docs/inside.md's package table has no row for {package}/"
     listed, present = named(package, rows[package]), modules(package)
-    assert sorted(present - listed) == [], f"modules of {package}/ missing from the README table"
-    assert sorted(listed - present) == [], f"README table names files {package}/ does not have"
+    assert sorted(present - listed) == [], f"modules of {package}/ missing from the docs/inside.md table"
+    assert sorted(listed - present) == [], f"docs/inside.md's table names files {package}/ does not have"

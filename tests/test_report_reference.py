@@ -1,18 +1,29 @@
-"""The README's result tables are the committed reference reports' (results/reference/<name>/)."""
+"""docs/results.md's tables and the README's headline are the committed reference reports'
+(results/reference/<name>/)."""
 
 from __future__ import annotations
 
 import pandas as pd
 
-from bench.report.reference import EXPERIMENTS, README, REFERENCE, marker, readme_block, sync_readme
+from bench.report.reference import (
+    EXPERIMENTS,
+    README,
+    REFERENCE,
+    RESULTS_PAGE,
+    marker,
+    readme_block,
+    sync_readme,
+    sync_results_page,
+)
 from bench.report.tables import summary
 
 
-def test_readme_tables_match_the_committed_results():
-    text = README.read_text()
-    assert sync_readme(text) == text, (
-        "README's generated tables disagree with results/reference/: run python -m bench.report.reference "
-        "--readme-only (or the whole command to rerun the sweeps)")
+def test_generated_pages_match_the_committed_results():
+    for path, sync in ((RESULTS_PAGE, sync_results_page), (README, sync_readme)):
+        text = path.read_text()
+        assert sync(text) == text, (
+            f"{path.name}'s generated blocks disagree with results/reference/: run python -m "
+            "bench.report.reference --readme-only (or the whole command to rerun the sweeps)")
 
 
 def test_every_reference_is_committed_with_its_report():
@@ -34,8 +45,11 @@ def test_a_changed_result_breaks_the_sync(tmp_path):
             sel = (results["signal"] == "depth") & (results["metric"] == "AAE")
             results.loc[sel, "value"] *= 2.0
         results.to_parquet(tmp_path / name / "results.parquet")
-    text = README.read_text()
-    changed = sync_readme(text, reference=tmp_path)
+    text = RESULTS_PAGE.read_text()
+    changed = sync_results_page(text, reference=tmp_path)
     assert changed != text
     old, new = marker("table2").search(text).group(2), marker("table2").search(changed).group(2)
     assert old != new and summary(results)["depth AAE mean"].notna().any()
+    readme = README.read_text()
+    headline = marker("headline").search(sync_readme(readme, reference=tmp_path)).group(2)
+    assert headline != marker("headline").search(readme).group(2)

@@ -319,13 +319,14 @@ def test_docs_numbers_come_from_the_committed_tables():
 
 
 def test_readme_tuning_numbers_come_from_the_code():
-    """The README's tuning section quotes the budget, the set count and the tuning scenario: they
+    """docs/usage.md's tuning section quotes the budget, the set count and the tuning scenario: they
     must be what the code and the committed configs say."""
     from bench.tune.search import BUDGET, TUNING_SEEDS
 
     root = Path(__file__).resolve().parents[1]
-    readme = (root / "README.md").read_text()
-    section = readme[readme.index("## Equal-budget tuning"):readme.index("## Performance")]
+    usage = (root / "docs" / "usage.md").read_text()
+    section = usage[usage.index("## Equal-budget tuning"):]
+    section = section[:section.find("\n## ", 3) if "\n## " in section[3:] else len(section)]
     scenario = yaml.safe_load((root / "conf" / "scenario" / "tuning_step.yaml").read_text())
     ballast = yaml.safe_load((root / "conf" / "disturbance" / "ballast_tuning.yaml").read_text())
     n_sets = len(list(TUNED_DIR.glob("*/*.yaml")))

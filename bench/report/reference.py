@@ -1,12 +1,14 @@
-"""The committed reference reports and the README tables generated from them.
+"""The committed reference reports and the pages generated from them.
 
 ``python -m bench.report.reference`` runs every sweep of :data:`EXPERIMENTS`
 into a temporary folder, writes each report to ``results/reference/<name>/``
-and rewrites the README's blocks between ``<!-- report:<name> -->`` and
-``<!-- /report:<name> -->`` from the stored ``results.parquet``.
-``--readme-only`` skips the sweeps and only regenerates the README blocks
-from the committed files; ``tests/test_report_reference.py`` fails when the
-README and the committed results disagree.
+and rewrites the generated blocks (between ``<!-- report:<name> -->`` and
+``<!-- /report:<name> -->``) from the stored ``results.parquet``: the result
+tables and pole tables of ``docs/results.md`` (:func:`sync_results_page`) and
+the three-line headline finding of the README (:func:`sync_readme`).
+``--readme-only`` skips the sweeps and only regenerates the blocks from the
+committed files; ``tests/test_report_reference.py`` fails when a page and the
+committed results disagree.
 """
 
 from __future__ import annotations
@@ -22,13 +24,14 @@ from pathlib import Path
 import pandas as pd
 
 from bench.report.build import build_report
-from bench.report.data import keys_of
-from bench.report.tables import plant_grid, summary, to_markdown
+from bench.report.data import keys_of, load_paper_values
+from bench.report.tables import PAPER_SOURCE, fmt_number, plant_grid, summary, to_markdown
 from bench.results import write_text
 
 ROOT = Path(__file__).resolve().parents[2]
 REFERENCE = ROOT / "results" / "reference"
 README = ROOT / "README.md"
+RESULTS_PAGE = ROOT / "docs" / "results.md"
 
 def builtin_matrix(group: str) -> str:
     """The built-in matrix members of ``group``, comma-separated.
@@ -59,14 +62,14 @@ CLAIMS = REFERENCE / "claims" / "claims.json"
 
 
 def linear_block() -> str:
-    """The README's pole tables (``python -m bench.linear``), computed from the configured gains."""
+    """The pole tables of ``docs/results.md`` (``python -m bench.linear``), from the configured gains."""
     from bench.linear import pole_table
 
     return "```text" + "".join(pole_table(name) for name in ("remus100", "qu_prototype")) + "\n```\n"
 
 
 def readme_block(name: str, results: pd.DataFrame) -> str:
-    """The README's generated Markdown for reference ``name`` from its ``results.parquet``."""
+    """The generated Markdown (``docs/results.md``) of reference ``name`` from its ``results.parquet``."""
     table = summary(results)
     keys = keys_of(results)
     if name.startswith("matrix"):
@@ -82,19 +85,50 @@ def marker(name: str) -> re.Pattern[str]:
     return re.compile(rf"(<!-- report:{name} -->\n)(.*?)(<!-- /report:{name} -->)", re.S)
 
 
-def sync_readme(text: str, reference: Path = REFERENCE) -> str:
-    """``text`` (the README) with every reference block regenerated from ``reference``."""
-    for name in EXPERIMENTS:
+def _sync(text: str, blocks: dict[str, str], where: str) -> str:
+    for name, block in blocks.items():
         pattern = marker(name)
         if not pattern.search(text):
-            raise ValueError(f"README has no block <!-- report:{name} --> ... <!-- /report:{name} -->")
-        block = readme_block(name, pd.read_parquet(reference / name / "results.parquet"))
+            raise ValueError(f"{where} has no block <!-- report:{name} --> ... <!-- /report:{name} -->")
         text = pattern.sub(lambda m, b=block: m.group(1) + b + m.group(3), text)
-    pattern = marker("linear")
-    if not pattern.search(text):
-        raise ValueError("README has no block <!-- report:linear --> ... <!-- /report:linear -->")
-    block = linear_block()
-    return pattern.sub(lambda m: m.group(1) + block + m.group(3), text)
+    return text
+
+
+def sync_results_page(text: str, reference: Path = REFERENCE) -> str:
+    """``text`` (``docs/results.md``) with every reference table and the pole tables regenerated."""
+    blocks = {name: readme_block(name, pd.read_parquet(reference / name / "results.parquet"))
+              for name in EXPERIMENTS}
+    return _sync(text, {**blocks, "linear": linear_block()}, "docs/results.md")
+
+
+def headline_block(reference: Path = REFERENCE) -> str:
+    """The README's three-line finding, from the committed Table 2 results on REMUS 100."""
+    table = summary(pd.read_parquet(reference / "table2" / "results.parquet"))
+    sim = table[(table["source"] != PAPER_SOURCE) & (table["_plant"] == "remus100")]
+
+    def row(gains: str, guidance: str = "proposed", controller: str = "proposed") -> pd.Series:
+        sel = sim[(sim["gains"] == gains) & (sim["guidance"] == guidance) & (sim["controller"] == controller)]
+        return sel.iloc[0]
+
+    paper = load_paper_values()["rows"][0]["values"]["depth AAE"]
+    cascade, tuned = row("paper"), row("tuned")
+    best = sim[sim["gains"] == "tuned"].sort_values("depth AAE mean").iloc[0]
+    verb = "converges" if cascade["converged"] == cascade["runs"] else "does not converge"
+    return (f"- With its published gains, the paper's cascade {verb} on the REMUS 100 model: depth AAE "
+            f"{fmt_number(cascade['depth AAE mean'])} cm ({cascade['verdicts']}) against the {paper:g} cm "
+            "the paper measured on its own vehicle ([why](docs/results.md)).\n"
+            f"- Tuned by the same procedure and budget as every other method (`gains=tuned`), it reaches "
+            f"{fmt_number(tuned['depth AAE mean'])} cm ({tuned['verdicts']}); the lowest depth AAE of the "
+            f"tuned Table 2 rows is {best['guidance']} + {best['controller']}, "
+            f"{fmt_number(best['depth AAE mean'])} cm ([Table 2](docs/results.md), "
+            "[report](results/reference/table2/report.md)).\n"
+            "- Each of the paper's claims, checked with statistics: the "
+            "[claims ledger](results/reference/claims/claims.md) ([how](docs/claims.md)).\n")
+
+
+def sync_readme(text: str, reference: Path = REFERENCE) -> str:
+    """``text`` (the README) with its headline block regenerated from ``reference``."""
+    return _sync(text, {"headline": headline_block(reference)}, "README")
 
 
 def command(name: str) -> str:
@@ -154,20 +188,22 @@ def main(argv: list[str] | None = None) -> int:
                                      description=__doc__.split("\n\n")[0])
     parser.add_argument("names", nargs="*", help=f"references to rerun (default all: {list(EXPERIMENTS)})")
     parser.add_argument("--readme-only", action="store_true",
-                        help="only regenerate the README blocks from the committed results")
+                        help="only regenerate the generated blocks (docs/results.md, README) from the "
+                             "committed results")
     args = parser.parse_args(argv)
     unknown = [n for n in args.names if n not in EXPERIMENTS]
     if unknown:
         parser.error(f"unknown reference {unknown[0]!r}; valid ones are {list(EXPERIMENTS)}")
     if not args.readme_only:
         regenerate(args.names or list(EXPERIMENTS))
-    text = README.read_text()
-    new = sync_readme(text)
-    if new != text:
-        write_text(README, new)
-        print(f"updated {README}")
-    else:
-        print(f"{README} already agrees with {REFERENCE}")
+    for path, sync in ((RESULTS_PAGE, sync_results_page), (README, sync_readme)):
+        text = path.read_text()
+        new = sync(text)
+        if new != text:
+            write_text(path, new)
+            print(f"updated {path}")
+        else:
+            print(f"{path} already agrees with {REFERENCE}")
     return 0
 
 
