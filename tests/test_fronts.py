@@ -213,3 +213,58 @@ def test_report_of_a_constructed_front(tmp_path):
 
 def test_committed_front_files_are_where_the_selection_looks():
     assert FRONTS_DIR == Path(__file__).resolve().parents[1] / "conf" / "gains" / "fronts"
+
+
+REPORT_TABLES = ("status", "matched_remus100", "matched_qu_prototype", "hypervolume", "edges", "timing")
+
+
+def test_committed_report_is_the_committed_fronts_report(tmp_path):
+    """results/reference/fronts/ is what python -m bench.report.fronts makes of conf/gains/fronts/ now."""
+    from bench.report.fronts import OUT, write_report
+
+    root = Path(__file__).resolve().parents[1]
+    md = write_report(FRONTS_DIR, tmp_path)
+    for name in REPORT_TABLES:
+        assert (root / OUT / f"{name}.md").read_text() == md[name] + "\n", name
+
+
+@pytest.mark.parametrize("name", REPORT_TABLES)
+def test_docs_hold_the_fronts_tables(name):
+    from bench.report.fronts import OUT
+
+    root = Path(__file__).resolve().parents[1]
+    docs = (root / "docs" / "tuning.md").read_text()
+    table = (root / OUT / f"{name}.md").read_text().strip()
+    assert f"<!-- fronts:{name} -->\n{table}\n<!-- /fronts:{name} -->" in docs
+
+
+def test_update_docs_replaces_only_between_markers_and_is_idempotent(tmp_path):
+    from bench.report.fronts import update_docs
+
+    doc = tmp_path / "d.md"
+    doc.write_text("a\n<!-- fronts:t -->\n<!-- /fronts:t -->\nb\n"
+                   "<!-- fronts:u -->\nold\n<!-- /fronts:u -->\n")
+    assert update_docs(doc, {"t": "| x |", "u": "new", "v": "none"}) == ["t", "u"]
+    once = doc.read_text()
+    assert once == ("a\n<!-- fronts:t -->\n| x |\n<!-- /fronts:t -->\nb\n"
+                    "<!-- fronts:u -->\nnew\n<!-- /fronts:u -->\n")
+    update_docs(doc, {"t": "| x |", "u": "new"})
+    assert doc.read_text() == once
+
+
+def test_a_frozen_front_point_is_reproduced():
+    """The tuning objectives recorded for a front point are what the current engine gives (5 digits)."""
+    from bench.tune.objectives import SIGNALS, tuning_scores
+    from bench.tune.search import TUNING_SCENARIO, Problem
+
+    front = load_front(front_path("remus100", "proposed", "pd"))
+    point = front["points"][len(front["points"]) // 2]
+    problem = Problem.from_config("remus100", "proposed", "pd", TUNING_SCENARIO)
+    values = {g: {k: np.array([v]) for k, v in point[g].items()} for g in ("guidance", "controller")}
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        scores = problem.run(values, 1, tuning_scores, SIGNALS)[0]
+    f = scores[:, :2].mean(axis=0)
+    assert float(f"{f[0]:.5g}") == point["tuning"]["f1_depth_aae_cm"]
+    assert float(f"{f[1]:.5g}") == point["tuning"]["f2_slew_deg_s"]
+    assert scores[:, 2].sum() == 0.0 == point["tuning"]["violation"]
