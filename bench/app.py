@@ -145,7 +145,7 @@ def report_replay(cfg: DictConfig, traj, plant, out: Path) -> None:
     print(table.to_string(index=False, float_format=lambda v: f"{v:.3g}"))
     print("order_smooth: over the stretch before w or q first changes sign, where the model is smooth\n"
           "and RK4 shows its fourth order. Over the whole run the order is irregular: w|w| and q|q|\n"
-          "have a discontinuous second derivative at zero (see README, 'Numerics').")
+          "have a discontinuous second derivative at zero (see docs/inside.md, 'Numerics').")
 
 
 def print_summary(table: pd.DataFrame, label: str, summary: pd.DataFrame | None = None) -> None:
