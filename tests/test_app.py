@@ -93,7 +93,7 @@ def test_cli_sweep_combined_table_and_failed_job(tmp_path, capsys):
 
     folder = tmp_path / "sweep"
     args = ["-m", "controller=pd", "controller._target_=_faulty.FaultyPD", "+controller.faults=none,raise:0",
-            "seeds=3", *SHORT, f"hydra.sweep.dir={folder}"]
+            "seeds=3", "verbose=1", *SHORT, f"hydra.sweep.dir={folder}"]
     main(args)  # in this process (tests/ is on the path, for _faulty)
     out = capsys.readouterr().out
     assert "verdicts (per seed):" in out and "error: the job failed" in out
