@@ -65,7 +65,7 @@ def build(cfg: DictConfig) -> dict[str, Any]:
 
 
 def execute(parts: dict[str, Any], seeds, h: float = 0.05, log_every: int = 1, log: str = "all",
-            population: Any = None):
+            population: Any = None, log_dtype: str = "float64"):
     """Simulate built parts and score them: returns ``(trajectory, compute_metrics(trajectory))``.
 
     ``log="metrics"`` keeps only the signals the indices need (large batches).
@@ -85,7 +85,7 @@ def execute(parts: dict[str, Any], seeds, h: float = 0.05, log_every: int = 1, l
     traj = simulate(
         parts["plant"], parts["guidance"], parts["controller"], parts["estimator"],
         parts["scenario"], sensors=parts["sensors"], disturbance=parts["disturbance"],
-        seeds=seeds, h=h, log_every=log_every, envelope=parts["envelope"], log=log,
+        seeds=seeds, h=h, log_every=log_every, envelope=parts["envelope"], log=log, log_dtype=log_dtype,
         labels={"gains": parts.get("gains", "paper")},
     )
     traj.meta["gains"] = traj.meta["labels"]["gains"]
@@ -162,9 +162,11 @@ def run(
     batch = check_top_level(cfg)
     parts = build(cfg)
     parts.update(objects)
-    check_parts(parts, batch=batch, h=float(cfg.h))
+    check_parts(parts, batch=batch, h=float(cfg.h), log=str(cfg.log), log_every=int(cfg.log_every),
+                log_dtype=str(cfg.log_dtype))
     pop = population if population is not None else cfg.get("population")
-    return execute(parts, seeds=seed_list, h=cfg.h, log_every=cfg.log_every, log=cfg.log, population=pop)
+    return execute(parts, seeds=seed_list, h=cfg.h, log_every=cfg.log_every, log=cfg.log, population=pop,
+                   log_dtype=str(cfg.log_dtype))
 
 
 def resolved_yaml(cfg: DictConfig) -> str:

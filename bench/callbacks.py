@@ -12,7 +12,7 @@ from hydra.experimental.callback import Callback
 from omegaconf import DictConfig
 
 from bench.console import closing_note
-from bench.jobstore import finished_jobs
+from bench.jobstore import finished_jobs, note_write_error, unlock_sweep
 from bench.metrics import headline_table, summarise
 from bench.results import write_table, write_text
 from bench.trajectory import Trajectory
@@ -64,6 +64,14 @@ class AggregateSweep(Callback):
 
     def on_multirun_end(self, config: DictConfig, **_kwargs: Any) -> None:
         sweep_dir = Path(config.hydra.sweep.dir)
+        try:
+            self._aggregate(config, sweep_dir)
+        except OSError as exc:  # Hydra turns a callback's exception into a warning: recorded instead
+            print(f"sweep {sweep_dir}: {note_write_error('the sweep tables could not be written', exc)}")
+        finally:
+            unlock_sweep(sweep_dir)  # taken by depthbench's sweeper: the folder is free again
+
+    def _aggregate(self, config: DictConfig, sweep_dir: Path) -> None:
         jobs = job_dirs(sweep_dir)
         table = concat_metrics(jobs)
         if table.empty:

@@ -11,7 +11,7 @@ import yaml
 from _support import cli
 
 ROOT = Path(__file__).resolve().parent.parent
-INTERNAL = ("hydra", "gains", "table2", "claims", "suite")
+INTERNAL = ("hydra", "gains", "table2", "claims", "suite", "vehicles")
 """conf/ folders that are not user-facing groups (gains is listed, but its tuned/ sets are internal)."""
 SCRIPTS = ("bench/report/cli.py", "bench/claims/cli.py", "bench/tune/cli.py", "benchmarks/perf.py")
 

@@ -22,6 +22,7 @@ template: |
     disturbance    ballast-water disturbance (now: ${hydra:runtime.choices.disturbance}): ${depthbench.options:disturbance}
     sensors        sensor noise (now: ${hydra:runtime.choices.sensors}): ${depthbench.options:sensors}
     gains          gain set (now: ${hydra:runtime.choices.gains}): paper (documented defaults) | tuned (docs/tuning.md)
+    population     members (vehicle x scenario) to run, docs/populations.md (now: ${hydra:runtime.choices.population}): ${depthbench.options:population}
     +experiment    a predefined sweep, with -m: ${depthbench.options:experiment}
 
   Keys: key=value (now: the current value)
@@ -29,6 +30,7 @@ template: |
     h              control period in s (now: ${h})
     log            signals kept: all | metrics (what the indices need, less memory) | none (now: ${log})
     log_every      keep every n-th control instant (now: ${log_every})
+    log_dtype      storage type of the logs: float64 | float32, half the memory (now: ${log_dtype})
     verbose        console: 0 headline table, verdicts, files | 1 adds each job's indices | 2 adds logs (now: ${verbose})
     plot           a run's figure.png and a sweep's sweep_figure.png (now: ${plot})
     report_figures the sweep report's figures (now: ${report_figures})
