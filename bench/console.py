@@ -129,7 +129,7 @@ def file_lines(folder: Path, kind: str = "run") -> list[str]:
     lines = []
     for name, what in entries:
         found = sorted(p.name for p in folder.glob(f"{name}*") if p.is_file()) if "." not in name \
-            else [name] if (folder / name).is_file() else []
+            else [Path(name).name] if (folder / name).is_file() else []
         if found:
             prefix = name.rsplit("/", 1)[0] + "/" if "/" in name else ""
             shown = ", ".join(prefix + f for f in found)
