@@ -11,7 +11,8 @@ import pandas as pd
 from hydra.experimental.callback import Callback
 from omegaconf import DictConfig
 
-from bench.jobstore import finished_jobs
+from bench.console import closing_note
+from bench.jobstore import finished_jobs, note_write_error, unlock_sweep
 from bench.metrics import headline_table, summarise
 from bench.results import write_table, write_text
 from bench.trajectory import Trajectory
@@ -63,6 +64,14 @@ class AggregateSweep(Callback):
 
     def on_multirun_end(self, config: DictConfig, **_kwargs: Any) -> None:
         sweep_dir = Path(config.hydra.sweep.dir)
+        try:
+            self._aggregate(config, sweep_dir)
+        except OSError as exc:  # Hydra turns a callback's exception into a warning: recorded instead
+            print(f"sweep {sweep_dir}: {note_write_error('the sweep tables could not be written', exc)}")
+        finally:
+            unlock_sweep(sweep_dir)  # taken by depthbench's sweeper: the folder is free again
+
+    def _aggregate(self, config: DictConfig, sweep_dir: Path) -> None:
         jobs = job_dirs(sweep_dir)
         table = concat_metrics(jobs)
         if table.empty:
@@ -74,8 +83,10 @@ class AggregateSweep(Callback):
         write_table(wide, sweep_dir / "sweep_table")
         text = wide.to_string(index=False)
         write_text(sweep_dir / "sweep_table.txt", text + "\n")
-        print("\ncombined sweep table (mean ± std over seeds, final window):")
-        print(text)
+        verbose = int(config.get("verbose", 0))
+        if verbose >= 2:
+            print("\ncombined sweep table (mean ± std over seeds, final window):")
+            print(text)
         if config.get("plot", True):
             previews = [t for t in map(load_preview, jobs) if t is not None]
             if previews:
@@ -86,7 +97,9 @@ class AggregateSweep(Callback):
         from bench.report import build_report
 
         report = build_report(sweep_dir, plots=bool(config.get("report_figures", True)))
-        print(f"\nsweep results written to {sweep_dir}; report: {report / 'report.md'}")
+        envelope = (float(config.envelope.max_pitch_deg), float(config.envelope.max_depth_error))
+        print("\n" + closing_note(sweep_dir, "sweep", envelope))
+        print(f"report: {report / 'report.md'}")
 
 
 def _job_key(job_dir: Path) -> tuple[int, str]:

@@ -326,6 +326,26 @@ CATALOGUE = [
     ("controller.file=not_increasing.csv", r"controller.file: .*column 't' must be strictly increasing"),
     ("controller.file=short.csv", r"controller.file: replay file .* ends at t = 10 s, before the run's last"),
     ("controller.file=empty.csv", r"controller.file: replay file .* is empty"),
+    # sizes: the memory a job needs, decimation and floating point
+    ("controller.tc=1e-300", r"controller: a parameter is too small or too large for floating point "
+                             r"\(ZeroDivisionError in reset: float division by zero\)"),
+    ("log_every=100000", r"log_every=100000: no logged instant falls in the scoring window \[60, 120\) s "
+                         r"\(the last is t = 0 s\), so nothing could be scored; use log_every <= 2399"),
+    ("seeds=100000000", r"seeds=100000000, .*log=all \(26 signals\), log_every=1, log_dtype=float64: the job "
+                        r"needs 50.6 TiB .*of memory available; use log=metrics \(17.5 TiB\), "
+                        r"log_dtype=float32 \(27.9 TiB\), at most \d+ seeds per job"),
+    ("scenario.duration=1e9", r"scenario.duration=1e\+09 s at h=0.05 s \(20000000000 instants\).* needs "
+                              r"[\d.]+ TiB \([\d.]+ TiB of logs, 1.7 TiB of time grid\).*; "
+                              r"shorten scenario.duration"),
+    ("log_dtype=float16",
+     r"log_dtype='float16' is not a valid choice; valid ones are \['float64', 'float32'\]"),
+    # data is data: the _target_ allowlist (bench/targets.py), names that are not file names
+    ("envelope._target_=builtins.open", r"envelope._target_='builtins.open' is not allowed: .*"
+                                        r"valid ones here are \['bench.envelope.Envelope'\]"),
+    ("controller._target_=os.system",
+     r"controller._target_='os.system' is not allowed: .*'controllers.adrc.ADRC'"),
+    ("gains=tuned plant.params.name=../../..",
+     r"gains=tuned: plant.params.name='../../..' is not a plain name"),
 ]
 """``(command-line arguments, expected message)``: the catalogue of ``docs/errors.md``."""
 
@@ -411,7 +431,7 @@ def test_a_good_run_still_runs_after_the_check(tmp_path, monkeypatch, capsys):
     main(["seeds=1", "scenario.duration=2", "scenario.final_window=1", "disturbance=none", "plot=false",
           f"results_dir={tmp_path}"])
     run = next((tmp_path / "runs").iterdir())
-    assert (run / "done.json").exists() and "results written to" in capsys.readouterr().out
+    assert (run / "done.json").exists() and "files in" in capsys.readouterr().out
 
 
 @pytest.mark.parametrize("overrides, seeds, match", [
@@ -459,3 +479,103 @@ def test_the_checks_agree_with_the_simulation():
 
     assert set(NEEDED_SIGNALS) == set(METRIC_SIGNALS)  # status rows exactly when these are missing
     assert set(LOG_CHOICES) == set(LOG_PRESETS)
+
+
+# --------------------------------------------------------------------------------------
+# the memory estimate (bench/memory.py)
+# --------------------------------------------------------------------------------------
+def test_the_log_estimate_is_the_simulation_store():
+    """The logs part of the estimate is what ``simulate`` allocates (26 signals of the default cascade)."""
+    from bench.api import build, compose_config
+    from bench.memory import SCORING_COPIES, job_bytes, signal_names
+
+    parts = build(compose_config(["scenario.duration=4", "scenario.final_window=2"]))
+    names = signal_names(parts, "all")
+    traj = simulate(parts["plant"], parts["guidance"], parts["controller"], parts["estimator"],
+                    parts["scenario"], seeds=3, log_every=2)
+    assert sorted(names) == sorted(traj.signals) and len(names) == 26
+    stored = sum(v.nbytes for v in traj.signals.values())
+    assert stored == 26 * 40 * 3 * 8  # 80 instants, every 2nd logged
+    logs, grid = job_bytes(len(names), 3, 80, 2, 8)
+    assert logs == stored + SCORING_COPIES * 40 * 3 * 8 and grid == 96 * 80
+
+
+def test_memory_problem_gives_the_numbers_and_the_remedies():
+    from bench.api import build, compose_config
+    from bench.memory import memory_problem
+
+    parts = build(compose_config())
+    gib = 1024 ** 3
+    assert memory_problem(parts, 10, 0.05, "all", 1, "float64", available=gib) is None
+    # 1000 seeds x 2400 instants x (26 x 8 + 24) bytes = 556.8e6 bytes = 531.0 MiB
+    text = memory_problem(parts, 1000, 0.05, "all", 1, "float64", available=256 * 1024 ** 2)
+    assert text == ("seeds=1000, scenario.duration=120 s at h=0.05 s (2400 instants), log=all (26 signals), "
+                    "log_every=1, log_dtype=float64: the job needs 531.2 MiB (531.0 MiB of logs, "
+                    "225.0 KiB of time grid), more than the 256.0 MiB of memory available; "
+                    "use log=metrics (183.3 MiB), log_dtype=float32 (293.2 MiB), log_every=3 (177.2 MiB), "
+                    "at most 481 seeds per job")
+
+
+def test_a_binary_claims_file_is_a_usage_error(tmp_path, capsys):
+    from bench.claims import cli
+
+    path = tmp_path / "claims.yaml"
+    path.write_bytes(b"claims:\n\xff\xfe\x00binary")
+    assert cli.main([str(path), "--out", str(tmp_path / "out")]) == 2
+    err = [line for line in capsys.readouterr().err.splitlines() if "error" in line]
+    assert err == [f"depthbench-claims: error: {path}: not a text file (byte 8 is not UTF-8); a claims file "
+                   "is YAML text (docs/claims.md)"]
+    assert not (tmp_path / "out").exists()
+
+
+@pytest.mark.usefixtures("restore_logging")
+@pytest.mark.parametrize("multirun", [False, True])
+def test_an_empty_results_dir_is_refused(tmp_path, monkeypatch, capsys, multirun):
+    """``results_dir=`` would write to ``/runs`` or ``/multirun`` at the file system's root."""
+    from bench.app import main
+
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.delenv("HYDRA_FULL_ERROR", raising=False)
+    with pytest.raises(SystemExit) as info:
+        main([*(["-m", "guidance=los,alos"] if multirun else []), "results_dir=", "seeds=1"])
+    assert info.value.code == 2
+    assert capsys.readouterr().err.strip().splitlines()[-1] == (
+        "depthbench: error: results_dir is empty: give a folder (an empty one would write to the file "
+        "system's root, /runs or /multirun)")
+    assert not Path("/runs").exists() and not Path("/multirun").exists()
+
+
+@pytest.mark.usefixtures("restore_logging")
+def test_a_launcher_with_no_workers_is_refused(tmp_path, monkeypatch, capsys):
+    pytest.importorskip("hydra_plugins.hydra_joblib_launcher")
+    from bench.app import main
+
+    monkeypatch.chdir(tmp_path)
+    with pytest.raises(SystemExit) as info:
+        main(["-m", "guidance=los,alos", "seeds=1", "hydra/launcher=joblib", "hydra.launcher.n_jobs=0",
+              f"hydra.sweep.dir={tmp_path / 'sweep'}"])
+    assert info.value.code == 2
+    assert capsys.readouterr().err.strip().splitlines()[-1] == (
+        "depthbench: error: hydra.launcher.n_jobs must be a non-zero integer (the number of parallel jobs; "
+        "-1 = one per core), got 0")
+    assert not (tmp_path / "sweep").exists()
+
+
+PERF_DURATION = ("argument --duration: a finite number of seconds >= 0.2 expected (the half-length run's "
+                 "scoring window, a quarter of it, must hold one control period h = 0.05 s), got ")
+
+
+@pytest.mark.parametrize("args, message", [
+    (["--duration", "inf"], PERF_DURATION + "'inf'"),
+    (["--duration", "0.001"], PERF_DURATION + "'0.001'"),
+    (["--json", "{tmp}"], "argument --json: '{tmp}' is a folder; give a file name such as '{tmp}/perf.json'"),
+    (["--json", "{tmp}/no/such/x.json"], "argument --json: folder '{tmp}/no/such' does not exist"),
+])
+def test_perf_arguments_are_checked_before_measuring(tmp_path, capsys, args, message):
+    from benchmarks.perf import main
+
+    with pytest.raises(SystemExit) as info:
+        main([a.format(tmp=tmp_path) for a in args])
+    assert info.value.code == 2
+    assert capsys.readouterr().err.strip().splitlines() == [
+        "depthbench-perf: error: " + message.format(tmp=tmp_path)]

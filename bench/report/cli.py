@@ -11,6 +11,7 @@ import argparse
 import sys
 from pathlib import Path
 
+from bench.console import quiet_warnings
 from bench.report.build import build_report
 from bench.report.data import NoResults
 
@@ -36,7 +37,10 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--export", default="", metavar="FORMATS",
                         help="also write the results table as mat, h5 or both (comma-separated): "
                              "results.mat, results.h5 in the output folder")
+    parser.add_argument("--open", action="store_true",
+                        help="open the report's self-contained HTML page (report.html) in the web browser")
     args = parser.parse_args(argv)
+    quiet_warnings()
     formats = [f for f in args.export.split(",") if f]
     if set(formats) - {"mat", "h5"}:
         parser.error(f"--export {args.export}: choose from mat, h5 (comma-separated)")
@@ -71,7 +75,11 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     for path in sorted(p for p in out.rglob("*") if p.is_file()):
         print(path)
-    print(f"report: {out / 'report.md'}")
+    print(f"report: {out / 'report.md'} (one file with its figures: {out / 'report.html'})")
+    if args.open:
+        import webbrowser
+
+        webbrowser.open((out / "report.html").resolve().as_uri())
     return 0
 
 
