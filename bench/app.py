@@ -27,10 +27,25 @@ from omegaconf import DictConfig
 
 from bench.api import build, compose_config, execute, resolved_yaml
 from bench.config_check import ConfigError, check_config, check_output_folder
-from bench.jobstore import MARKER, is_finished, job_key, publish, staging, withdraw
+from bench.console import closing_note, quiet_warnings
+from bench.helptext import register_resolver
+from bench.jobstore import (
+    MARKER,
+    STAGING_PREFIX,
+    WRITE_ERRORS,
+    config_hash,
+    job_key,
+    note_write_error,
+    publish,
+    staging,
+    sweep_label,
+    why_recompute,
+    withdraw,
+)
 from bench.metrics import summarise
 from bench.registry import PluginError, load_all
 from bench.results import write_table, write_text, write_versions
+from bench.tables import summary_text
 
 log = logging.getLogger("depthbench")
 
@@ -41,7 +56,12 @@ BAND_SIGNALS = ("z", "z_ref", "theta", "theta_ref", "delta_s", "guidance.alpha_h
 
 
 def job_label(hc) -> str:
-    """The job's override string (``default`` for a plain run)."""
+    """The job's override string (``default`` for a plain run); in a sweep, the unique label its
+    sweeper recorded (``jobs.json``: ``-m seeds=2,3`` gives ``seeds=2`` and ``seeds=3``)."""
+    if hc.mode == RunMode.MULTIRUN:
+        label = sweep_label(Path(hc.sweep.dir), int(hc.job.num))
+        if label is not None:
+            return label
     return hc.job.override_dirname or "default"
 
 
@@ -55,7 +75,8 @@ def run_job(cfg: DictConfig, out: Path, label: str) -> tuple[pd.DataFrame, pd.Da
     write_text(out / "config_resolved.yaml", resolved_yaml(cfg))
     write_versions(out / "versions.json")
     traj, table = execute(parts, seeds=range(int(cfg.seeds)), h=float(cfg.h),
-                          log_every=int(cfg.log_every), log=str(cfg.log), population=cfg.get("population"))
+                          log_every=int(cfg.log_every), log=str(cfg.log), population=cfg.get("population"),
+                          log_dtype=str(cfg.get("log_dtype", "float64")))
     if isinstance(traj, list):  # a population: its first batch stands for the figures
         traj = traj[0]
     table["job"] = label
@@ -142,13 +163,14 @@ def report_replay(cfg: DictConfig, traj, plant, out: Path) -> None:
     print(table.to_string(index=False, float_format=lambda v: f"{v:.3g}"))
     print("order_smooth: over the stretch before w or q first changes sign, where the model is smooth\n"
           "and RK4 shows its fourth order. Over the whole run the order is irregular: w|w| and q|q|\n"
-          "have a discontinuous second derivative at zero (see README, 'Numerics').")
+          "have a discontinuous second derivative at zero (see docs/inside.md, 'Numerics').")
 
 
 def print_summary(table: pd.DataFrame, label: str, summary: pd.DataFrame | None = None) -> None:
     """Print the per-index summary of one job (``summary``: its ``summarise(table, by=["job"])``)."""
     s = summarise(table) if summary is None else summary.drop(columns="job")
     s = s[s["signal"].isin(["depth", "pitch", "elevator", "convergence"])]
+    s = s.assign(note=s["note"].where(s["note"] != "never", ""))  # the numbers say "never" already
     runs = table.drop_duplicates("run")
     first = runs.iloc[0]
     print(f"\n{first['plant']} | guidance {first['guidance']} | controller {first['controller']} | "
@@ -160,11 +182,7 @@ def print_summary(table: pd.DataFrame, label: str, summary: pd.DataFrame | None 
     if s.empty:
         print("(no indices: log=none keeps no signals, only each run's status)")
         return
-    timing = s["unit"].isin(["s", "1"])
-    for col in ("mean", "std", "min", "max"):
-        s[col] = [("never" if timing_row else "n/a") if np.isnan(v) else f"{v:.4g}"
-                  for v, timing_row in zip(s[col], timing)]
-    print(s.to_string(index=False))
+    print(summary_text(s).to_string(index=False))
     print("(indices over the final window; times 'never' = the band was not held for 5 s "
           "before the disturbance onset)")
 
@@ -192,13 +210,10 @@ def task(cfg: DictConfig) -> None:
     out = Path(hc.runtime.output_dir)
     label = job_label(hc)
     multirun = hc.mode == RunMode.MULTIRUN
+    console_logging(int(cfg.get("verbose", 0)))
     try:
         key = job_key(cfg)
-        if not cfg.get("force", False) and is_finished(out, key):
-            (out / MARKER).touch()  # confirmed by this sweep (its progress bar counts it)
-            log.info("job %s: already finished with this configuration and code (cached; force=true "
-                     "recomputes)", label)
-            print(f"\njob {label}: cached result in {out} (force=true recomputes)")
+        if reuse(cfg, out, label, key, quiet=multirun and int(cfg.get("verbose", 0)) < 1):
             return
         withdraw(out)
         check_config(cfg)
@@ -211,28 +226,75 @@ def task(cfg: DictConfig) -> None:
     with staging(out) as tmp:
         try:
             table, summary = run_job(cfg, tmp, label)
+        except KeyboardInterrupt:
+            if not multirun:  # the staging folder goes with the context; Hydra's files with this
+                discard_run_dir(out, staging_too=True)
+            raise
         except Exception as exc:
             if not multirun:
                 raise
             record_failure(out, label, key, exc)
             return
-        publish(tmp, out, key, "ok", label)
-    print_summary(table, label, summary)
-    print(f"\nresults written to {out}")
+        publish(tmp, out, key, "ok", label, config_hash(cfg))
+    verbose = int(cfg.get("verbose", 0))
+    if verbose >= 1:
+        print_summary(table, label, summary)
+        print(f"\nresults written to {out}")
+    elif not multirun:
+        envelope = (float(cfg.envelope.max_pitch_deg), float(cfg.envelope.max_depth_error))
+        print("\n" + closing_note(out, "run", envelope))
+
+
+def console_logging(verbose: int) -> None:
+    """Below ``verbose=2`` the console shows warnings and errors only; the job's ``app.log`` keeps all."""
+    level = logging.INFO if verbose >= 2 else logging.WARNING
+    for handler in logging.getLogger().handlers:
+        if isinstance(handler, logging.StreamHandler) and not isinstance(handler, logging.FileHandler):
+            handler.setLevel(level)
+
+
+def reuse(cfg: DictConfig, out: Path, label: str, key: str, quiet: bool = False) -> bool:
+    """Whether the job's folder holds its intact result (then it is skipped); else say why it runs again.
+
+    Reused only when the marker says ``ok`` with this key and every file it
+    lists has the recorded size and SHA-256 (:func:`bench.jobstore.why_recompute`).
+    A folder that held a result is recomputed with its reason printed
+    (``force=true``, configuration or code changed, a file missing or damaged).
+    ``quiet`` (a sweep below ``verbose=1``): a reused job is not announced on the console.
+    """
+    reason = "force=true" if cfg.get("force", False) else why_recompute(out, key, config_hash(cfg))
+    if reason is None:
+        (out / MARKER).touch()  # confirmed by this sweep (its progress bar counts it)
+        log.info("job %s: already finished with this configuration and code (cached; force=true "
+                 "recomputes)", label)
+        if not quiet:
+            print(f"\njob {label}: cached result in {out} (force=true recomputes)")
+        return True
+    if (out / MARKER).exists():
+        log.info("job %s: recomputing: %s", label, reason)
+        print(f"\njob {label}: recomputing the result in {out}: {reason}")
+    return False
 
 
 def record_failure(out: Path, label: str, key: str, exc: BaseException) -> None:
     """Publish a failed job's ``error`` row and traceback, with an ``error`` marker (never cached)."""
     log.error("job %s failed: %s", label, exc)
-    with staging(out) as tmp:
-        write_text(tmp / "error.txt", traceback.format_exc())
-        write_table(error_row(label, exc), tmp / "metrics")
-        publish(tmp, out, key, "error", label)
+    try:
+        with staging(out) as tmp:
+            write_text(tmp / "error.txt", traceback.format_exc())
+            write_table(error_row(label, exc), tmp / "metrics")
+            publish(tmp, out, key, "error", label)
+    except OSError as write_error:  # a full disk: the job stays unfinished (no marker), the sweep goes on
+        text = note_write_error(f"job {label}: its failure could not be recorded", write_error)
+        log.error("%s; it is rerun next time", text)
 
 
-def discard_run_dir(out: Path) -> None:
-    """Remove the folder Hydra made for a run refused as a usage error, if it holds only Hydra's files."""
+def discard_run_dir(out: Path, staging_too: bool = False) -> None:
+    """Remove the folder Hydra made for a run refused as a usage error, if it holds only Hydra's files
+    (and, with ``staging_too``, staging folders: an interrupted run's)."""
     hydra_files = [out / ".hydra", *out.glob("*.log")]
+    if staging_too:
+        hydra_files += list(out.glob(f"{STAGING_PREFIX}*"))
     if any(p not in hydra_files for p in out.iterdir()):
         return
     for p in hydra_files:
@@ -294,6 +356,8 @@ def main(argv: Sequence[str] | None = None) -> None:
         load_all()
     except PluginError as exc:
         sys.exit(f"depthbench: {exc}")
+    register_resolver()
+    quiet_warnings()
     args = list(sys.argv[1:] if argv is None else argv)
     debug = "--debug" in args or os.environ.get("HYDRA_FULL_ERROR") == "1"
     args = [a for a in args if a != "--debug"]
@@ -303,9 +367,21 @@ def main(argv: Sequence[str] | None = None) -> None:
     os.environ["HYDRA_FULL_ERROR"] = "1"  # Hydra raises instead of printing: errors are handled here
     try:
         precheck(args)
+        WRITE_ERRORS.clear()
         app()
+        if WRITE_ERRORS:  # written around (the sweep went on): still not what was asked
+            more = f" (and {len(WRITE_ERRORS) - 1} more write errors)" if len(WRITE_ERRORS) > 1 else ""
+            print(f"depthbench: error: {WRITE_ERRORS[0]}{more}", file=sys.stderr)
+            sys.exit(2)
+    except KeyboardInterrupt as exc:
+        if debug:
+            raise
+        print(f"depthbench: {interrupted_message(exc)}", file=sys.stderr)
+        sys.exit(130)
     except Exception as exc:
-        message = usage_message(exc)
+        message = usage_message(exc)  # Hydra's MissingConfigException is an OSError too: asked first
+        if message is None and isinstance(exc, OSError):
+            message = one_line_os_error(exc)
         if debug or message is None:
             raise
         print(f"depthbench: error: {message}", file=sys.stderr)
@@ -335,6 +411,23 @@ def precheck(args: Sequence[str]) -> None:
     cfg = compose_config(overrides)
     check_output_folder(cfg.results_dir, "results_dir")  # before Hydra creates the run folder in it
     check_config(cfg)
+
+
+def interrupted_message(exc: BaseException) -> str:
+    """The one line printed on Ctrl-C: what was kept and how to resume."""
+    sweep_dir = getattr(exc, "sweep_dir", None)
+    if sweep_dir is None:
+        return ("interrupted (Ctrl-C): nothing of this run was published (its folder is removed); "
+                "run the command again to start it over")
+    return (f"interrupted (Ctrl-C): the finished jobs are kept in {sweep_dir}, the unfinished ones left "
+            f"nothing; resume with the same command and hydra.sweep.dir={sweep_dir} (finished jobs are "
+            "skipped)")
+
+
+def one_line_os_error(exc: OSError) -> str:
+    """An OSError in one line: ``No space left on device: /path`` (its reason, then its file)."""
+    reason = exc.strerror or (str(exc).strip().splitlines() or [type(exc).__name__])[0]
+    return f"{reason}: {exc.filename}" if exc.filename else reason
 
 
 def usage_message(exc: BaseException) -> str | None:

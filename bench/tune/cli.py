@@ -23,6 +23,7 @@ import argparse
 import sys
 from pathlib import Path
 
+from bench.console import quiet_warnings
 from bench.gains import SINGLE_COST_DIR, TUNED_DIR
 from bench.registry import CONTROLLERS, GUIDANCE
 from bench.tune.driver import (
@@ -87,9 +88,9 @@ def _fronts(args: argparse.Namespace, command: str) -> None:
 def main(argv: list[str] | None = None) -> int:
     """Console-script entry point."""
     parser = argparse.ArgumentParser(prog="depthbench-tune", description=__doc__.split("\n")[0])
-    parser.add_argument("--plant", default="remus100")
-    parser.add_argument("--guidance", default=None)
-    parser.add_argument("--controller", default=None)
+    parser.add_argument("--plant", default="remus100", help="plant of the pair to tune (default remus100)")
+    parser.add_argument("--guidance", default=None, help="guidance law of the pair to tune (e.g. alos)")
+    parser.add_argument("--controller", default=None, help="controller of the pair to tune (e.g. adrc)")
     parser.add_argument("--all", action="store_true", help="tune every matrix pair on both plants")
     parser.add_argument("--study", action="store_true",
                         help="honesty checks: over-fitting, optimiser seeds, budget curve (docs/tuning.md)")
@@ -100,8 +101,10 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--compare", type=Path, metavar="SWEEP_DIR",
                         help="tabulate a gains=paper,tuned sweep folder side by side (docs/tuning.md)")
     parser.add_argument("--seed", type=int, default=0, help="optimiser seed (default 0)")
-    parser.add_argument("--population", type=int, default=POPULATION)
-    parser.add_argument("--generations", type=int, default=GENERATIONS)
+    parser.add_argument("--population", type=int, default=POPULATION,
+                        help=f"optimiser population per generation (default {POPULATION})")
+    parser.add_argument("--generations", type=int, default=GENERATIONS,
+                        help=f"optimiser generations (default {GENERATIONS})")
     parser.add_argument("--out", type=Path, default=None,
                         help=f"root folder of the sets (default {SCRATCH}/single_cost, with --fronts "
                              f"{SCRATCH}/gains; with --write {SINGLE_COST_DIR}, with --fronts {TUNED_DIR})")
@@ -115,6 +118,7 @@ def main(argv: list[str] | None = None) -> int:
     writes.add_argument("--no-write", action="store_true",
                         help="tune one pair and print the result; write no file at all")
     args = parser.parse_args(argv)
+    quiet_warnings()
     if not output_folders(parser, args):
         return 2
     command = "depthbench-tune " + " ".join(sys.argv[1:] if argv is None else argv)
