@@ -32,10 +32,14 @@ DEPTH_BAND = 0.05
 """Settling band for depth, as a fraction of the scenario's step size (5 %)."""
 PITCH_BAND_DEG = 2.0
 """Pitch-tracking band (deg); the paper's "within 2 degrees" criterion."""
-EST_TOL_DEPTH = 0.01
-"""Estimator convergence tolerance on the depth error (m), five times the gauge noise."""
-EST_TOL_PITCH_DEG = 1.0
-"""Estimator convergence tolerance on the pitch error (deg), twice the IMU noise."""
+DEPTH_SIGMA = 0.002
+"""Depth-gauge noise (m, one sigma; the paper's stated accuracy, ``conf/sensors/noisy.yaml``)."""
+PITCH_SIGMA_DEG = 0.5
+"""IMU pitch-angle noise (deg, one sigma; the paper's stated accuracy)."""
+CONV_K = 3.0
+"""A channel converges when its trailing RMS error stays within ``CONV_K`` sigma of its sensor."""
+CONV_WINDOW = 2.0
+"""Length (s) of the trailing window of the RMS error (docs/claims.md, "Rules fixed before the rerun")."""
 
 
 def error_indices(e: np.ndarray) -> dict[str, np.ndarray]:
@@ -72,6 +76,31 @@ def time_to_stay_within(t: np.ndarray, err: np.ndarray, tol: float, hold: float 
         elif idx[-1] < len(t) - 1 and t[-1] - t[idx[-1] + 1] >= hold:
             out[b] = t[idx[-1] + 1]
     return out
+
+
+def trailing_rms(err: np.ndarray, n: int) -> np.ndarray:
+    """RMS of each row of ``err`` (shape ``(B, m)``) over the ``n`` samples ending at each instant.
+
+    Column ``j`` holds the RMS of ``err[:, j - n + 1 : j + 1]``; the first ``n - 1`` columns (no
+    full window yet) are ``NaN``, and so is every window holding a ``NaN`` sample.
+    """
+    n = max(int(n), 1)
+    out = np.full(err.shape, np.nan)
+    if err.shape[-1] >= n:
+        windows = np.lib.stride_tricks.sliding_window_view(np.asarray(err, float) ** 2, n, axis=-1)
+        out[:, n - 1:] = np.sqrt(windows.mean(axis=-1))
+    return out
+
+
+def converged_time(t: np.ndarray, err: np.ndarray, sigma: float, dt: float) -> np.ndarray:
+    """Convergence time of a channel: its trailing RMS error stays within ``CONV_K * sigma``.
+
+    The window is :data:`CONV_WINDOW` long (``round(CONV_WINDOW / dt)`` samples at spacing
+    ``dt``); the RMS must stay within the band from the returned time to the end of ``t``, for at
+    least :data:`HOLD` seconds (:func:`time_to_stay_within`). ``NaN``: never converged.
+    """
+    rms = trailing_rms(err, round(CONV_WINDOW / dt))
+    return time_to_stay_within(t, rms, CONV_K * sigma)
 
 
 def final_window(traj: Trajectory) -> np.ndarray:
@@ -159,6 +188,7 @@ TRANSIENT_KEYS = (
     ("depth", "overshoot", "cm"), ("depth", "overshoot_pct", "%"), ("depth", "settling_time", "s"),
     ("convergence", "estimator", "s"), ("convergence", "controller", "s"),
     ("convergence", "guidance", "s"), ("convergence", "ordered", "1"),
+    ("convergence", "estimator_first", "1"),
 )
 """The rows of :func:`transient_metrics`, in order."""
 
@@ -169,39 +199,52 @@ def transient_metrics(traj: Trajectory) -> dict[tuple[str, str, str], np.ndarray
     - depth ``overshoot`` (cm and % of the step): the largest excursion past
       the final reference in the direction of the last reference change;
     - depth ``settling_time`` (s): time after which ``|z - z_ref|`` stays within
-      :data:`DEPTH_BAND` of the step size; this is also the guidance layer's
-      convergence time;
-    - ``convergence`` of ``estimator`` (both channels within
-      :data:`EST_TOL_DEPTH` / :data:`EST_TOL_PITCH_DEG` of the truth),
-      ``controller`` (``|theta - theta_ref|`` within :data:`PITCH_BAND_DEG`) and
-      ``guidance``; ``ordered`` is 1 when estimator < controller < guidance.
+      :data:`DEPTH_BAND` of the step size;
+    - ``convergence`` of ``estimator`` (the later of its depth and pitch channels),
+      ``controller`` (pitch error) and ``guidance`` (depth error), each by
+      :func:`converged_time` with the channel's sensor noise (:data:`DEPTH_SIGMA`,
+      :data:`PITCH_SIGMA_DEG`); ``NaN`` when never;
+    - ``ordered`` (estimator < controller < guidance) and ``estimator_first``
+      (estimator < controller): 1 or 0 where the times they compare exist, else ``NaN``.
     """
     pre = transient_horizon(traj)
     if not pre.any():  # a disturbance from the start (onset 0): no undisturbed transient to judge
         nan = np.full(traj.batch, np.nan)
         return {key: nan for key in TRANSIENT_KEYS}
     t = traj.t[pre]
+    dt = traj.meta["h"] * traj.meta["log_every"]
     z_err = (traj["z"] - traj["z_ref"])[:, pre]
     step = traj.meta.get("step_size", 0.0)
-    z_ref = traj["z_ref"][:, pre]
-    direction = np.sign(z_ref[:, -1] - z_ref[:, 0]) if z_ref.shape[1] else np.zeros(traj.batch)
-    direction = np.where(direction == 0, 1.0, direction)
-    over = np.clip(np.max(direction[:, None] * z_err, axis=1), 0.0, None)
-    band = DEPTH_BAND * step if step > 0 else EST_TOL_DEPTH
-    t_guid = time_to_stay_within(t, z_err, band)
+    over = overshoot(traj["z"][:, pre], traj["z_ref"][:, pre])
+    t_settle = time_to_stay_within(t, z_err, DEPTH_BAND * step if step > 0 else CONV_K * DEPTH_SIGMA)
     th_err = (traj["theta"] - traj["theta_ref"])[:, pre]
-    t_ctrl = time_to_stay_within(t, th_err, math.radians(PITCH_BAND_DEG))
+    pitch_sigma = math.radians(PITCH_SIGMA_DEG)
+    t_guid = converged_time(t, z_err, DEPTH_SIGMA, dt)
+    t_ctrl = converged_time(t, th_err, pitch_sigma, dt)
     est_z = (traj["z_e_hat"] - (traj["z"] - traj["z_ref"]))[:, pre]
     est_th = (traj["theta_e_hat"] - traj["theta"] + traj["theta_ref"])[:, pre]
     t_est = np.maximum(  # NaN (never converged) in either channel propagates
-        time_to_stay_within(t, est_z, EST_TOL_DEPTH),
-        time_to_stay_within(t, est_th, math.radians(EST_TOL_PITCH_DEG)),
-    )
+        converged_time(t, est_z, DEPTH_SIGMA, dt), converged_time(t, est_th, pitch_sigma, dt))
     ordered = np.where(np.isnan(t_est) | np.isnan(t_ctrl) | np.isnan(t_guid), np.nan,
                        ((t_est < t_ctrl) & (t_ctrl < t_guid)).astype(float))
+    first = np.where(np.isnan(t_est) | np.isnan(t_ctrl), np.nan, (t_est < t_ctrl).astype(float))
     values = (over * 100.0, over / step * 100.0 if step > 0 else np.full(traj.batch, np.nan),
-              t_guid, t_est, t_ctrl, t_guid, ordered)
+              t_settle, t_est, t_ctrl, t_guid, ordered, first)
     return dict(zip(TRANSIENT_KEYS, values))
+
+
+def overshoot(z: np.ndarray, z_ref: np.ndarray) -> np.ndarray:
+    """Largest excursion (m) of ``z - z_ref`` past the reference, in the direction of the move.
+
+    The move is from the start depth ``z[:, 0]`` to the final reference ``z_ref[:, -1]`` (down,
+    ``+1``, when they are equal); the result is ``0`` when the depth never passes the reference
+    that way.  A rise (negative step) overshoots upwards.
+    """
+    if z.shape[1] == 0:
+        return np.zeros(z.shape[0])
+    direction = np.sign(z_ref[:, -1] - z[:, 0])
+    direction = np.where(direction == 0, 1.0, direction)
+    return np.clip(np.max(direction[:, None] * (z - z_ref), axis=1), 0.0, None)
 
 
 def summarise(table: pd.DataFrame, by: list[str] | None = None) -> pd.DataFrame:

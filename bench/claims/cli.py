@@ -16,7 +16,8 @@ from bench.claims.schema import DEFAULT_FILE, ClaimsFileError
 from bench.claims.table import verdict_json, verdict_markdown, verdict_table
 from bench.results import write_text
 
-PRINTED = ["claim", "plant", "gains", "source says", "effect [interval]", "adjusted p", "verdict", "expected"]
+PRINTED = ["claim", "plant", "gains", "source says", "N", "effect [interval]", "adjusted p", "verdict",
+           "expected"]
 
 
 def _parser() -> argparse.ArgumentParser:

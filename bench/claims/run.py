@@ -9,9 +9,11 @@ so a stored result is reused only for the same experiment on the same code.
 
 Per-run values (see :data:`bench.claims.schema.METRICS`): a convergence time
 that is never reached is censored at the end of its horizon (the disturbance
-onset, or the end of the run without one), the same value for every method,
-so two runs that never converge tie.  A diverged run counts as the worst
-possible value (``+inf`` when lower is better).
+onset, or the end of the run without one); a pair of arms that both never
+converge in a member leaves that member out of the comparison.  A diverged run
+counts as the worst possible value (``+inf`` when lower is better).  The unit
+of replication is the population member: values are averaged over the seeds of
+each member first (:func:`member_values`), and the tests run on the members.
 """
 
 from __future__ import annotations
@@ -63,7 +65,7 @@ class Unavailable(Exception):
 def arm_overrides(claim: Claim, plant: str, gains: str, arm: Arm, entry: Entry) -> list[str]:
     """The Hydra overrides of one configuration of a claim."""
     out = [f"plant={plant}", *arm.overrides(), f"scenario={entry.scenario}",
-           f"disturbance={entry.disturbance}", f"sensors={claim.sensors}"]
+           f"disturbance={entry.disturbance}", f"sensors={claim.sensors}", *entry.overrides]
     if gains_available():
         out.append(f"gains={gains}")
     elif gains != "paper":
@@ -111,27 +113,49 @@ def _run_config(overrides: list[str], seeds: int, cache: Path | None) -> pd.Data
     return table
 
 
-def per_run(table: pd.DataFrame, claim: Claim) -> np.ndarray:
-    """The claim's metric per run, ordered by seed (see the module docstring for censoring)."""
-    runs = table.drop_duplicates("run").sort_values("seed")
+MEMBER = "member"
+"""The tidy table's member-id column of a population run (issue 19); without it, a configuration
+(one vehicle in one scenario) is one member."""
+
+
+def per_run(table: pd.DataFrame, claim: Claim) -> pd.DataFrame:
+    """The claim's metric per run: columns ``member``, ``seed``, ``value``, ``censored``.
+
+    Flags are 1/0, or ``NaN`` where undefined (e.g. ``ordered`` without all three
+    times); a never-reached time is censored at the horizon; a diverged run is
+    the worst value (see the module docstring).
+    """
+    runs = table.drop_duplicates("run").sort_values("run")
     ok = (runs["status"] == "ok").to_numpy()
+    member = runs[MEMBER].astype(str).to_numpy() if MEMBER in runs else np.full(len(runs), "")
+    censored = np.zeros(len(runs), bool)
     if claim.kind == VERDICT:
-        return (runs["verdict"] == claim.index).to_numpy()
+        v = (runs["verdict"] == claim.index).to_numpy(float)
+    else:
+        rows = table[(table["signal"] == claim.signal) & (table["metric"] == claim.index)].sort_values("run")
+        v = rows["value"].to_numpy(float)
+        if claim.kind == FLAG:
+            v = np.where(ok, v, 0.0)  # a diverged run does not have the property
+        else:
+            if claim.kind == TIME:
+                censored = np.isnan(v) & ok
+                v = np.where(censored, runs["horizon"].to_numpy(float), v)
+            v = np.where(ok, v, np.inf if claim.direction == "lower" else -np.inf)
+    return pd.DataFrame({MEMBER: member, "seed": runs["seed"].to_numpy(), "value": v, "censored": censored})
 
-    def metric(signal: str, index: str) -> np.ndarray:
-        rows = table[(table["signal"] == signal) & (table["metric"] == index)].sort_values("seed")
-        return rows["value"].to_numpy(float)
 
-    if claim.kind == FLAG:
-        if claim.index == "estimator_first":
-            t_est, t_ctrl = metric("convergence", "estimator"), metric("convergence", "controller")
-            return ok & np.isfinite(t_est) & (np.isnan(t_ctrl) | (t_est < t_ctrl))
-        return ok & (metric(claim.signal, claim.index) == 1.0)
-    v = metric(claim.signal, claim.index)
-    if claim.kind == TIME:
-        v = np.where(np.isnan(v) & ok, runs["horizon"].to_numpy(float), v)
-    worst = np.inf if claim.direction == "lower" else -np.inf
-    return np.where(ok, v, worst)
+def member_values(runs: pd.DataFrame, key: str) -> pd.DataFrame:
+    """Member means over seeds (``NaN`` values, undefined flags, left out), indexed by member key.
+
+    Columns ``value`` (the mean), ``seeds`` (how many seeds were defined) and
+    ``never`` (every seed censored: the time was never reached).
+    """
+    runs = runs.assign(key=[f"{key}#{m}" if m else key for m in runs[MEMBER]])
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)  # inf - inf in the mean of diverged members
+        grouped = runs.groupby("key", sort=False)
+        return pd.DataFrame({"value": grouped["value"].mean(), "seeds": grouped["value"].count(),
+                             "never": grouped["censored"].all()})
 
 
 @dataclass
@@ -143,11 +167,13 @@ class CaseResult:
     gains: str
     expected: str
     cells: list[stats.Cell] = field(default_factory=list)
-    p: float | None = None
-    p_adjusted: float | None = None
+    p: dict[str, float] | None = None
+    p_adjusted: dict[str, float] | None = None
+    members: int = 0
     verdict: str = "skipped"
     reason: str = ""
     figure: str | None = None
+    ranking: str = ""
     configs: int = 0
 
     @property
@@ -157,83 +183,149 @@ class CaseResult:
 
     @property
     def shown(self) -> stats.Cell | None:
-        """The cell that decides the verdict: the first refuting one, else the weakest."""
-        if not self.cells:
+        """The cell that decides the verdict (the strongest of its kind; else the weakest for a pass)."""
+        cells = [c for c in self.cells if np.isfinite(c.effect) or c.n]
+        if not cells:
             return None
-        refuted = [c for c in self.cells if c.refuted]
-        if refuted:
-            return refuted[0]
-        if self.p is not None:
-            return max(self.cells, key=lambda c: (c.p if c.p is not None else 0.0, -c.effect))
-        return min(self.cells, key=lambda c: c.effect)
+        if self.verdict in ("refuted", "negligible"):
+            return min(cells, key=lambda c: c.p[self.verdict])
+        return max(cells, key=lambda c: c.p["pass"])
 
 
-def _cd_diagram(ranking: stats.Ranking, title: str, path: Path) -> None:
-    fig, ax = plt.subplots(figsize=(8, 2.4))
+def _cd_diagram(ranking: stats.Ranking, groups: list[list[str]], title: str, path: Path) -> None:
+    fig, ax = plt.subplots(figsize=(8, 2.8))
     sp.critical_difference_diagram(ranking.mean_ranks, ranking.posthoc, ax=ax)
-    ax.set_title(title, fontsize=9)
+    text = "; ".join("{" + ", ".join(g) + "}" for g in groups) or "none (every pair differs)"
+    ax.set_title(f"{title}\nN = {ranking.blocks} members, CD (Nemenyi) = {ranking.cd:.2f}; "
+                 f"cliques (post-hoc p >= alpha): {text}", fontsize=8)
     fig.tight_layout()
     atomic_write(path, lambda p: fig.savefig(p, format="png", dpi=110, bbox_inches="tight"))
     plt.close(fig)
 
 
+def _member_data(claim: Claim, plant: str, gains: str, seeds: int, cache: Path | None,
+                 memo: dict | None, res: CaseResult) -> dict[str, pd.DataFrame]:
+    """Per arm label, the member values of every entry (and every plant of a pooled case)."""
+    n = 1 if claim.deterministic else seeds
+    data: dict[str, list[pd.DataFrame]] = {arm.label: [] for arm in claim.arms}
+    for arm in claim.arms:
+        for entry in claim.entries:
+            for one in plant.split("+"):
+                table = run_config(arm_overrides(claim, one, gains, arm, entry), n, cache, memo)
+                key = entry.label if "+" not in plant else f"{one}:{entry.label}"
+                data[arm.label].append(member_values(per_run(table, claim), key))
+                res.configs += 1
+    return {label: pd.concat(parts) for label, parts in data.items()}
+
+
+def _paired(claim: Claim, values: dict[str, pd.DataFrame]) -> list[stats.Cell]:
+    cells = []
+    for b, w in claim.pairs():
+        vb, vw = values[b.label], values[w.label]
+        both_never = vb["never"] & vw["never"]
+        keep = ~both_never & vb["value"].notna() & vw["value"].notna()
+        note = (f"{int(both_never.sum())} member(s) left out: neither arm ever converges"
+                if both_never.any() else "")
+        cells.append(stats.paired_cell(f"{b.label} > {w.label}", vb["value"][keep].to_numpy(),
+                                       vw["value"][keep].to_numpy(), claim.direction, claim.test,
+                                       claim.alpha, claim.min_effect, note))
+    return cells
+
+
+def _one_arm(claim: Claim, values: dict[str, pd.DataFrame]) -> list[stats.Cell]:
+    cells = []
+    for arm in claim.arms:
+        v = values[arm.label]
+        x = v["value"][v["value"].notna()].to_numpy()
+        notes = [f"{int(v['never'].sum())} of {len(v)} member(s) never converge (censored at the horizon)"
+                 if v["never"].any() else "",
+                 f"{int(v['value'].isna().sum())} member(s) undefined in every seed"
+                 if v["value"].isna().any() else ""]
+        note = "; ".join(n for n in notes if n)
+        if claim.test == "share":
+            cells.append(stats.share_cell(arm.label, x, claim.direction, claim.threshold, claim.alpha,
+                                          claim.min_effect, note))
+        else:
+            cells.append(stats.within_cell(arm.label, x, claim.target, claim.min_effect, claim.alpha, note))
+    return cells
+
+
+def _ranked(claim: Claim, values: dict[str, pd.DataFrame], res: CaseResult,
+            out: Path | None) -> list[stats.Cell]:
+    frame = pd.DataFrame({label: v["value"] for label, v in values.items()}).dropna()
+    ranking = stats.friedman(frame.reset_index(drop=True), claim.direction, claim.posthoc, claim.alpha)
+    pairs = [(b.label, w.label) for b, w in claim.pairs()]
+    cells = stats.ranking_cells(ranking, frame, pairs, claim.direction, claim.alpha, claim.min_effect)
+    groups = stats.cliques(ranking, claim.alpha)
+    res.ranking = (f"Friedman chi-square {ranking.statistic:.3g} over N = {ranking.blocks} members, "
+                   f"p = {ranking.p:.3g}; CD (Nemenyi) = {ranking.cd:.2f}; mean ranks "
+                   + ", ".join(f"{k} {v:.2f}" for k, v in ranking.mean_ranks.sort_values().items())
+                   + "; cliques " + ("; ".join("{" + ", ".join(g) + "}" for g in groups) or "none"))
+    if out is not None:
+        path = out / f"cd_{claim.id}_{res.plant}_{res.gains}.png"
+        title = f"{claim.id} ({res.plant}, gains={res.gains}): mean rank, 1 = best"
+        _cd_diagram(ranking, groups, title, path)
+        res.figure = path.name
+    return cells
+
+
 def evaluate_case(claim: Claim, plant: str, gains: str, seeds: int, out: Path | None,
                   memo: dict | None = None) -> CaseResult:
-    """Run one case's configurations and judge its cells (before Holm correction)."""
+    """Run one case's configurations and judge its cells (before the Holm correction over the claim)."""
     res = CaseResult(claim, plant, gains, claim.expected[(plant, gains)])
-    n = 1 if claim.deterministic else seeds
     cache = out / "cache" if out is not None else None
-    data: dict[tuple[str, str], np.ndarray] = {}
-    blocks: dict[str, list[np.ndarray]] = {arm.label: [] for arm in claim.arms}  # rankings: every plant
     try:
-        for arm in claim.arms:
-            for entry in claim.entries:
-                for one in plant.split("+"):
-                    table = run_config(arm_overrides(claim, one, gains, arm, entry), n, cache, memo)
-                    data[(arm.label, entry.label)] = per_run(table, claim)
-                    blocks[arm.label].append(data[(arm.label, entry.label)])
-                    res.configs += 1
+        values = _member_data(claim, plant, gains, seeds, cache, memo, res)
     except Unavailable as exc:
         res.reason = str(exc)
         return res
-    a, m = claim.alpha, claim.min_effect
+    res.members = len(next(iter(values.values())))
     if claim.test in ("wilcoxon", "sign", "inequality"):
-        res.cells = [stats.paired_cell(f"{b.label} > {w.label} on {e.label}", data[(b.label, e.label)],
-                                       data[(w.label, e.label)], claim.direction, claim.test, a, m)
-                     for b, w in claim.pairs() for e in claim.entries]
-    elif claim.test == "share":
-        res.cells = [stats.share_cell(f"{arm.label} on {e.label}", data[(arm.label, e.label)],
-                                      claim.direction, claim.threshold, a, m)
-                     for arm in claim.arms for e in claim.entries]
-    elif claim.test == "within":
-        res.cells = [stats.within_cell(f"{arm.label} on {e.label}", data[(arm.label, e.label)],
-                                       claim.target, m, a)
-                     for arm in claim.arms for e in claim.entries]
+        res.cells = _paired(claim, values)
+    elif claim.test in ("share", "within"):
+        res.cells = _one_arm(claim, values)
     else:
-        frame = pd.DataFrame({label: np.concatenate(values) for label, values in blocks.items()})
-        ranking = stats.friedman(frame, claim.direction, claim.posthoc)
-        pairs = [(b.label, w.label) for b, w in claim.pairs()]
-        res.cells = stats.ranking_cells(ranking, frame, pairs, claim.direction, a, m)
-        res.cells.insert(0, stats.Cell(f"Friedman chi-square over {ranking.blocks} blocks", ranking.statistic,
-                                       ranking.statistic, ranking.statistic, ranking.p, ranking.blocks,
-                                       True, False, ranking.smallest_p < a))
-        if out is not None:
-            path = out / f"cd_{claim.id}_{plant}_{gains}.png"
-            _cd_diagram(ranking, f"{claim.id} ({plant}, gains={gains}): mean rank, 1 = best", path)
-            res.figure = path.name
-    ps = [c.p for c in res.cells if c.p is not None]
-    res.p = max(ps) if ps else None
+        res.cells = _ranked(claim, values, res, out)
+    res.p = stats.case_pvalues(res.cells)
     return res
 
 
+def _reason(r: CaseResult, cases: int) -> str:
+    alpha, c = r.claim.alpha, r.shown
+    what = "" if c is None else f"{c.label}: {c.effect:.3g} [{c.low:.3g}, {c.high:.3g}], N = {c.n} members"
+    if r.verdict != "inconclusive":
+        p = r.p_adjusted[r.verdict]
+        return f"{r.verdict} by {what}" + (f" (adjusted p = {p:.2g})" if not r.claim.deterministic else "")
+    n = min((c.n for c in r.cells), default=0)
+    if not r.claim.deterministic and stats.smallest_p(n) * cases >= alpha:
+        return (f"{n} member(s) cannot reach alpha = {alpha:g} after Holm over the claim's {cases} case(s) "
+                f"({what})")
+    p = min(r.p_adjusted.values())
+    return f"no verdict reaches alpha = {alpha:g} (smallest adjusted p = {p:.2g}; {what})"
+
+
 def judge(results: list[CaseResult]) -> None:
-    """Holm-correct the p-values of a file's cases and set every verdict in place."""
-    tested = [r for r in results if r.cells and r.p is not None]
-    for r, adj in zip(tested, stats.holm([r.p for r in tested])):
-        r.p_adjusted = float(adj)
+    """Holm-adjust each kind of p-value over the cases of each claim and set every verdict in place.
+
+    The family is the claim's full list of cases (:meth:`Claim.cases`); a case not
+    run here (the fast tier runs one plant) counts as ``p = 1``, so an adjusted p is
+    never smaller than the full tier's.
+    """
+    by_claim: dict[str, list[CaseResult]] = {}
     for r in results:
-        if r.cells:
-            r.verdict, r.reason = stats.case_verdict(r.cells, r.p_adjusted, r.claim.alpha)
+        if r.p is not None:
+            by_claim.setdefault(r.claim.id, []).append(r)
+    for cases in by_claim.values():
+        family = len(cases[0].claim.cases())
+        for r in cases:
+            r.p_adjusted = {}
+        for kind in stats.KINDS:
+            padded = [r.p[kind] for r in cases] + [1.0] * (family - len(cases))
+            for r, adj in zip(cases, stats.holm(padded)):
+                r.p_adjusted[kind] = float(adj)
+        for r in cases:
+            r.verdict = stats.verdict(r.p_adjusted, r.claim.alpha)
+            r.reason = _reason(r, family)
 
 
 def check_experiments(spec: ClaimsFile) -> None:

@@ -25,7 +25,7 @@ CONF_DIR = Path(conf.__file__).resolve().parent
 DEFAULT_FILE = CONF_DIR / "claims" / "qu2025.yaml"
 """The claims file checked when none is given (the command line and ``claims_table``)."""
 
-VERDICTS = ("pass", "fail", "inconclusive")
+VERDICTS = ("pass", "refuted", "negligible", "inconclusive")
 """Verdicts a check can give (besides ``skipped`` for an experiment that cannot run)."""
 EXPECTATIONS = (*VERDICTS, "pending")
 """Values of ``expected``; ``pending`` means "not measured yet" (e.g. a gain set not merged)."""
@@ -58,8 +58,8 @@ METRICS: dict[tuple[str, str], tuple[str, str]] = {
 convergence time, NaN when never reached (censored at the horizon, see
 :mod:`bench.claims.run`); ``flag``: 0/1 per run; ``verdict``: the per-run
 verdict of :func:`bench.metrics.verdicts` (the metric is "this verdict").
-``convergence.estimator_first`` is derived here: the estimator converged, and
-before the pitch controller (or the controller never did).
+``convergence.ordered`` and ``convergence.estimator_first`` are undefined (``NaN``)
+in a run where a time they compare does not exist (:func:`bench.metrics.transient_metrics`).
 """
 
 REQUIRED = ("id", "sentence", "source", "plants", "gains", "scenarios", "metric", "direction",
@@ -108,14 +108,20 @@ class Arm:
 
 @dataclass(frozen=True)
 class Entry:
-    """One scenario of a claim: a reference profile and a disturbance (config names)."""
+    """One scenario of a claim: a reference profile, a disturbance (config names) and overrides.
+
+    A suite entry may be named and carry overrides (e.g. ``scenario.z0=10``); its label is
+    the member key of the configuration.
+    """
 
     scenario: str
     disturbance: str
+    overrides: tuple[str, ...] = ()
+    name: str | None = None
 
     @property
     def label(self) -> str:
-        return f"{self.scenario}/{self.disturbance}"
+        return self.name or f"{self.scenario}/{self.disturbance}"
 
 
 @dataclass
@@ -198,8 +204,8 @@ def _config_names(group: str) -> list[str]:
     return sorted(p.stem for p in (CONF_DIR / group).glob("*.yaml"))
 
 
-def suite_entries(name: str) -> list[str]:
-    """The ``scenario/disturbance`` entries of ``conf/suite/<name>.yaml``."""
+def suite_entries(name: str) -> list[Any]:
+    """The entries of ``conf/suite/<name>.yaml``: ``scenario/disturbance`` strings or named mappings."""
     path = CONF_DIR / "suite" / f"{name}.yaml"
     if not path.is_file():
         raise KeyError(f"unknown suite {name!r}; valid ones are {_config_names('suite')}")
@@ -207,28 +213,51 @@ def suite_entries(name: str) -> list[str]:
     return list(data["entries"])
 
 
+ENTRY_KEYS = {"name", "scenario", "disturbance", "overrides"}
+"""Keys of a named suite entry (``conf/suite/*.yaml``)."""
+
+
+def _entry(item: Any, err) -> Entry:
+    """One ``scenario/disturbance`` string or ``{name, scenario, disturbance, overrides}`` mapping."""
+    if isinstance(item, dict):
+        if set(item) != ENTRY_KEYS:
+            raise err("scenarios", f"a named entry needs exactly the keys {sorted(ENTRY_KEYS)}, "
+                                   f"got {sorted(item)}")
+        overrides = item["overrides"]
+        if not isinstance(overrides, list) or not all(isinstance(o, str) and "=" in o for o in overrides):
+            raise err("scenarios", f"entry {item['name']!r}: overrides must be a list of 'key=value'")
+        scenario, disturbance, name = item["scenario"], item["disturbance"], item["name"]
+    elif isinstance(item, str):
+        scenario, _, disturbance = item.partition("/")
+        overrides, name = [], None
+        if not disturbance:
+            raise err("scenarios", f"entry {item!r} must be 'scenario/disturbance', "
+                                   "e.g. 'qu2025_step/ballast'")
+    else:
+        raise err("scenarios", f"entry {item!r} is not a string")
+    for group, value in (("scenario", scenario), ("disturbance", disturbance)):
+        if value not in _config_names(group):
+            raise err("scenarios", f"unknown {group} {value!r} in {item!r}; valid ones are "
+                                   f"{_config_names(group)}")
+    return Entry(scenario, disturbance, tuple(overrides), name)
+
+
 def _entries(value: Any, err) -> list[Entry]:
     if not isinstance(value, list) or not value:
         raise err("scenarios", "must be a non-empty list of 'scenario/disturbance' or 'suite:NAME'")
     out: list[Entry] = []
     for item in value:
-        if not isinstance(item, str):
-            raise err("scenarios", f"entry {item!r} is not a string")
-        if item.startswith("suite:"):
+        if isinstance(item, str) and item.startswith("suite:"):
             try:
                 out.extend(_entries(suite_entries(item[6:]), err))
             except KeyError as exc:
                 raise err("scenarios", exc.args[0]) from None
-            continue
-        scenario, _, disturbance = item.partition("/")
-        if not disturbance:
-            raise err("scenarios", f"entry {item!r} must be 'scenario/disturbance', "
-                                   "e.g. 'qu2025_step/ballast'")
-        for group, name in (("scenario", scenario), ("disturbance", disturbance)):
-            if name not in _config_names(group):
-                raise err("scenarios", f"unknown {group} {name!r} in {item!r}; valid ones are "
-                                       f"{_config_names(group)}")
-        out.append(Entry(scenario, disturbance))
+        else:
+            out.append(_entry(item, err))
+    labels = [e.label for e in out]
+    if len(set(labels)) != len(labels):
+        twice = sorted({x for x in labels if labels.count(x) > 1})
+        raise err("scenarios", f"an entry is listed twice: {twice}")
     return out
 
 
@@ -282,30 +311,24 @@ def _expected(value: Any, cases: list[tuple[str, str]], err) -> dict[tuple[str, 
     return out
 
 
-def parse_claim(raw: Any, path: Path, position: int) -> Claim:
-    """Validate one claim mapping; raise :class:`ClaimsFileError` naming its id and the field."""
-    if not isinstance(raw, dict):
-        raise _fail(path, f"claim #{position}", "must be a mapping of fields")
-    cid = raw.get("id")
-    label = f"claim {cid!r}" if isinstance(cid, str) and cid else f"claim #{position}"
-
-    def err(name: str, msg: str) -> ClaimsFileError:
-        return _fail(path, f"{label}: field '{name}'", msg)
-
+def _header(raw: dict, err) -> None:
+    """Required and unknown fields, the id, the sentence and the source."""
     for name in REQUIRED:
         if name not in raw:
             raise err(name, "is missing")
     unknown = sorted(set(raw) - set(REQUIRED) - set(OPTIONAL))
     if unknown:
         raise err(unknown[0], f"is not a claims field; valid ones are {sorted(REQUIRED + OPTIONAL)}")
+    cid = raw["id"]
     if not isinstance(cid, str) or not cid.replace("-", "").replace("_", "").isalnum():
         raise err("id", f"must be a word of letters, digits, '-' and '_', got {cid!r}")
     for name in ("sentence", "source"):
         if not isinstance(raw[name], str) or not raw[name].strip():
             raise err(name, "must be a non-empty string")
-    plants = _names(raw["plants"], PLANTS, err, "plants")
-    gains = _names(raw["gains"], GAIN_SETS, err, "gains")
-    entries = _entries(raw["scenarios"], err)
+
+
+def _metric_and_test(raw: dict, err) -> tuple[tuple[str, str], str, str, float, float, str]:
+    """``(metric key, direction, test, alpha, min_effect, sensors)``, checked against each other."""
     metric = raw["metric"]
     if not isinstance(metric, dict) or set(metric) != {"signal", "index"}:
         raise err("metric", "must be a mapping with keys 'signal' and 'index', "
@@ -336,11 +359,22 @@ def parse_claim(raw: Any, path: Path, position: int) -> Claim:
         per_run = "flag" if kind in (FLAG, VERDICT) else "value"
         raise err("test", f"metric {key[0]}.{key[1]} is a per-run {per_run}"
                           f": use {'test: share' if kind in (FLAG, VERDICT) else 'a paired or within test'}")
+    return key, direction, test, alpha, min_effect, sensors
 
+
+def _tier_items(value: Any, err, name: str) -> list[Any]:
+    items = value if isinstance(value, list) else [value]
+    if not items:
+        raise err(name, "a tier is an empty list: give its members or remove it")
+    return items
+
+
+def _tiers(raw: dict, test: str, err) -> list[list[Arm]]:
+    """The arms, best tier first: methods, or values of one method's parameter."""
     methods = raw["methods"]
     if not isinstance(methods, list) or not methods:
         raise err("methods", "must be a non-empty list, best first (an item may be a list: a tier of equals)")
-    tiers_m = [[_method(m, err) for m in (tier if isinstance(tier, list) else [tier])] for tier in methods]
+    tiers_m = [[_method(m, err) for m in _tier_items(tier, err, "methods")] for tier in methods]
     parameter = raw.get("parameter")
     if parameter is None:
         tiers = [[Arm(m) for m in tier] for tier in tiers_m]
@@ -354,8 +388,7 @@ def parse_claim(raw: Any, path: Path, position: int) -> Claim:
             raise err("parameter", "values must be a non-empty list, best first")
         if len(tiers_m) != 1 or len(tiers_m[0]) != 1:
             raise err("methods", "a parameter claim compares values of one method: give exactly one")
-        method = tiers_m[0][0]
-        tiers = [[Arm(method, pname, v) for v in (t if isinstance(t, list) else [t])] for t in values]
+        tiers = [[Arm(tiers_m[0][0], pname, v) for v in _tier_items(t, err, "parameter")] for t in values]
     arms = [a for t in tiers for a in t]
     if len({a.label for a in arms}) != len(arms):
         raise err("methods" if parameter is None else "parameter", "an arm is listed twice")
@@ -363,6 +396,11 @@ def parse_claim(raw: Any, path: Path, position: int) -> Claim:
         raise err("methods", f"test {test!r} compares tiers: give at least two, best first")
     if test == "friedman" and (len(arms) < 3 or len(tiers) < 2):
         raise err("methods", "a Friedman ranking needs at least three arms in at least two tiers")
+    return tiers
+
+
+def _test_options(raw: dict, test: str, min_effect: float, err) -> dict[str, Any]:
+    """``threshold``, ``target``, ``overrides``, ``fast``, ``posthoc`` and ``pool``, each where it applies."""
     threshold = raw.get("threshold")
     if test == "share":
         if threshold is None:
@@ -391,15 +429,36 @@ def parse_claim(raw: Any, path: Path, position: int) -> Claim:
         raise err("posthoc", f"must be one of {list(POSTHOC)}, got {posthoc!r}")
     pool = raw.get("pool")
     if pool not in (None, "plants"):
-        raise err("pool", f"must be 'plants' (rank over seeds × scenarios × plants) or absent, got {pool!r}")
+        raise err("pool", f"must be 'plants' (rank over members of both plants) or absent, got {pool!r}")
     if pool is not None and test != "friedman":
         raise err("pool", "only a Friedman ranking pools plants into one case")
-    cases = _cases(plants, gains, pool)
+    return {"threshold": threshold, "target": target, "overrides": list(overrides), "fast": fast,
+            "posthoc": posthoc, "pool": pool}
+
+
+def parse_claim(raw: Any, path: Path, position: int) -> Claim:
+    """Validate one claim mapping; raise :class:`ClaimsFileError` naming its id and the field."""
+    if not isinstance(raw, dict):
+        raise _fail(path, f"claim #{position}", "must be a mapping of fields")
+    cid = raw.get("id")
+    label = f"claim {cid!r}" if isinstance(cid, str) and cid else f"claim #{position}"
+
+    def err(name: str, msg: str) -> ClaimsFileError:
+        return _fail(path, f"{label}: field '{name}'", msg)
+
+    _header(raw, err)
+    plants = _names(raw["plants"], PLANTS, err, "plants")
+    gains = _names(raw["gains"], GAIN_SETS, err, "gains")
+    entries = _entries(raw["scenarios"], err)
+    key, direction, test, alpha, min_effect, sensors = _metric_and_test(raw, err)
+    tiers = _tiers(raw, test, err)
+    options = _test_options(raw, test, min_effect, err)
+    cases = _cases(plants, gains, options["pool"])
     return Claim(
         id=cid, sentence=raw["sentence"].strip(), source=raw["source"].strip(), plants=plants, gains=gains,
         entries=entries, signal=key[0], index=key[1], direction=direction, tiers=tiers, test=test,
         alpha=alpha, min_effect=min_effect, expected=_expected(raw["expected"], cases, err), sensors=sensors,
-        threshold=threshold, target=target, overrides=list(overrides), fast=fast, posthoc=posthoc, pool=pool,
+        **options,
     )
 
 

@@ -1,23 +1,26 @@
-"""The statistics of a claim: paired tests, bootstrap intervals, Friedman rankings, Holm.
+"""The statistics of a claim: tests on population members, Friedman rankings, Holm per claim.
 
 All tests and intervals come from scipy.stats, scikit-posthocs and statsmodels.
-Each function judges one *cell* of a claim (one pair of arms on one scenario,
-or one arm for ``share`` and ``within`` claims) and returns a :class:`Cell`;
-:func:`case_verdict` combines the cells of a case after Holm correction.
+The unit of replication is the population member (``docs/claims.md``, "Rules
+fixed before the rerun"): every function here receives **member values**
+(each member's mean over its seeds), never single runs.
 
-Conventions: ``improvement`` is oriented so that positive means "as claimed"
-(the claimed-better arm has the better value); it is the *median* of the
-paired differences over common-random-number seeds, with a seeded paired
-bootstrap percentile interval at level ``1 - alpha``.  A cell is *refuted*
-when the data exclude the claim (interval entirely below ``min_effect``;
-the reverse one-sided share test significant; the interval entirely outside a
-``within`` band), and *reachable* when the sample is large enough for the
-test to reach ``alpha`` at all.
+A *cell* is one claimed ``(better, worse)`` pair, or one arm for ``share`` and
+``within`` claims, over the members of a case.  Its member improvements ``d``
+are oriented so that positive means "as claimed".  Each cell carries three
+one-sided p-values, one per verdict the data can support:
+
+- ``p_pass``: ``d > min_effect`` (the claimed direction beyond the effect that matters);
+- ``p_refuted``: ``d < -min_effect`` (the reverse beyond it);
+- ``p_negligible``: ``-min_effect < d < min_effect`` (two one-sided tests, TOST).
+
+:func:`case_pvalues` combines the cells of a case, :func:`holm` adjusts each
+kind over the cases of one claim, and :func:`verdict` applies the one rule.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 import pandas as pd
@@ -27,7 +30,10 @@ from statsmodels.stats.multitest import multipletests
 
 BOOTSTRAP_RESAMPLES = 2000
 BOOTSTRAP_SEED = 2025
-"""The bootstrap is seeded, so a verdict is reproducible bit for bit."""
+"""The bootstrap is seeded, so an interval is reproducible bit for bit."""
+
+KINDS = ("refuted", "pass", "negligible")
+"""The verdicts a test can support, in the order the rule checks them (else ``inconclusive``)."""
 
 
 @dataclass
@@ -37,30 +43,30 @@ class Cell:
     Attributes
     ----------
     label : str
-        What was compared, e.g. ``"a > b on qu2025_step/ballast"``.
+        What was compared, e.g. ``"a > b"`` or ``"guidance.tf=6"``.
     effect, low, high : float
-        Point estimate and interval (in the metric's unit, oriented as claimed).
-    p : float or None
-        One-sided p-value of the claim in this cell (``None``: deterministic).
+        Median member improvement (positive as claimed; for ``within``: median
+        minus the target) and its seeded bootstrap interval at ``1 - 2 alpha``
+        (the two one-sided bounds at ``alpha``), in the metric's unit.
     n : int
-        Number of paired observations (seeds, or blocks for a ranking).
-    holds : bool
-        The point estimate is at least the effect that matters.
-    refuted : bool
-        The data exclude the claim in this cell.
-    reachable : bool
-        The sample size allows ``p < alpha`` at all.
+        Number of members the cell was judged on.
+    p : dict
+        One-sided p-values ``{"pass", "refuted", "negligible"}`` (1 when a kind cannot apply).
+    note : str
+        What the numbers do not say, e.g. how many members never converged.
     """
 
     label: str
     effect: float
     low: float
     high: float
-    p: float | None
     n: int
-    holds: bool
-    refuted: bool
-    reachable: bool
+    p: dict[str, float] = field(default_factory=dict)
+    note: str = ""
+
+    def verdict(self, alpha: float) -> str:
+        """The cell's own verdict at ``alpha`` (no multiplicity correction; for display)."""
+        return verdict(self.p, alpha)
 
 
 def holm(pvalues: list[float]) -> np.ndarray:
@@ -70,17 +76,12 @@ def holm(pvalues: list[float]) -> np.ndarray:
     return multipletests(np.asarray(pvalues, float), method="holm")[1]
 
 
-def _median_interval(samples: tuple[np.ndarray, ...], statistic, alpha: float,
-                     paired: bool) -> tuple[float, float]:
-    """Seeded percentile bootstrap interval of ``statistic`` (degenerate samples: a point)."""
-    point = float(statistic(*samples, axis=-1))
-    if samples[0].size < 2:
-        return point, point
-    with np.errstate(invalid="ignore"):  # infinite values (diverged runs) give an infinite standard error
-        res = stats.bootstrap(samples, statistic, paired=paired, vectorized=True, confidence_level=1 - alpha,
-                              n_resamples=BOOTSTRAP_RESAMPLES, method="percentile",
-                              rng=np.random.default_rng(BOOTSTRAP_SEED))
-    return float(res.confidence_interval.low), float(res.confidence_interval.high)
+def verdict(p: dict[str, float], alpha: float) -> str:
+    """The one rule: ``refuted``, else ``pass``, else ``negligible`` when its p is below alpha."""
+    for kind in KINDS:
+        if p.get(kind, 1.0) < alpha:
+            return kind
+    return "inconclusive"
 
 
 def orient(values: np.ndarray, direction: str) -> np.ndarray:
@@ -91,121 +92,147 @@ def orient(values: np.ndarray, direction: str) -> np.ndarray:
 def improvement(better: np.ndarray, worse: np.ndarray, direction: str) -> np.ndarray:
     """Paired improvement of the claimed-better arm, positive as claimed.
 
-    Both infinite (both runs diverged) counts as a tie.
+    Both infinite (both members diverged) counts as a tie.
     """
     with np.errstate(invalid="ignore"):
         d = orient(worse, direction) - orient(better, direction)
     return np.where(np.isnan(d), 0.0, d)
 
 
-def _median_diff(worse, better, axis=-1):
-    with np.errstate(invalid="ignore"):
-        d = worse - better
-    return np.median(np.where(np.isnan(d), 0.0, d), axis=axis)
-
-
 def one_sided_p(d: np.ndarray, test: str) -> float:
-    """p-value of "the paired improvement ``d`` is positive": Wilcoxon signed-rank or sign test.
+    """p-value of "``d`` is positive": one-sided Wilcoxon signed-rank or sign test.
 
-    Zero differences (ties) are dropped, as in the sign test; no non-zero
-    difference gives ``p = 1``.
+    Zero differences (ties) are dropped; no non-zero difference gives ``p = 1``.
     """
+    d = np.asarray(d, float)
     nonzero = d[d != 0]
     if nonzero.size == 0:
         return 1.0
-    if test == "sign":
-        k = int((nonzero > 0).sum())
+    k = int((nonzero > 0).sum())
+    if test == "sign" or not np.all(np.isfinite(nonzero)):  # ranks of infinite values are undefined
         return float(stats.binomtest(k, nonzero.size, 0.5, alternative="greater").pvalue)
     return float(stats.wilcoxon(nonzero, alternative="greater").pvalue)
 
 
 def smallest_p(n: int) -> float:
-    """The smallest one-sided p-value a signed-rank or sign test can give with ``n`` pairs (``0.5**n``)."""
+    """The smallest one-sided p-value a signed-rank or sign test can give with ``n`` members."""
     return 0.5 ** n
 
 
-def _paired_interval(better: np.ndarray, worse: np.ndarray, direction: str,
-                     alpha: float) -> tuple[float, float]:
-    """Bootstrap interval of the median paired improvement (see :func:`improvement`)."""
-    ob, ow = orient(better, direction), orient(worse, direction)
-    return _median_interval((ow, ob), _median_diff, alpha, paired=True)
+def shifted_pvalues(d: np.ndarray, m: float, test: str) -> dict[str, float]:
+    """The three one-sided p-values of member improvements ``d`` with ``min_effect = m``.
+
+    ``test="inequality"`` (deterministic, one run per member): 0 or 1 — pass when
+    every member improves by at least ``m`` (and by more than 0), refuted when some
+    member is worse by at least ``m`` (and by more than 0), negligible when every
+    ``|d| < m``.
+    """
+    d = np.asarray(d, float)
+    if test == "inequality":
+        return {"pass": float(not (np.all(d >= m) and np.all(d > 0))),
+                "refuted": float(not np.any((d <= -m) & (d < 0))),
+                "negligible": float(not (m > 0 and np.all(np.abs(d) < m)))}
+    negligible = max(one_sided_p(d + m, test), one_sided_p(m - d, test)) if m > 0 else 1.0
+    return {"pass": one_sided_p(d - m, test), "refuted": one_sided_p(-d - m, test), "negligible": negligible}
+
+
+def median_interval(d: np.ndarray, alpha: float) -> tuple[float, float, float]:
+    """Median of ``d`` and its seeded percentile bootstrap interval at ``1 - 2 alpha``."""
+    d = np.asarray(d, float)
+    if d.size == 0:
+        return np.nan, np.nan, np.nan
+    point = float(np.median(d))
+    if d.size < 2 or np.all(d == d[0]):
+        return point, point, point
+    with np.errstate(invalid="ignore"):  # infinite values (diverged members) give an infinite standard error
+        res = stats.bootstrap((d,), np.median, vectorized=True, confidence_level=1 - 2 * alpha,
+                              n_resamples=BOOTSTRAP_RESAMPLES, method="percentile",
+                              rng=np.random.default_rng(BOOTSTRAP_SEED))
+    return point, float(res.confidence_interval.low), float(res.confidence_interval.high)
 
 
 def paired_cell(label: str, better: np.ndarray, worse: np.ndarray, direction: str, test: str,
-                alpha: float, min_effect: float) -> Cell:
-    """One pair on one scenario: paired test across seeds (or a plain inequality, ``test="inequality"``)."""
+                alpha: float, min_effect: float, note: str = "") -> Cell:
+    """One claimed pair over the members (``better[i]`` and ``worse[i]``: member ``i``'s values)."""
     d = improvement(better, worse, direction)
-    effect = float(np.median(d))
-    if test == "inequality":
-        return Cell(label, effect, effect, effect, None, d.size, effect >= min_effect,
-                    effect < min_effect, True)
-    low, high = _paired_interval(better, worse, direction, alpha)
-    return Cell(label, effect, low, high, one_sided_p(d, test), d.size, effect >= min_effect,
-                high < min_effect, smallest_p(d.size) < alpha)
+    effect, low, high = median_interval(d, alpha)
+    return Cell(label, effect, low, high, d.size, shifted_pvalues(d, min_effect, test), note)
 
 
-def share_cell(label: str, hits: np.ndarray, direction: str, threshold: float, alpha: float,
-               min_effect: float) -> Cell:
-    """Share of runs with a property against ``threshold`` (one-sided exact binomial test).
+def share_cell(label: str, shares: np.ndarray, direction: str, threshold: float, alpha: float,
+               min_effect: float, note: str = "") -> Cell:
+    """Member shares of runs with a property against ``threshold`` (sign test over members).
 
-    ``direction="higher"``: the claim is "more than ``threshold`` of the runs";
-    ``"lower"``: "fewer than".  The interval is Clopper-Pearson at ``1 - alpha``.
+    ``direction="higher"``: the claim is "more than ``threshold`` of the runs"
+    (``d = share - threshold``); ``"lower"``: "fewer than" (``d = threshold - share``).
+    The effect shown is the median member share.
     """
-    hits = np.asarray(hits, bool)
-    n, k = hits.size, int(hits.sum())
-    claim, reverse = ("greater", "less") if direction == "higher" else ("less", "greater")
-    res = stats.binomtest(k, n, threshold, alternative=claim)
-    ci = stats.binomtest(k, n, threshold).proportion_ci(confidence_level=1 - alpha, method="exact")
-    share = k / n
-    holds = share >= threshold + min_effect if direction == "higher" else share <= threshold - min_effect
-    refuted = stats.binomtest(k, n, threshold, alternative=reverse).pvalue < alpha
-    best = threshold ** n if direction == "higher" else (1 - threshold) ** n
-    return Cell(label, share, float(ci.low), float(ci.high), float(res.pvalue), n, bool(holds),
-                bool(refuted), best < alpha)
+    shares = np.asarray(shares, float)
+    d = shares - threshold if direction == "higher" else threshold - shares
+    effect, low, high = median_interval(shares, alpha)
+    return Cell(label, effect, low, high, d.size, shifted_pvalues(d, min_effect, "sign"), note)
 
 
-def within_cell(label: str, x: np.ndarray, target: float, tolerance: float, alpha: float) -> Cell:
-    """``x`` lies within ``target ± tolerance``: two one-sided signed-rank tests (TOST).
+def within_cell(label: str, x: np.ndarray, target: float, tolerance: float, alpha: float,
+                note: str = "") -> Cell:
+    """Member values ``x`` lie within ``target ± tolerance`` (the claim).
 
-    The effect is ``median(x) - target`` with a seeded bootstrap interval;
-    refuted when the interval lies entirely outside the band.
+    ``pass``: two one-sided signed-rank tests (TOST) of ``|x - target| < tolerance``;
+    ``refuted``: ``x - target`` beyond ``tolerance`` on one side (the smaller of the two
+    one-sided p-values, doubled); ``negligible`` does not apply.
     """
-    x = np.asarray(x, float)
-    p = max(one_sided_p(x - (target - tolerance), "wilcoxon"),
-            one_sided_p(target + tolerance - x, "wilcoxon"))
-    effect = float(np.median(x) - target)
-    low, high = _median_interval((x,), np.median, alpha, paired=False)
-    low, high = low - target, high - target
-    return Cell(label, effect, low, high, p, x.size, abs(effect) <= tolerance,
-                low > tolerance or high < -tolerance, smallest_p(x.size) < alpha)
+    e = np.asarray(x, float) - target
+    p_pass = max(one_sided_p(e + tolerance, "wilcoxon"), one_sided_p(tolerance - e, "wilcoxon"))
+    p_ref = min(1.0, 2 * min(one_sided_p(e - tolerance, "wilcoxon"), one_sided_p(-e - tolerance, "wilcoxon")))
+    effect, low, high = median_interval(e, alpha)
+    return Cell(label, effect, low, high, e.size, {"pass": p_pass, "refuted": p_ref, "negligible": 1.0}, note)
+
+
+def case_pvalues(cells: list[Cell]) -> dict[str, float]:
+    """A case's p-values from its cells.
+
+    ``pass``: every cell must pass (intersection-union: the largest p);
+    ``refuted`` and ``negligible``: some cell is (the smallest p times the number
+    of cells, Bonferroni).
+    """
+    if not cells:
+        return {kind: 1.0 for kind in KINDS}
+    k = len(cells)
+    return {"pass": max(c.p["pass"] for c in cells),
+            "refuted": min(1.0, k * min(c.p["refuted"] for c in cells)),
+            "negligible": min(1.0, k * min(c.p["negligible"] for c in cells))}
 
 
 @dataclass
 class Ranking:
-    """A Friedman ranking of several arms over blocks, with its post-hoc comparison."""
+    """A Friedman ranking of several arms over member blocks, with its post-hoc comparison."""
 
     p: float
     statistic: float
     mean_ranks: pd.Series
     posthoc: pd.DataFrame
     blocks: int
-    smallest_p: float
+    cd: float
+    """Nemenyi critical difference of mean ranks at the claim's alpha (shown on the diagram)."""
 
 
-def friedman(data: pd.DataFrame, direction: str, posthoc: str = "conover") -> Ranking:
-    """Friedman test over blocks (rows: seeds × scenarios × plants) of arms (columns).
+def critical_difference(k: int, n: int, alpha: float) -> float:
+    """Nemenyi critical difference ``q_alpha sqrt(k (k + 1) / (6 n))`` for ``k`` arms, ``n`` blocks."""
+    q = stats.studentized_range.ppf(1 - alpha, k, np.inf) / np.sqrt(2.0)
+    return float(q * np.sqrt(k * (k + 1) / (6.0 * n)))
 
-    Rank 1 is the best arm.  ``posthoc``: scikit-posthocs Conover (Holm-adjusted)
-    or Nemenyi.  ``smallest_p`` is the p-value of a perfectly concordant
-    ranking with this many blocks: with fewer blocks than it takes to go below
-    alpha, the ranking is inconclusive whatever the data.
+
+def friedman(data: pd.DataFrame, direction: str, posthoc: str = "conover", alpha: float = 0.05) -> Ranking:
+    """Friedman test over member blocks (rows) of arms (columns); rank 1 is the best arm.
+
+    ``posthoc``: scikit-posthocs Conover (Holm-adjusted) or Nemenyi.
     """
     values = orient(data.to_numpy(float), direction)
     values = np.where(np.isnan(values), np.inf, values)
     oriented = pd.DataFrame(values, columns=data.columns)
     n, k = values.shape
     ranks = pd.Series(stats.rankdata(values, axis=1).mean(axis=0), index=data.columns)
-    if np.all(values == values[:, :1]):
+    if n < 2 or np.all(values == values[:, :1]):
         stat, p = 0.0, 1.0
         ph = pd.DataFrame(1.0, index=data.columns, columns=data.columns)
     else:
@@ -213,53 +240,40 @@ def friedman(data: pd.DataFrame, direction: str, posthoc: str = "conover") -> Ra
         with np.errstate(divide="ignore", invalid="ignore"):  # perfectly concordant ranks: t = inf, p = 0
             ph = (sp.posthoc_conover_friedman(oriented, p_adjust="holm") if posthoc == "conover"
                   else sp.posthoc_nemenyi_friedman(oriented))
-    best = float(stats.chi2.sf(n * (k - 1), k - 1))
-    return Ranking(float(p), float(stat), ranks, ph, n, best)
+    return Ranking(float(p), float(stat), ranks, ph.fillna(1.0), n, critical_difference(k, max(n, 1), alpha))
+
+
+def cliques(ranking: Ranking, alpha: float) -> list[list[str]]:
+    """Maximal runs of arms, in mean-rank order, whose post-hoc p-values are all >= alpha."""
+    order = list(ranking.mean_ranks.sort_values().index)
+    out: list[list[str]] = []
+    for i in range(len(order)):
+        j = i
+        while j + 1 < len(order) and all(ranking.posthoc.loc[a, order[j + 1]] >= alpha
+                                         for a in order[i:j + 1]):
+            j += 1
+        group = order[i:j + 1]
+        if len(group) > 1 and not any(set(group) <= set(g) for g in out):
+            out.append(group)
+    return out
 
 
 def ranking_cells(ranking: Ranking, data: pd.DataFrame, pairs: list[tuple[str, str]], direction: str,
                   alpha: float, min_effect: float) -> list[Cell]:
-    """One cell per claimed ``(better, worse)`` pair of a ranking.
+    """One cell per claimed ``(better, worse)`` pair of a ranking, over the member blocks.
 
-    The cell's p is the post-hoc p when the mean ranks are in the claimed
-    order, else 1; its effect is the median paired improvement over blocks.
+    The cell's ``pass`` p is the largest of the Friedman p, the post-hoc p (1 when
+    the mean ranks are not in the claimed order) and the signed-rank p of
+    ``d > min_effect``; ``refuted`` likewise with the reverse order and ``d < -min_effect``.
     """
     cells = []
-    reachable = ranking.smallest_p < alpha
     for better, worse in pairs:
-        xb, xw = data[better].to_numpy(float), data[worse].to_numpy(float)
-        d = improvement(xb, xw, direction)
-        low, high = _paired_interval(xb, xw, direction, alpha)
-        in_order = ranking.mean_ranks[better] < ranking.mean_ranks[worse]
-        p = float(ranking.posthoc.loc[better, worse]) if in_order else 1.0
-        effect = float(np.median(d))
-        cells.append(Cell(f"{better} > {worse}", effect, low, high, p, d.size, effect >= min_effect,
-                          high < min_effect, reachable))
+        cell = paired_cell(f"{better} > {worse}", data[better].to_numpy(float), data[worse].to_numpy(float),
+                           direction, "wilcoxon", alpha, min_effect)
+        posthoc = float(ranking.posthoc.loc[better, worse])
+        rb, rw = ranking.mean_ranks[better], ranking.mean_ranks[worse]
+        cell.p["pass"] = max(cell.p["pass"], ranking.p, posthoc if rb < rw else 1.0)
+        cell.p["refuted"] = max(cell.p["refuted"], ranking.p, posthoc if rw < rb else 1.0)
+        cell.note = f"mean ranks {rb:.2f} and {rw:.2f}, post-hoc p = {posthoc:.3g}"
+        cells.append(cell)
     return cells
-
-
-def case_verdict(cells: list[Cell], p_adjusted: float | None, alpha: float) -> tuple[str, str]:
-    """Verdict of a case from its cells and its Holm-adjusted p: ``(verdict, reason)``.
-
-    - ``inconclusive`` when a cell's sample cannot reach ``alpha`` at all;
-    - ``fail`` when any cell refutes the claim (deterministic: an inequality fails);
-    - ``pass`` when the adjusted p is below ``alpha`` and every cell's effect
-      is at least the effect that matters;
-    - ``inconclusive`` otherwise.
-    """
-    short = [c for c in cells if not c.reachable]
-    if short:
-        return "inconclusive", f"{short[0].n} observations cannot reach alpha = {alpha:g} ({short[0].label})"
-    refuted = [c for c in cells if c.refuted]
-    if refuted:
-        c = refuted[0]
-        return "fail", f"refuted by {c.label}: {c.effect:.3g} [{c.low:.3g}, {c.high:.3g}]"
-    if p_adjusted is None:
-        return "pass", "every inequality holds"
-    small = [c for c in cells if not c.holds]
-    if p_adjusted < alpha and not small:
-        return "pass", f"adjusted p = {p_adjusted:.2g} < {alpha:g}"
-    if small:
-        c = small[0]
-        return "inconclusive", f"effect below the one that matters in {c.label}: {c.effect:.3g}"
-    return "inconclusive", f"adjusted p = {p_adjusted:.2g} >= {alpha:g}"

@@ -12,10 +12,10 @@ import pandas as pd
 from bench.claims.run import CaseResult, check_file
 from bench.claims.schema import DEFAULT_FILE
 
-COLUMNS = ("claim", "plant", "gains", "source", "source says", "metric", "test", "effect [interval]",
+COLUMNS = ("claim", "plant", "gains", "source", "source says", "metric", "test", "N", "effect [interval]",
            "adjusted p", "verdict", "expected", "matches", "reason")
-SHOWN = ("claim", "plant", "gains", "source says", "metric", "effect [interval]", "adjusted p", "verdict",
-         "expected", "matches")
+SHOWN = ("claim", "plant", "gains", "source says", "metric", "N", "effect [interval]", "adjusted p",
+         "verdict", "expected", "matches")
 """The columns of the Markdown table (source and reason are given per claim below it)."""
 
 
@@ -28,14 +28,24 @@ def _num(x: float) -> str:
 
 
 def effect_text(r: CaseResult) -> str:
-    """The deciding cell's effect with its interval and unit (``-`` when skipped)."""
+    """The deciding cell's effect with its interval and unit (``-`` when skipped, ``never`` when
+    no member of the cell has the time at all)."""
     c = r.shown
     if c is None:
         return "-"
+    if c.n == 0:
+        return "never" if "never" in c.note or not r.cells else "undefined"
     unit = "share" if r.claim.test == "share" else r.claim.unit
-    if c.p is None:
+    if r.claim.deterministic or c.low == c.high:
         return f"{_num(c.effect)} {unit}"
     return f"{_num(c.effect)} [{_num(c.low)}, {_num(c.high)}] {unit}"
+
+
+def shown_p(p_adjusted: dict | None, verdict: str) -> float | None:
+    """The adjusted p of the verdict's kind (the smallest one for ``inconclusive``)."""
+    if not p_adjusted:
+        return None
+    return p_adjusted[verdict] if verdict in p_adjusted else min(p_adjusted.values())
 
 
 def _says(text: str, width: int = 90) -> str:
@@ -51,8 +61,9 @@ def _frame(items: list[dict], short: bool = True) -> pd.DataFrame:
     rows = [{
         "claim": i["claim"], "plant": i["plant"], "gains": i["gains"], "source": i["source"],
         "source says": _says(i["sentence"]) if short else i["sentence"], "metric": i["metric"],
-        "test": i["test"], "effect [interval]": i["effect_text"],
-        "adjusted p": "-" if i["p_adjusted"] is None else _num(float(i["p_adjusted"])),
+        "test": i["test"], "N": i.get("members", "-"), "effect [interval]": i["effect_text"],
+        "adjusted p": ("-" if i["p_adjusted"] is None or i["test"] == "inequality"
+                       else _num(float(shown_p(i["p_adjusted"], i["verdict"])))),
         "verdict": i["verdict"], "expected": i["expected"], "matches": "yes" if i["matches"] else "NO",
         "reason": i["reason"],
     } for i in items]
@@ -73,7 +84,9 @@ def markdown_table(frame: pd.DataFrame) -> str:
 def verdict_markdown(results: list[CaseResult], title: str = "Claims") -> str:
     """The verdict table and, per case, every cell that was judged (Markdown)."""
     frame = verdict_table(results)[list(SHOWN)]
-    out = [f"# {title}", "", markdown_table(frame), "", "## Claims and cells", ""]
+    out = [f"# {title}", "", "N is the number of population members (vehicle x scenario; seeds are averaged "
+           "within a member). Verdicts and the Holm correction over each claim's own cases: "
+           "docs/claims.md.", "", markdown_table(frame), "", "## Claims and cells", ""]
     seen = set()
     for r in results:
         if r.claim.id not in seen:
@@ -82,10 +95,15 @@ def verdict_markdown(results: list[CaseResult], title: str = "Claims") -> str:
                     f"Metric {r.claim.signal}.{r.claim.index} [{r.claim.unit}], "
                     f"{r.claim.direction} is better; "
                     f"test {r.claim.test}, alpha {r.claim.alpha:g}, min_effect {r.claim.min_effect:g}.", ""]
-        out.append(f"- **{r.plant} / gains={r.gains}: {r.verdict}** (expected {r.expected}). {r.reason}")
+        out.append(f"- **{r.plant} / gains={r.gains}: {r.verdict}** (expected {r.expected}), "
+                   f"N = {r.members} members. {r.reason}")
+        if r.ranking:
+            out.append(f"  - {r.ranking}")
         for c in r.cells:
-            p = "" if c.p is None else f", p = {_num(c.p)}"
-            out.append(f"  - {c.label}: {_num(c.effect)} [{_num(c.low)}, {_num(c.high)}], n = {c.n}{p}")
+            p = ", ".join(f"p({k}) = {_num(v)}" for k, v in c.p.items())
+            note = f"; {c.note}" if c.note else ""
+            out.append(f"  - {c.label}: {_num(c.effect)} [{_num(c.low)}, {_num(c.high)}], N = {c.n}, "
+                       f"{c.verdict(r.claim.alpha)} alone ({p}){note}")
         if r.figure:
             out.append(f"  - critical-difference diagram: `{r.figure}`")
     return "\n".join(out) + "\n"
@@ -96,18 +114,20 @@ def records(results: list[CaseResult]) -> list[dict]:
     def num(x):
         return None if x is None else (x if math.isfinite(x) else str(x))
 
+    def nums(d):
+        return None if d is None else {k: num(v) for k, v in d.items()}
+
     items = []
     for r in results:
         items.append({
             "claim": r.claim.id, "plant": r.plant, "gains": r.gains, "source": r.claim.source,
             "sentence": r.claim.sentence, "metric": f"{r.claim.signal}.{r.claim.index}", "unit": r.claim.unit,
             "test": r.claim.test, "alpha": r.claim.alpha, "min_effect": r.claim.min_effect,
-            "p": num(r.p), "p_adjusted": num(r.p_adjusted), "verdict": r.verdict, "expected": r.expected,
-            "matches": r.matches, "reason": r.reason, "figure": r.figure, "configurations": r.configs,
-            "effect_text": effect_text(r),
+            "members": r.members, "p": nums(r.p), "p_adjusted": nums(r.p_adjusted), "verdict": r.verdict,
+            "expected": r.expected, "matches": r.matches, "reason": r.reason, "figure": r.figure,
+            "ranking": r.ranking, "configurations": r.configs, "effect_text": effect_text(r),
             "cells": [{"label": c.label, "effect": num(c.effect), "low": num(c.low), "high": num(c.high),
-                       "p": num(c.p), "n": c.n, "holds": c.holds, "refuted": c.refuted,
-                       "reachable": c.reachable} for c in r.cells],
+                       "n": c.n, "p": nums(c.p), "note": c.note} for c in r.cells],
         })
     return items
 
