@@ -83,7 +83,8 @@ def test_stored_fields_and_repr():
     ({"kind": "staircase", "levels": [1.0], "times": [0.0, 1.0]}, "needs equally many levels and times"),
     ({"kind": "staircase", "levels": [math.nan], "times": [0.0]}, "levels and times must be finite numbers"),
     ({"kind": "staircase", "levels": [1.0], "times": [math.inf]}, "levels and times must be finite numbers"),
-    ({"kind": "staircase", "levels": [1.0, 2.0], "times": [5.0, 5.0]}, "must be >= 0 and strictly increasing"),
+    ({"kind": "staircase", "levels": [1.0, 2.0], "times": [5.0, 5.0]},
+     "must be >= 0 and strictly increasing"),
     ({"kind": "staircase", "levels": [1.0], "times": [-1.0]}, "must be >= 0 and strictly increasing"),
 ])
 def test_invalid_scenarios_name_the_field(kwargs, match):
