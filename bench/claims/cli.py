@@ -11,6 +11,7 @@ import sys
 import time
 from pathlib import Path
 
+from bench.claims.record import record
 from bench.claims.run import CaseResult, check_file
 from bench.claims.schema import DEFAULT_FILE, ClaimsFileError
 from bench.claims.table import verdict_json, verdict_markdown, verdict_table
@@ -25,6 +26,9 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("files", nargs="*", type=Path, help=f"claims files (default: {DEFAULT_FILE.name})")
     p.add_argument("--fast", action="store_true",
                    help="only claims marked 'fast: true', with fewer seeds and plants")
+    p.add_argument("--record", action="store_true",
+                   help="write the measured verdicts into each file's 'expected' mappings (the comments "
+                        "are not touched: update them by hand)")
     p.add_argument("--out", type=Path, default=Path("results/claims"),
                    help="folder for claims.md, claims.json, diagrams and the run cache "
                         "(default: results/claims)")
@@ -61,16 +65,25 @@ def main(argv: list[str] | None = None) -> int:
         print(f"depthbench-claims: error: --out {args.out}: {blocker} is a file, not a folder",
               file=sys.stderr)
         return 2
+    if args.record and args.fast:
+        print("depthbench-claims: error: --record writes the full tier's verdicts; drop --fast",
+              file=sys.stderr)
+        return 2
     start = time.perf_counter()
     results: list[CaseResult] = []
     for path in files:
         print(f"checking {path}{' (fast tier)' if args.fast else ''}", file=sys.stderr)
         try:
-            results += check_file(path, fast=args.fast, out=args.out,
-                                  log=lambda msg: print(msg, file=sys.stderr))
+            checked = check_file(path, fast=args.fast, out=args.out,
+                                 log=lambda msg: print(msg, file=sys.stderr))
         except ClaimsFileError as exc:
             print(f"depthbench-claims: error: {exc}", file=sys.stderr)
             return 2
+        results += checked
+        if args.record:
+            print(f"recorded {record(path, checked)} changed verdict(s) in {path}", file=sys.stderr)
+            for r in checked:
+                r.expected = r.verdict if r.verdict != "skipped" else r.expected
     table = verdict_table(results)
     with_pd = table[PRINTED].to_string(index=False, max_colwidth=48)
     print(with_pd)

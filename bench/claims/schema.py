@@ -496,4 +496,9 @@ def load_claims(path: str | Path) -> ClaimsFile:
     dup = sorted({i for i in ids if ids.count(i) > 1})
     if dup:
         raise _fail(path, f"claim {dup[0]!r}: field 'id'", "is used by more than one claim")
+    for claim in claims:
+        if claim.fast and not any(set(plant.split("+")) <= set(fast_plants) for plant, _ in claim.cases()):
+            raise _fail(path, f"claim {claim.id!r}: field 'fast'",
+                        f"no case of the claim runs on the fast tier's plants {fast_plants}: "
+                        "its fast tier is empty")
     return ClaimsFile(path=path, claims=claims, seeds=seeds, fast_seeds=fast_seeds, fast_plants=fast_plants)
