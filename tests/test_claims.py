@@ -53,7 +53,9 @@ def run_cli(capsys, *args):
 
 def test_qu2025_is_valid_and_measured():
     spec = load_claims(QU2025)
-    assert len(spec.claims) >= 12 and any(c.fast for c in spec.claims)
+    assert len(spec.claims) >= 18
+    fast = [c for c in spec.claims if c.fast]
+    assert {c.test for c in fast} == {"wilcoxon", "sign", "friedman", "inequality", "share", "within"}
     for claim in spec.claims:
         assert set(claim.plants) == {"remus100", "qu_prototype"} and set(claim.gains) == {"paper", "tuned"}
         assert len(claim.expected) == (2 if claim.pool else 4)
@@ -67,7 +69,7 @@ def test_metric_list_matches_bench_metrics():
                          overrides=["scenario.duration=20", "scenario.final_window=10"])
     produced = set(zip(table["signal"], table["metric"]))
     for (signal, index), (unit, kind) in METRICS.items():
-        if kind in (VALUE, TIME) or (kind == FLAG and index != "estimator_first"):
+        if kind in (VALUE, TIME, FLAG):
             assert (signal, index) in produced
             assert set(table[(table.signal == signal) & (table.metric == index)]["unit"]) == {unit}
     verdicts = {i for (s, i), (_, k) in METRICS.items() if k == VERDICT}
@@ -95,6 +97,11 @@ def test_metric_list_matches_bench_metrics():
     ({"methods": ["proposed+proposed+proposed"], "parameter": {"name": "guidance.tff", "values": [6, 10]}},
      ["'cheap'", "'parameter'", "tff"]),
     ({"overrides": ["scenario.durration=40"]}, ["'cheap'", "'overrides'", "durration"]),
+    ({"methods": ["proposed+proposed+proposed", []]}, ["'cheap'", "'methods'", "empty list"]),
+    ({"methods": ["proposed+proposed+proposed"], "parameter": {"name": "guidance.tf", "values": [6, []]}},
+     ["'cheap'", "'parameter'", "empty list"]),
+    ({"expected": "fail"}, ["'expected'", "'fail'", "refuted"]),
+    ({"scenarios": [{"name": "x", "scenario": "qu2025_step"}]}, ["'scenarios'", "named entry", "overrides"]),
 ])
 def test_malformed_claim_exits_2_naming_claim_and_field(tmp_path, capsys, change, words):
     claim = copy.deepcopy(BASE)
@@ -145,22 +152,56 @@ def test_an_out_below_a_file_exits_2_before_simulating(tmp_path, capsys):
 
 
 def test_wrong_expectation_exits_1_naming_it(tmp_path, capsys):
-    codes = {}
-    for expected in ("pass", "fail"):
-        out_dir = tmp_path / expected
-        codes[expected] = run_cli(capsys, write(tmp_path, [dict(BASE, expected=expected)]), "--out", out_dir)
-        assert (out_dir / "claims.md").is_file()
-        assert json.loads((out_dir / "claims.json").read_text())[0]["expected"] == expected
-    assert sorted(c for c, _, _ in codes.values()) == [0, 1]  # the simulation agrees with exactly one
-    wrong = next(e for e, (c, _, _) in codes.items() if c == 1)
-    right = "fail" if wrong == "pass" else "pass"
-    assert f"cheap on remus100/gains=paper: expected {wrong}, got {right}" in codes[wrong][2]
-    assert "differ from the expectation" in codes[wrong][2]
+    code, _, _ = run_cli(capsys, write(tmp_path, [dict(BASE, expected="pass")]), "--out", tmp_path / "a")
+    measured = json.loads((tmp_path / "a" / "claims.json").read_text())[0]["verdict"]
+    assert measured in ("pass", "refuted", "negligible", "inconclusive")
+    assert code == (0 if measured == "pass" else 1)
+    wrong = "refuted" if measured != "refuted" else "pass"
+    code, _, err = run_cli(capsys, write(tmp_path, [dict(BASE, expected=wrong)]), "--out", tmp_path / "b")
+    assert code == 1 and f"cheap on remus100/gains=paper: expected {wrong}, got {measured}" in err
+    assert "differ from the expectation" in err
+    assert run_cli(capsys, write(tmp_path, [dict(BASE, expected=measured)]), "--out", tmp_path / "b")[0] == 0
+
+
+def test_record_writes_the_measured_verdicts_and_keeps_comments(tmp_path, capsys):
+    path = tmp_path / "claims.yaml"
+    text = yaml.safe_dump({"seeds": 2, "claims": [dict(BASE, expected={"remus100/paper": "pending"})]},
+                          sort_keys=False).replace("expected:", "# why it is what it is\n  expected:")
+    path.write_text(text)
+    assert run_cli(capsys, path, "--record", "--out", tmp_path / "o")[0] == 0
+    measured = json.loads((tmp_path / "o" / "claims.json").read_text())[0]["verdict"]
+    after = path.read_text()
+    assert f"remus100/paper: {measured}" in after and "# why it is what it is" in after
+    assert after.replace(measured, "pending") == text
+    assert run_cli(capsys, path, "--out", tmp_path / "o")[0] == 0
+    assert run_cli(capsys, path, "--record", "--fast")[0] == 2
+
+
+def test_holm_is_per_claim_not_per_file(tmp_path):
+    from bench.claims.run import CaseResult, judge
+
+    one = dict(BASE, id="one")
+    two = dict(BASE, id="two", plants=["remus100", "qu_prototype"], gains=["paper", "tuned"],
+               expected="pending")
+    a, b = load_claims(write(tmp_path, [one, two])).claims
+    ps = {"pass": 0.01, "refuted": 1.0, "negligible": 1.0}
+    alone = [CaseResult(a, "remus100", "paper", "pass", p=dict(ps))]
+    judge(alone)
+    crowd = [CaseResult(a, "remus100", "paper", "pass", p=dict(ps))]
+    crowd += [CaseResult(b, pl, g, "pending", p={"pass": 1.0, "refuted": 1.0, "negligible": 1.0})
+              for pl, g in b.cases()]
+    judge(crowd)
+    assert alone[0].p_adjusted == crowd[0].p_adjusted and crowd[0].verdict == "pass"
+    # a claim's own cases are one family; a case not run (fast tier) counts as p = 1
+    part = [CaseResult(b, "remus100", "paper", "pending", p=dict(ps))]
+    judge(part)
+    assert part[0].p_adjusted["pass"] == pytest.approx(0.04)
 
 
 def test_claims_table_for_reports(tmp_path, capsys):
     frame, markdown = claims_table([write(tmp_path, [BASE])], out=tmp_path)
-    assert list(frame["claim"]) == ["cheap"] and frame.loc[0, "verdict"] in ("pass", "fail")
+    assert list(frame["claim"]) == ["cheap"] and frame.loc[0, "verdict"] in ("pass", "refuted", "negligible",
+                                                                          "inconclusive")
     assert markdown.startswith("| claim | plant | gains | source says |") and "cheap" in markdown
     run_cli(capsys, write(tmp_path, [BASE]), "--out", tmp_path)
     stored, stored_md = stored_table(tmp_path / "claims.json")
@@ -174,7 +215,7 @@ def test_fast_tier_of_qu2025(tmp_path, capsys):
     wall = time.perf_counter() - start
     print(f"fast tier: {wall:.1f} s")
     assert code == 0, err
-    assert wall < 120
+    assert wall < 120  # measured alone under flock: docs/claims.md
     results = json.loads((tmp_path / "claims_fast.json").read_text())
     fast_ids = {c.id for c in load_claims(QU2025).claims if c.fast}
     assert {r["claim"] for r in results} == fast_ids and {r["plant"] for r in results} == {"remus100"}
@@ -187,7 +228,7 @@ def test_fast_tier_of_qu2025(tmp_path, capsys):
 def test_pooled_ranking_is_one_case(tmp_path):
     claim = dict(BASE, test="friedman", sensors="noisy", plants=["remus100", "qu_prototype"], pool="plants",
                  methods=["proposed+proposed+proposed", ["alos+adrc+proposed", "proposed+pd+proposed"]],
-                 expected={"remus100+qu_prototype/paper": "fail"})
+                 expected={"remus100+qu_prototype/paper": "refuted"})
     (spec,) = load_claims(write(tmp_path, [claim])).claims
     assert spec.cases() == [("remus100+qu_prototype", "paper")]
     with pytest.raises(ClaimsFileError, match="'pool'.*Friedman"):
@@ -233,5 +274,5 @@ def test_docs_tuned_verdict_counts_come_from_the_reference_output():
     rows = json.loads((root / "results" / "reference" / "claims" / "claims.json").read_text())
     count = Counter(r["verdict"] for r in rows if r["gains"] == "tuned")
     text = " ".join((root / "docs" / "claims.md").read_text().split())
-    assert (f"{count['pass']} of the {sum(count.values())} tuned cases pass, {count['inconclusive']} are "
-            f"inconclusive and {count['fail']} fail") in text
+    assert (f"{count['pass']} of the {sum(count.values())} tuned cases pass, {count['refuted']} are refuted, "
+            f"{count['negligible']} negligible and {count['inconclusive']} inconclusive") in text
