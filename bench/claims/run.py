@@ -362,7 +362,7 @@ def check_file(path: str | Path, fast: bool = False, out: Path | None = None,
         if fast and not claim.fast:
             continue
         for plant, gains in claim.cases():
-            if fast and not set(plant.split("+")) <= set(spec.fast_plants):
+            if fast and not spec.in_fast_tier(plant, gains):
                 continue
             if log is not None:
                 log(f"  {claim.id} on {plant}/{gains}")

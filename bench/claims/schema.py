@@ -194,6 +194,11 @@ class ClaimsFile:
     seeds: int
     fast_seeds: int
     fast_plants: list[str]
+    fast_gains: list[str] = field(default_factory=lambda: list(GAIN_SETS))
+
+    def in_fast_tier(self, plant: str, gains: str) -> bool:
+        """Whether a case of a ``fast: true`` claim runs in the fast tier (its plants and gain set)."""
+        return set(plant.split("+")) <= set(self.fast_plants) and gains in self.fast_gains
 
 
 def _fail(path: Path, where: str, msg: str) -> ClaimsFileError:
@@ -485,20 +490,23 @@ def load_claims(path: str | Path) -> ClaimsFile:
     if isinstance(seeds, bool) or not isinstance(seeds, int) or seeds < 1:
         raise top("seeds", f"must be a positive integer, got {seeds!r}")
     fast = data.get("fast", {})
-    if not isinstance(fast, dict) or set(fast) - {"seeds", "plants"}:
-        raise top("fast", "must be a mapping with keys 'seeds' and 'plants'")
+    if not isinstance(fast, dict) or set(fast) - {"seeds", "plants", "gains"}:
+        raise top("fast", "must be a mapping with keys 'seeds', 'plants' and 'gains'")
     fast_seeds = fast.get("seeds", min(seeds, 8))
     if isinstance(fast_seeds, bool) or not isinstance(fast_seeds, int) or fast_seeds < 1:
         raise top("fast.seeds", f"must be a positive integer, got {fast_seeds!r}")
     fast_plants = _names(fast.get("plants", list(PLANTS)), PLANTS, top, "fast.plants")
+    fast_gains = _names(fast.get("gains", list(GAIN_SETS)), GAIN_SETS, top, "fast.gains")
     claims = [parse_claim(raw, path, i + 1) for i, raw in enumerate(data["claims"])]
     ids = [c.id for c in claims]
     dup = sorted({i for i in ids if ids.count(i) > 1})
     if dup:
         raise _fail(path, f"claim {dup[0]!r}: field 'id'", "is used by more than one claim")
+    spec = ClaimsFile(path=path, claims=claims, seeds=seeds, fast_seeds=fast_seeds, fast_plants=fast_plants,
+                      fast_gains=fast_gains)
     for claim in claims:
-        if claim.fast and not any(set(plant.split("+")) <= set(fast_plants) for plant, _ in claim.cases()):
+        if claim.fast and not any(spec.in_fast_tier(plant, g) for plant, g in claim.cases()):
             raise _fail(path, f"claim {claim.id!r}: field 'fast'",
-                        f"no case of the claim runs on the fast tier's plants {fast_plants}: "
-                        "its fast tier is empty")
-    return ClaimsFile(path=path, claims=claims, seeds=seeds, fast_seeds=fast_seeds, fast_plants=fast_plants)
+                        f"no case of the claim runs on the fast tier's plants {fast_plants} and gain sets "
+                        f"{fast_gains}: its fast tier is empty")
+    return spec
