@@ -64,32 +64,37 @@ def test_stored_fields_and_repr():
     assert KINDS == ("step", "staircase", "sine")
 
 
-@pytest.mark.parametrize("kwargs, match", [
-    ({"kind": "ramp"}, r"unknown scenario kind 'ramp'; valid ones are \['step', 'staircase', 'sine'\]"),
+STAIR = "staircase scenario needs equally many levels and times (at least one)"
+FINITE = "staircase levels and times must be finite numbers"
+ORDER = "staircase times must be >= 0 and strictly increasing"
+
+
+@pytest.mark.parametrize("kwargs, message", [
+    ({"kind": "ramp"}, "unknown scenario kind 'ramp'; valid ones are ['step', 'staircase', 'sine']"),
     ({"duration": 0.0}, "scenario duration must be a positive number of seconds, got 0.0"),
-    ({"duration": math.inf}, "scenario duration must be a positive"),
+    ({"duration": math.inf}, "scenario duration must be a positive number of seconds, got inf"),
     ({"final_window": -1.0}, "scenario final_window must be a positive number of seconds, got -1.0"),
     ({"duration": 10.0, "final_window": 20.0},
-     r"final_window \(20.0 s\) is longer than the duration \(10.0 s\); shorten it too, "
-     r"e.g. scenario.final_window=5"),
+     "scenario final_window (20.0 s) is longer than the duration (10.0 s); shorten it too, "
+     "e.g. scenario.final_window=5"),
     ({"z0": math.nan}, "scenario z0 must be a finite number, got nan"),
-    ({"amplitude": math.inf}, "scenario amplitude must be a finite number"),
-    ({"offset": -math.inf}, "scenario offset must be a finite number"),
+    ({"amplitude": math.inf}, "scenario amplitude must be a finite number, got inf"),
+    ({"offset": -math.inf}, "scenario offset must be a finite number, got -inf"),
     ({"t_step": -1.0}, "scenario t_step must be a finite number >= 0, got -1.0"),
-    ({"t_step": math.nan}, "t_step must be a finite number >= 0"),
+    ({"t_step": math.nan}, "scenario t_step must be a finite number >= 0, got nan"),
     ({"kind": "sine", "period": 0.0}, "sine scenario period must be a positive finite number, got 0.0"),
-    ({"kind": "sine", "period": math.inf}, "sine scenario period must be a positive finite number"),
-    ({"kind": "staircase", "levels": [], "times": []}, "needs equally many levels and times"),
-    ({"kind": "staircase", "levels": [1.0], "times": [0.0, 1.0]}, "needs equally many levels and times"),
-    ({"kind": "staircase", "levels": [math.nan], "times": [0.0]}, "levels and times must be finite numbers"),
-    ({"kind": "staircase", "levels": [1.0], "times": [math.inf]}, "levels and times must be finite numbers"),
-    ({"kind": "staircase", "levels": [1.0, 2.0], "times": [5.0, 5.0]},
-     "must be >= 0 and strictly increasing"),
-    ({"kind": "staircase", "levels": [1.0], "times": [-1.0]}, "must be >= 0 and strictly increasing"),
+    ({"kind": "sine", "period": math.inf}, "sine scenario period must be a positive finite number, got inf"),
+    ({"kind": "staircase", "levels": [], "times": []}, STAIR),
+    ({"kind": "staircase", "levels": [1.0], "times": [0.0, 1.0]}, STAIR),
+    ({"kind": "staircase", "levels": [math.nan], "times": [0.0]}, FINITE),
+    ({"kind": "staircase", "levels": [1.0], "times": [math.inf]}, FINITE),
+    ({"kind": "staircase", "levels": [1.0, 2.0], "times": [5.0, 5.0]}, ORDER),
+    ({"kind": "staircase", "levels": [1.0], "times": [-1.0]}, ORDER),
 ])
-def test_invalid_scenarios_name_the_field(kwargs, match):
-    with pytest.raises(ValueError, match=match):
+def test_invalid_scenarios_name_the_field(kwargs, message):
+    with pytest.raises(ValueError) as info:
         Scenario(**kwargs)
+    assert str(info.value) == message
 
 
 def test_boundary_values_are_accepted():
@@ -97,3 +102,7 @@ def test_boundary_values_are_accepted():
     assert Scenario(t_step=0.0).t_step == 0.0
     assert Scenario(kind="staircase", levels=[1.0], times=[0.0], duration=5, final_window=5).times == (0.0,)
     assert Scenario(kind="step", period=0.0).period == 0.0  # the period is only checked for a sine
+    assert Scenario(duration=0.5, final_window=0.25).duration == 0.5  # any positive length
+    assert Scenario(kind="sine", period=0.5, duration=1, final_window=1).period == 0.5
+    close = Scenario(kind="staircase", levels=[1, 2], times=[0, 0.5], duration=5, final_window=5)
+    assert close.times == (0.0, 0.5)
