@@ -17,15 +17,16 @@ def test_defaults_and_pitch_in_radians():
     assert Envelope(max_pitch_deg=45.0).max_pitch == pytest.approx(math.pi / 4)
 
 
-@pytest.mark.parametrize("kwargs, match", [
-    ({"max_pitch_deg": 0.0}, r"envelope max_pitch_deg must lie in \(0, 90\], got 0.0"),
-    ({"max_pitch_deg": 90.5}, r"max_pitch_deg must lie in \(0, 90\], got 90.5"),
+@pytest.mark.parametrize("kwargs, message", [
+    ({"max_pitch_deg": 0.0}, "envelope max_pitch_deg must lie in (0, 90], got 0.0"),
+    ({"max_pitch_deg": 90.5}, "envelope max_pitch_deg must lie in (0, 90], got 90.5"),
     ({"max_depth_error": 0.0}, "envelope max_depth_error must be positive, got 0.0"),
-    ({"max_depth_error": -1.0}, "max_depth_error must be positive, got -1.0"),
+    ({"max_depth_error": -1.0}, "envelope max_depth_error must be positive, got -1.0"),
 ])
-def test_invalid_bounds(kwargs, match):
-    with pytest.raises(ValueError, match=match):
+def test_invalid_bounds(kwargs, message):
+    with pytest.raises(ValueError) as info:
         Envelope(**kwargs)
+    assert str(info.value) == message
 
 
 def test_boundary_bounds_are_accepted():
