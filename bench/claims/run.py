@@ -4,8 +4,9 @@ Each arm × scenario × plant × gain set is one configuration, composed with
 :func:`bench.api.compose_config` and run with all its seeds in one batched
 :func:`bench.api.execute` call (``log="metrics"``).  Its tidy metrics table is
 cached in ``<out>/cache/<key>.parquet``, where the key hashes the resolved
-configuration, the seeds and the source code (:func:`bench.jobstore.source_hash`),
-so a stored result is reused only for the same experiment on the same code.
+configuration, the seeds and the simulation's source code (:func:`simulation_hash`:
+the package's source without the claims code, claims files and suites), so a stored
+result is reused only for the same experiment on the same simulation code.
 
 Per-run values (see :data:`bench.claims.schema.METRICS`): a convergence time
 that is never reached is censored at the end of its horizon (the disturbance
@@ -48,7 +49,7 @@ from bench.claims.schema import (  # noqa: E402
     Entry,
     load_claims,
 )
-from bench.jobstore import source_hash  # noqa: E402
+from bench.jobstore import SOURCE_PACKAGES  # noqa: E402
 from bench.results import atomic_write, write_table  # noqa: E402
 
 
@@ -56,6 +57,27 @@ from bench.results import atomic_write, write_table  # noqa: E402
 def gains_available() -> bool:
     """Whether this checkout has gain sets (a top-level ``gains`` key in ``conf/config.yaml``)."""
     return "gains" in compose_config()
+
+
+NOT_SIMULATION = ("bench/claims", "conf/claims", "conf/suite")
+"""Source folders a stored run does not depend on: the claims code, claims files and suites
+(a suite entry's scenario is in the resolved configuration, which is part of the key)."""
+
+
+@functools.cache
+def simulation_hash() -> str:
+    """SHA-256 of the source and config files a simulation depends on (:data:`SOURCE_PACKAGES`
+    without :data:`NOT_SIMULATION`), so that editing a claim or its comment reuses stored runs."""
+    root = Path(__file__).resolve().parents[2]
+    digest = hashlib.sha256()
+    for package in SOURCE_PACKAGES:
+        for path in sorted((root / package).rglob("*")):
+            rel = path.relative_to(root).as_posix()
+            if (path.suffix in (".py", ".yaml", ".csv") and "__pycache__" not in path.parts
+                    and not rel.startswith(NOT_SIMULATION)):
+                digest.update(rel.encode())
+                digest.update(path.read_bytes())
+    return digest.hexdigest()
 
 
 class Unavailable(Exception):
@@ -95,7 +117,7 @@ def _run_config(overrides: list[str], seeds: int, cache: Path | None) -> pd.Data
     except Exception as exc:  # Hydra/OmegaConf raise many types; the message says what is missing
         raise Unavailable(f"cannot compose {' '.join(overrides)}: {str(exc).splitlines()[0]}") from None
     text = OmegaConf.to_yaml(cfg, resolve=True)
-    key = hashlib.sha256(f"{text}\nseeds={seeds}\ncode={source_hash()}".encode()).hexdigest()[:20]
+    key = hashlib.sha256(f"{text}\nseeds={seeds}\ncode={simulation_hash()}".encode()).hexdigest()[:20]
     path = cache / f"{key}.parquet" if cache is not None else None
     if path is not None and path.is_file():
         return pd.read_parquet(path)
