@@ -246,7 +246,7 @@ def _paired(claim: Claim, values: dict[str, pd.DataFrame]) -> list[stats.Cell]:
         vb, vw = values[b.label], values[w.label]
         both_never = vb["never"] & vw["never"]
         keep = ~both_never & vb["value"].notna() & vw["value"].notna()
-        note = (f"{int(both_never.sum())} member(s) left out: neither arm ever converges"
+        note = (f"{int(both_never.sum())} member(s) left out: both arms never reach it"
                 if both_never.any() else "")
         cells.append(stats.paired_cell(f"{b.label} > {w.label}", vb["value"][keep].to_numpy(),
                                        vw["value"][keep].to_numpy(), claim.direction, claim.test,
@@ -315,6 +315,8 @@ def evaluate_case(claim: Claim, plant: str, gains: str, seeds: int, out: Path | 
 def _reason(r: CaseResult, cases: int) -> str:
     alpha, c = r.claim.alpha, r.shown
     what = "" if c is None else f"{c.label}: {c.effect:.3g} [{c.low:.3g}, {c.high:.3g}], N = {c.n} members"
+    if c is not None and c.note:
+        what += f"; {c.note}"
     if r.verdict != "inconclusive":
         p = r.p_adjusted[r.verdict]
         return f"{r.verdict} by {what}" + (f" (adjusted p = {p:.2g})" if not r.claim.deterministic else "")
