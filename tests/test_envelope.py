@@ -31,6 +31,7 @@ def test_invalid_bounds(kwargs, message):
 
 def test_boundary_bounds_are_accepted():
     assert Envelope(max_pitch_deg=90.0).max_pitch_deg == 90.0
+    assert Envelope(max_pitch_deg=0.5).max_pitch_deg == 0.5  # any positive bound
     assert Envelope(max_depth_error=1e-9).max_depth_error == 1e-9
 
 
