@@ -64,6 +64,9 @@ def test_deterministic_inequality_by_member():
     assert kinds([0.0, 0.5, -0.9]) == "negligible"
     assert kinds([0.5, 2.0]) == "inconclusive"
     assert kinds([0.0], m=0.0) == "inconclusive"  # a tie never passes nor refutes
+    assert kinds([]) == "inconclusive"              # no member left to judge: no verdict
+    empty = stats.shifted_pvalues(np.array([]), 1.0, "wilcoxon")
+    assert empty == {"pass": 1.0, "refuted": 1.0, "negligible": 1.0}
 
 
 @pytest.mark.parametrize("test", ["wilcoxon", "sign"])
@@ -154,7 +157,8 @@ def test_friedman_ranking(posthoc):
     frame = _ranking(12, [0.0, 1.0, 2.0])
     assert _rank_verdict(frame, [("m0", "m1"), ("m0", "m2"), ("m1", "m2")], posthoc) == "pass"
     assert _rank_verdict(frame, [("m2", "m0")], posthoc) == "refuted"
-    assert _rank_verdict(_ranking(12, [0.0, 0.0, 0.0]), [("m0", "m1")], posthoc) in ("inconclusive", "negligible")
+    tie = _ranking(12, [0.0, 0.0, 0.0])
+    assert _rank_verdict(tie, [("m0", "m1")], posthoc) in ("inconclusive", "negligible")
     assert _rank_verdict(_ranking(2, [0.0, 1.0, 2.0]), [("m0", "m1")], posthoc) == "inconclusive"
 
 

@@ -206,7 +206,7 @@ class CaseResult:
     @property
     def shown(self) -> stats.Cell | None:
         """The cell that decides the verdict (the strongest of its kind; else the weakest for a pass)."""
-        cells = [c for c in self.cells if np.isfinite(c.effect) or c.n]
+        cells = [c for c in self.cells if c.n] or self.cells
         if not cells:
             return None
         if self.verdict in ("refuted", "negligible"):

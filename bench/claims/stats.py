@@ -128,6 +128,8 @@ def shifted_pvalues(d: np.ndarray, m: float, test: str) -> dict[str, float]:
     ``|d| < m``.
     """
     d = np.asarray(d, float)
+    if d.size == 0:  # no member to judge (e.g. every member left out because neither arm converges)
+        return {"pass": 1.0, "refuted": 1.0, "negligible": 1.0}
     if test == "inequality":
         return {"pass": float(not (np.all(d >= m) and np.all(d > 0))),
                 "refuted": float(not np.any((d <= -m) & (d < 0))),
