@@ -170,5 +170,9 @@ def test_friedman_blocks_and_cliques():
     frame = _ranking(12, [0.0, 0.0, 5.0], seed=2)
     groups = stats.cliques(stats.friedman(frame, "lower"), 0.05)
     assert groups == [sorted(["m0", "m1"], key=lambda m: stats.friedman(frame, "lower").mean_ranks[m])]
+    perfect = pd.DataFrame({f"m{i}": np.arange(8.0) + 5 * i for i in range(4)})
+    r = stats.friedman(perfect, "lower", "conover")  # Conover's statistic is 0/0 here
+    assert r.posthoc.loc["m0", "m3"] == 0.0 and r.posthoc.loc["m0", "m0"] == 1.0
+    assert stats.cliques(r, 0.05) == []
     one = stats.friedman(_ranking(1, [0.0, 1.0, 2.0]), "lower")
     assert one.p == 1.0 and one.blocks == 1

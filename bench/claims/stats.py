@@ -242,7 +242,11 @@ def friedman(data: pd.DataFrame, direction: str, posthoc: str = "conover", alpha
         with np.errstate(divide="ignore", invalid="ignore"):  # perfectly concordant ranks: t = inf, p = 0
             ph = (sp.posthoc_conover_friedman(oriented, p_adjust="holm") if posthoc == "conover"
                   else sp.posthoc_nemenyi_friedman(oriented))
-    return Ranking(float(p), float(stat), ranks, ph.fillna(1.0), n, critical_difference(k, max(n, 1), alpha))
+    # Conover's statistic is 0/0 when the ranks are perfectly concordant (no residual variance):
+    # two arms with different mean ranks are then as separated as the data can show (p = 0)
+    differ = ranks.to_numpy()[:, None] != ranks.to_numpy()[None, :]
+    ph = ph.mask(ph.isna() & differ, 0.0).fillna(1.0)
+    return Ranking(float(p), float(stat), ranks, ph, n, critical_difference(k, max(n, 1), alpha))
 
 
 def cliques(ranking: Ranking, alpha: float) -> list[list[str]]:
