@@ -30,8 +30,6 @@ from bench.trajectory import Trajectory
 
 DEPTH_BAND = 0.05
 """Settling band for depth, as a fraction of the scenario's step size (5 %)."""
-PITCH_BAND_DEG = 2.0
-"""Pitch-tracking band (deg); the paper's "within 2 degrees" criterion."""
 DEPTH_SIGMA = 0.002
 """Depth-gauge noise (m, one sigma; the paper's stated accuracy, ``conf/sensors/noisy.yaml``)."""
 PITCH_SIGMA_DEG = 0.5

@@ -382,3 +382,42 @@ def test_headline_table_sample_std_and_failures():
     assert row["std"] == pytest.approx(np.std([1.0, 3.0], ddof=1))
     assert row["runs"] == 3 and row["ok_runs"] == 2
     assert row["min"] == pytest.approx(1.0) and row["max"] == pytest.approx(3.0)
+
+
+def test_hold_zero_accepts_a_return_on_the_last_sample_but_one():
+    t = np.arange(5.0)
+    err = np.array([[0.0, 0.0, 0.0, 2.0, 0.0]])
+    assert time_to_stay_within(t, err, tol=1.0, hold=0.0)[0] == 4.0
+    assert math.isnan(time_to_stay_within(t, err, tol=1.0, hold=0.5)[0])
+
+
+def test_final_window_start_is_inclusive_within_1e_9():
+    t = np.array([5.0, 6.0 - 1e-9, 6.0, 7.0])
+    traj = build(t, z=np.zeros((1, 4)), duration=8.0, window=2.0)
+    np.testing.assert_array_equal(final_window(traj), [False, True, True, True])
+
+
+def test_table_columns_and_the_metrics_only_log():
+    from bench.logs import METRIC_SIGNALS
+    from bench.metrics import TABLE_COLUMNS
+
+    assert TABLE_COLUMNS == ("run", "seed", "status", "message", "t_fail", "signal", "metric", "unit",
+                             "value", "plant", "guidance", "controller", "estimator", "scenario", "verdict")
+    traj = make_traj([1.0] * 5, [0.0] * 5)
+    table = compute_metrics(traj)
+    assert tuple(table.columns[:len(TABLE_COLUMNS)]) == TABLE_COLUMNS
+    only = dict(traj.signals)
+    for key in set(only) - set(METRIC_SIGNALS):
+        del only[key]
+    traj.signals = only  # exactly the signals log="metrics" keeps: still scored
+    assert value(compute_metrics(traj), "depth", "AAE") == pytest.approx(1.0)
+
+
+def test_unscored_trajectory_gives_status_rows():
+    traj = make_traj([1.0] * 5, [0.0] * 5, status=("ok", "diverged"))
+    traj.signals = {"z": traj.signals["z"]}  # logged without the signals the indices need
+    table = compute_metrics(traj)
+    assert list(table["signal"]) == ["run", "run"] and list(table["metric"]) == ["status", "status"]
+    assert list(table["unit"]) == ["", ""] and table["value"].isna().all()
+    assert list(table["verdict"]) == ["unscored", "diverged"]
+    assert list(table["status"]) == ["ok", "diverged"] and list(table["run"]) == [0, 1]

@@ -5,6 +5,7 @@ seeds: 10
 fast:
   seeds: 4
   plants: [remus100]
+  gains: [tuned]
 claims:
   - id: depth-ranking
     sentence: Compared to the ALOS guidance, the data listed in Table 2 demonstrate that the proposed guidance system
@@ -61,6 +62,7 @@ claims:
     test: friedman
     alpha: 0.05
     min_effect: 0.5
+    fast: true
     # COMMENT
     expected:
       remus100/paper: pending
@@ -179,6 +181,7 @@ claims:
     test: wilcoxon
     alpha: 0.05
     min_effect: 1.0
+    fast: true
     # COMMENT
     expected:
       remus100/paper: pending
@@ -307,6 +310,7 @@ claims:
     test: inequality
     alpha: 0.05
     min_effect: 1.0
+    fast: true
     # COMMENT
     expected:
       remus100/paper: pending
@@ -570,6 +574,7 @@ claims:
     target: 0.0
     alpha: 0.05
     min_effect: 5.0
+    fast: true
     # COMMENT
     expected:
       remus100/paper: pending
@@ -682,6 +687,7 @@ claims:
     threshold: 0.5
     alpha: 0.05
     min_effect: 0.0
+    fast: true
     # COMMENT
     expected:
       remus100/paper: pending
@@ -711,6 +717,7 @@ claims:
     test: sign
     alpha: 0.05
     min_effect: 1.0
+    fast: true
     # COMMENT
     expected:
       remus100/paper: pending
