@@ -421,3 +421,18 @@ def test_unscored_trajectory_gives_status_rows():
     assert list(table["unit"]) == ["", ""] and table["value"].isna().all()
     assert list(table["verdict"]) == ["unscored", "diverged"]
     assert list(table["status"]) == ["ok", "diverged"] and list(table["run"]) == [0, 1]
+
+
+def test_pitch_error_is_against_its_reference_and_units():
+    traj = make_traj([0.0] * 5, [1.0] * 5)
+    n = traj.t.size
+    traj.signals["theta"][0, :] = np.radians(3.0)
+    traj.signals["theta_ref"][0, :] = np.radians(1.0)
+    table = compute_metrics(traj)
+    assert value(table, "pitch", "AAE") == pytest.approx(2.0) and value(table, "pitch", "SDE") == 0.0
+    units = {(s, m): u for s, m, u in zip(table.signal, table.metric, table.unit)}
+    assert units[("pitch", "AAE")] == units[("pitch", "MAE")] == "deg"
+    assert units[("elevator", "SDCI")] == "deg" and units[("elevator", "IACI")] == "deg s"
+    assert units[("depth", "SDE")] == "cm" and units[("convergence", "ordered")] == "1"
+    assert units[("convergence", "estimator")] == "s" and units[("depth", "overshoot_pct")] == "%"
+    assert n == 10
