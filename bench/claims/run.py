@@ -136,8 +136,8 @@ def _run_config(overrides: list[str], seeds: int, cache: Path | None) -> pd.Data
 
 
 MEMBER = "member"
-"""The tidy table's member-id column of a population run (issue 19); without it, a configuration
-(one vehicle in one scenario) is one member."""
+"""The tidy table's member-id column (``docs/populations.md``: 0 outside a population). A
+configuration whose runs all have one id (one vehicle in one scenario) is one member."""
 
 
 def per_run(table: pd.DataFrame, claim: Claim) -> pd.DataFrame:
@@ -172,7 +172,8 @@ def member_values(runs: pd.DataFrame, key: str) -> pd.DataFrame:
     Columns ``value`` (the mean), ``seeds`` (how many seeds were defined) and
     ``never`` (every seed censored: the time was never reached).
     """
-    runs = runs.assign(key=[f"{key}#{m}" if m else key for m in runs[MEMBER]])
+    several = runs[MEMBER].nunique() > 1  # a population: its member ids; else the configuration is one member
+    runs = runs.assign(key=[f"{key}#{m}" if several else key for m in runs[MEMBER]])
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", RuntimeWarning)  # inf - inf in the mean of diverged members
         grouped = runs.groupby("key", sort=False)
