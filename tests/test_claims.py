@@ -8,6 +8,7 @@ import subprocess
 import sys
 import time
 
+import numpy as np
 import pandas as pd
 import pytest
 import yaml
@@ -276,3 +277,21 @@ def test_docs_tuned_verdict_counts_come_from_the_reference_output():
     text = " ".join((root / "docs" / "claims.md").read_text().split())
     assert (f"{count['pass']} of the {sum(count.values())} tuned cases pass, {count['refuted']} are refuted, "
             f"{count['negligible']} negligible and {count['inconclusive']} inconclusive") in text
+
+
+def test_member_means_over_seeds_and_population_ids(tmp_path):
+    """Seeds are averaged within a member; a table with several member ids gives one value per member."""
+    from bench.claims.run import member_values, per_run
+
+    (claim,) = load_claims(write(tmp_path, [dict(BASE, sensors="noisy", test="wilcoxon")])).claims
+    rows = [{"run": r, "seed": r, "member": r // 2, "status": "ok", "signal": "depth", "metric": "AAE",
+             "value": v, "verdict": "converges", "horizon": 70.0}
+            for r, v in enumerate([1.0, 3.0, 10.0, 20.0])]
+    table = pd.DataFrame(rows)
+    values = member_values(per_run(table, claim), "e")
+    assert list(values.index) == ["e#0", "e#1"] and list(values["value"]) == [2.0, 15.0]
+    assert list(values["seeds"]) == [2, 2]
+    one = member_values(per_run(table.assign(member=0), claim), "e")
+    assert list(one.index) == ["e"] and one["value"].iloc[0] == pytest.approx(8.5)
+    table.loc[3, "status"] = "diverged"  # a diverged run is the worst value: its member is +inf
+    assert member_values(per_run(table, claim), "e")["value"].iloc[1] == np.inf
