@@ -55,7 +55,9 @@ def run_job(cfg: DictConfig, out: Path, label: str) -> tuple[pd.DataFrame, pd.Da
     write_text(out / "config_resolved.yaml", resolved_yaml(cfg))
     write_versions(out / "versions.json")
     traj, table = execute(parts, seeds=range(int(cfg.seeds)), h=float(cfg.h),
-                          log_every=int(cfg.log_every), log=str(cfg.log))
+                          log_every=int(cfg.log_every), log=str(cfg.log), population=cfg.get("population"))
+    if isinstance(traj, list):  # a population: its first batch stands for the figures
+        traj = traj[0]
     table["job"] = label
     write_table(table, out / "metrics")
     summary = summarise(table, by=["job"])
@@ -73,8 +75,8 @@ def run_job(cfg: DictConfig, out: Path, label: str) -> tuple[pd.DataFrame, pd.Da
         from bench.plotting import plot_runs
 
         title = (f"{meta['plant']}: guidance {meta['guidance']}, controller {meta['controller']}, "
-                 f"estimator {meta['estimator']} ({traj.batch} seeds; shaded: scoring window)")
-        plot_runs([traj], [label], out / "figure.png", title=title)
+                 f"estimator {meta['estimator']}\n({traj.batch} seeds, seed 0 drawn; shaded: scoring window)")
+        plot_runs([traj], None, out / "figure.png", title=title)
     if cfg.controller._target_ == "controllers.replay.Replay":
         report_replay(cfg, traj, parts["plant"], out)
     return table, summary
