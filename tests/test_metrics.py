@@ -401,8 +401,9 @@ def test_table_columns_and_the_metrics_only_log():
     from bench.logs import METRIC_SIGNALS
     from bench.metrics import TABLE_COLUMNS
 
-    assert TABLE_COLUMNS == ("run", "seed", "status", "message", "t_fail", "signal", "metric", "unit",
-                             "value", "plant", "guidance", "controller", "estimator", "scenario", "verdict")
+    assert TABLE_COLUMNS == ("run", "seed", "member", "status", "message", "t_fail", "signal", "metric",
+                             "unit", "value", "plant", "guidance", "controller", "estimator", "scenario",
+                             "verdict")
     traj = make_traj([1.0] * 5, [0.0] * 5)
     table = compute_metrics(traj)
     assert tuple(table.columns[:len(TABLE_COLUMNS)]) == TABLE_COLUMNS
