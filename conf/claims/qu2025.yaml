@@ -5,7 +5,7 @@ seeds: 10
 fast:
   seeds: 4
   plants: [remus100]
-  gains: [tuned]
+  gains: [paper]
 claims:
   - id: depth-ranking
     sentence: Compared to the ALOS guidance, the data listed in Table 2 demonstrate that the proposed guidance system
@@ -40,8 +40,10 @@ claims:
     # [-7.26, 8.29] cm). Measured (full tier, 10 seeds per member): remus100/paper inconclusive (2.43 [-7.26,
     # 8.29] cm, N = 8); qu_prototype/paper inconclusive (-24.2 [-27.6, -23] cm, N = 8); remus100/tuned
     # inconclusive (-2.28 [-2.79, -0.912] cm, N = 8); qu_prototype/tuned inconclusive (0.16 [0.0753, 0.227]
-    # cm, N = 8). gains=tuned: the sets in conf/gains/tuned/ (last changed in commit 74d1a93); if they are
-    # replaced, rerun `depthbench-claims --record --out results/reference/claims` and reread this comment.
+    # cm, N = 8). The gains=tuned verdicts were computed with the tuned sets of commit 74d1a93 (single-cost
+    # tuning), before issue 18's front selections (commit 477acd4 and later) replaced conf/gains/tuned/: they
+    # are stale until `depthbench-claims --record --out results/reference/claims` is rerun and this comment
+    # reread.
     expected:
       remus100/paper: inconclusive
       qu_prototype/paper: inconclusive
@@ -77,9 +79,10 @@ claims:
     # (refuted), on the prototype no pair reaches a verdict. Measured (full tier, 10 seeds per member):
     # remus100/paper refuted (-13.6 [-14.1, -9.58] deg, N = 8); qu_prototype/paper refuted (-12.3 [-12.9,
     # -11.7] deg, N = 8); remus100/tuned refuted (-2.7 [-2.76, -1.35] deg, N = 8); qu_prototype/tuned
-    # inconclusive (0.147 [-0.252, 0.342] deg, N = 8). gains=tuned: the sets in conf/gains/tuned/ (last
-    # changed in commit 74d1a93); if they are replaced, rerun `depthbench-claims --record --out
-    # results/reference/claims` and reread this comment.
+    # inconclusive (0.147 [-0.252, 0.342] deg, N = 8). The gains=tuned verdicts were computed with the tuned
+    # sets of commit 74d1a93 (single-cost tuning), before issue 18's front selections (commit 477acd4 and
+    # later) replaced conf/gains/tuned/: they are stale until `depthbench-claims --record --out
+    # results/reference/claims` is rerun and this comment reread.
     expected:
       remus100/paper: refuted
       qu_prototype/paper: refuted
@@ -113,9 +116,10 @@ claims:
     min_effect: 0.5
     # The same ranking over the members of both plants at once (16 members, two cases). Measured (full tier,
     # 10 seeds per member): remus100+qu_prototype/paper refuted (-26.1 [-28.9, -23] cm, N = 16);
-    # remus100+qu_prototype/tuned inconclusive (0.0581 [-1.41, 0.16] cm, N = 16). gains=tuned: the sets in
-    # conf/gains/tuned/ (last changed in commit 74d1a93); if they are replaced, rerun `depthbench-claims
-    # --record --out results/reference/claims` and reread this comment.
+    # remus100+qu_prototype/tuned inconclusive (0.0581 [-1.41, 0.16] cm, N = 16). The gains=tuned verdicts
+    # were computed with the tuned sets of commit 74d1a93 (single-cost tuning), before issue 18's front
+    # selections (commit 477acd4 and later) replaced conf/gains/tuned/: they are stale until `depthbench-
+    # claims --record --out results/reference/claims` is rerun and this comment reread.
     expected:
       remus100+qu_prototype/paper: refuted
       remus100+qu_prototype/tuned: inconclusive
@@ -146,9 +150,10 @@ claims:
     min_effect: 0.5
     # pitch-ranking over the members of both plants at once (16 members, two cases). Measured (full tier, 10
     # seeds per member): remus100+qu_prototype/paper refuted (-12.5 [-13.3, -11.7] deg, N = 16);
-    # remus100+qu_prototype/tuned refuted (-2.31 [-2.99, -1.15] deg, N = 16). gains=tuned: the sets in
-    # conf/gains/tuned/ (last changed in commit 74d1a93); if they are replaced, rerun `depthbench-claims
-    # --record --out results/reference/claims` and reread this comment.
+    # remus100+qu_prototype/tuned refuted (-2.31 [-2.99, -1.15] deg, N = 16). The gains=tuned verdicts were
+    # computed with the tuned sets of commit 74d1a93 (single-cost tuning), before issue 18's front selections
+    # (commit 477acd4 and later) replaced conf/gains/tuned/: they are stale until `depthbench-claims --record
+    # --out results/reference/claims` is rerun and this comment reread.
     expected:
       remus100+qu_prototype/paper: refuted
       remus100+qu_prototype/tuned: refuted
@@ -183,9 +188,10 @@ claims:
     # 0.5**8 x 4 x 4 = 0.0625 > alpha. Measured (full tier, 10 seeds per member): remus100/paper inconclusive
     # (-28.4 [-30.3, -19.8] cm, N = 8); qu_prototype/paper inconclusive (-24.2 [-27.6, -23] cm, N = 8);
     # remus100/tuned inconclusive (-1.4 [-1.79, -1.33] cm, N = 8); qu_prototype/tuned inconclusive (-0.213
-    # [-0.479, -0.0675] cm, N = 8). gains=tuned: the sets in conf/gains/tuned/ (last changed in commit
-    # 74d1a93); if they are replaced, rerun `depthbench-claims --record --out results/reference/claims` and
-    # reread this comment.
+    # [-0.479, -0.0675] cm, N = 8). The gains=tuned verdicts were computed with the tuned sets of commit
+    # 74d1a93 (single-cost tuning), before issue 18's front selections (commit 477acd4 and later) replaced
+    # conf/gains/tuned/: they are stale until `depthbench-claims --record --out results/reference/claims` is
+    # rerun and this comment reread.
     expected:
       remus100/paper: inconclusive
       qu_prototype/paper: inconclusive
@@ -218,9 +224,10 @@ claims:
     # The cascade's maximum depth error against ALOS + TSMC and ALOS + ADRC over the ranking suite. Measured
     # (full tier, 10 seeds per member): remus100/paper refuted (-73 [-89.3, -49.4] cm, N = 8);
     # qu_prototype/paper refuted (-65.8 [-69.4, -54.2] cm, N = 8); remus100/tuned inconclusive (-3 [-3.24,
-    # -1.97] cm, N = 8); qu_prototype/tuned inconclusive (0.185 [-0.893, 0.322] cm, N = 8). gains=tuned: the
-    # sets in conf/gains/tuned/ (last changed in commit 74d1a93); if they are replaced, rerun `depthbench-
-    # claims --record --out results/reference/claims` and reread this comment.
+    # -1.97] cm, N = 8); qu_prototype/tuned inconclusive (0.185 [-0.893, 0.322] cm, N = 8). The gains=tuned
+    # verdicts were computed with the tuned sets of commit 74d1a93 (single-cost tuning), before issue 18's
+    # front selections (commit 477acd4 and later) replaced conf/gains/tuned/: they are stale until
+    # `depthbench-claims --record --out results/reference/claims` is rerun and this comment reread.
     expected:
       remus100/paper: refuted
       qu_prototype/paper: refuted
@@ -256,9 +263,10 @@ claims:
     # later than ALOS + TSMC on the prototype: refuted. Measured (full tier, 10 seeds per member):
     # remus100/paper refuted (-54.6 [-61.2, -49.1] s, N = 8); qu_prototype/paper refuted (-57.1 [-67.8, -52.7]
     # s, N = 8); remus100/tuned refuted (-54.6 [-65.2, -50.7] s, N = 8); qu_prototype/tuned refuted (-3.55
-    # [-5.84, -1.88] s, N = 8). gains=tuned: the sets in conf/gains/tuned/ (last changed in commit 74d1a93);
-    # if they are replaced, rerun `depthbench-claims --record --out results/reference/claims` and reread this
-    # comment.
+    # [-5.84, -1.88] s, N = 8). The gains=tuned verdicts were computed with the tuned sets of commit 74d1a93
+    # (single-cost tuning), before issue 18's front selections (commit 477acd4 and later) replaced
+    # conf/gains/tuned/: they are stale until `depthbench-claims --record --out results/reference/claims` is
+    # rerun and this comment reread.
     expected:
       remus100/paper: refuted
       qu_prototype/paper: refuted
@@ -293,9 +301,10 @@ claims:
     # matters and no verdict is reached. Measured (full tier, 10 seeds per member): remus100/paper refuted
     # (-17.3 [-24.6, -16.2] cm, N = 8); qu_prototype/paper refuted (-22.1 [-24.5, -18.3] cm, N = 8);
     # remus100/tuned inconclusive (-1.62 [-24.2, -1.02] cm, N = 8); qu_prototype/tuned inconclusive (0.074
-    # [0.0517, 1.07] cm, N = 8). gains=tuned: the sets in conf/gains/tuned/ (last changed in commit 74d1a93);
-    # if they are replaced, rerun `depthbench-claims --record --out results/reference/claims` and reread this
-    # comment.
+    # [0.0517, 1.07] cm, N = 8). The gains=tuned verdicts were computed with the tuned sets of commit 74d1a93
+    # (single-cost tuning), before issue 18's front selections (commit 477acd4 and later) replaced
+    # conf/gains/tuned/: they are stale until `depthbench-claims --record --out results/reference/claims` is
+    # rerun and this comment reread.
     expected:
       remus100/paper: refuted
       qu_prototype/paper: refuted
@@ -333,9 +342,10 @@ claims:
     # settles on any member (every member left out: no verdict); with tuned gains the ordering is not
     # consistent across members. Measured (full tier, 10 seeds per member): remus100/paper inconclusive
     # (never, N = 8); qu_prototype/paper inconclusive (never, N = 8); remus100/tuned inconclusive (-1.17
-    # [-19.9, 2.11] s, N = 8); qu_prototype/tuned inconclusive (11 [-6.33, 13.8] s, N = 8). gains=tuned: the
-    # sets in conf/gains/tuned/ (last changed in commit 74d1a93); if they are replaced, rerun `depthbench-
-    # claims --record --out results/reference/claims` and reread this comment.
+    # [-19.9, 2.11] s, N = 8); qu_prototype/tuned inconclusive (11 [-6.33, 13.8] s, N = 8). The gains=tuned
+    # verdicts were computed with the tuned sets of commit 74d1a93 (single-cost tuning), before issue 18's
+    # front selections (commit 477acd4 and later) replaced conf/gains/tuned/: they are stale until
+    # `depthbench-claims --record --out results/reference/claims` is rerun and this comment reread.
     expected:
       remus100/paper: inconclusive
       qu_prototype/paper: inconclusive
@@ -374,9 +384,10 @@ claims:
     # deterministic, 5 % settling band). With the paper's gains no tf settles (no verdict); with tuned gains
     # each longer tf settles later by more than 1 s. Measured (full tier, 10 seeds per member): remus100/paper
     # inconclusive (never, N = 1); qu_prototype/paper inconclusive (never, N = 1); remus100/tuned pass (7.7 s,
-    # N = 1); qu_prototype/tuned pass (14.2 s, N = 1). gains=tuned: the sets in conf/gains/tuned/ (last
-    # changed in commit 74d1a93); if they are replaced, rerun `depthbench-claims --record --out
-    # results/reference/claims` and reread this comment.
+    # N = 1); qu_prototype/tuned pass (14.2 s, N = 1). The gains=tuned verdicts were computed with the tuned
+    # sets of commit 74d1a93 (single-cost tuning), before issue 18's front selections (commit 477acd4 and
+    # later) replaced conf/gains/tuned/: they are stale until `depthbench-claims --record --out
+    # results/reference/claims` is rerun and this comment reread.
     expected:
       remus100/paper: inconclusive
       qu_prototype/paper: inconclusive
@@ -414,9 +425,10 @@ claims:
     # before the end of the run for any tc, with either gain set, so every pair is left out and there is no
     # verdict. Measured (full tier, 10 seeds per member): remus100/paper inconclusive (never, N = 1);
     # qu_prototype/paper inconclusive (never, N = 1); remus100/tuned inconclusive (never, N = 1);
-    # qu_prototype/tuned inconclusive (never, N = 1). gains=tuned: the sets in conf/gains/tuned/ (last changed
-    # in commit 74d1a93); if they are replaced, rerun `depthbench-claims --record --out
-    # results/reference/claims` and reread this comment.
+    # qu_prototype/tuned inconclusive (never, N = 1). The gains=tuned verdicts were computed with the tuned
+    # sets of commit 74d1a93 (single-cost tuning), before issue 18's front selections (commit 477acd4 and
+    # later) replaced conf/gains/tuned/: they are stale until `depthbench-claims --record --out
+    # results/reference/claims` is rerun and this comment reread.
     expected:
       remus100/paper: inconclusive
       qu_prototype/paper: inconclusive
@@ -454,9 +466,10 @@ claims:
     # gains it oscillates on every member, as do tf = 10 and 13 s (next claim): the cause is the unstable
     # pitch loop at tc = 9 s, not tf < tc. Measured (full tier, 10 seeds per member): remus100/paper pass (1
     # share, N = 8); qu_prototype/paper pass (1 share, N = 8); remus100/tuned inconclusive (0 [0, 0.5] share,
-    # N = 8); qu_prototype/tuned refuted (0 share, N = 8). gains=tuned: the sets in conf/gains/tuned/ (last
-    # changed in commit 74d1a93); if they are replaced, rerun `depthbench-claims --record --out
-    # results/reference/claims` and reread this comment.
+    # N = 8); qu_prototype/tuned refuted (0 share, N = 8). The gains=tuned verdicts were computed with the
+    # tuned sets of commit 74d1a93 (single-cost tuning), before issue 18's front selections (commit 477acd4
+    # and later) replaced conf/gains/tuned/: they are stale until `depthbench-claims --record --out
+    # results/reference/claims` is rerun and this comment reread.
     expected:
       remus100/paper: pass
       qu_prototype/paper: pass
@@ -494,8 +507,10 @@ claims:
     # tf = 10 and 13 s over the step suite: with the paper's gains every member oscillates (refuted). Measured
     # (full tier, 10 seeds per member): remus100/paper refuted (1 share, N = 8); qu_prototype/paper refuted (1
     # share, N = 8); remus100/tuned inconclusive (0.05 [0, 0.45] share, N = 8); qu_prototype/tuned pass (0
-    # share, N = 8). gains=tuned: the sets in conf/gains/tuned/ (last changed in commit 74d1a93); if they are
-    # replaced, rerun `depthbench-claims --record --out results/reference/claims` and reread this comment.
+    # share, N = 8). The gains=tuned verdicts were computed with the tuned sets of commit 74d1a93 (single-cost
+    # tuning), before issue 18's front selections (commit 477acd4 and later) replaced conf/gains/tuned/: they
+    # are stale until `depthbench-claims --record --out results/reference/claims` is rerun and this comment
+    # reread.
     expected:
       remus100/paper: refuted
       qu_prototype/paper: refuted
@@ -532,9 +547,10 @@ claims:
     # Depth SDE of tf = 10 and 13 s (td < tc < tf) against tf = 6 s (tf < tc), over the step suite, min_effect
     # 0.5 cm. Measured (full tier, 10 seeds per member): remus100/paper inconclusive (-2.53 [-3.46, 4.21] cm,
     # N = 8); qu_prototype/paper inconclusive (-3.1 [-3.98, 1.94] cm, N = 8); remus100/tuned pass (0.865
-    # [0.745, 1.1] cm, N = 8); qu_prototype/tuned inconclusive (-0.0766 [-0.233, 0.635] cm, N = 8).
-    # gains=tuned: the sets in conf/gains/tuned/ (last changed in commit 74d1a93); if they are replaced, rerun
-    # `depthbench-claims --record --out results/reference/claims` and reread this comment.
+    # [0.745, 1.1] cm, N = 8); qu_prototype/tuned inconclusive (-0.0766 [-0.233, 0.635] cm, N = 8). The
+    # gains=tuned verdicts were computed with the tuned sets of commit 74d1a93 (single-cost tuning), before
+    # issue 18's front selections (commit 477acd4 and later) replaced conf/gains/tuned/: they are stale until
+    # `depthbench-claims --record --out results/reference/claims` is rerun and this comment reread.
     expected:
       remus100/paper: inconclusive
       qu_prototype/paper: inconclusive
@@ -574,9 +590,10 @@ claims:
     # a member that never converges is censored at the ballast onset (70 or 90 s) or the end of the run.
     # Measured (full tier, 10 seeds per member): remus100/paper inconclusive (50 [50, 70] s, N = 8);
     # qu_prototype/paper inconclusive (50 [50, 70] s, N = 8); remus100/tuned inconclusive (50 [50, 70] s, N =
-    # 8); qu_prototype/tuned inconclusive (50 [50, 70] s, N = 8). gains=tuned: the sets in conf/gains/tuned/
-    # (last changed in commit 74d1a93); if they are replaced, rerun `depthbench-claims --record --out
-    # results/reference/claims` and reread this comment.
+    # 8); qu_prototype/tuned inconclusive (50 [50, 70] s, N = 8). The gains=tuned verdicts were computed with
+    # the tuned sets of commit 74d1a93 (single-cost tuning), before issue 18's front selections (commit
+    # 477acd4 and later) replaced conf/gains/tuned/: they are stale until `depthbench-claims --record --out
+    # results/reference/claims` is rerun and this comment reread.
     expected:
       remus100/paper: inconclusive
       qu_prototype/paper: inconclusive
@@ -607,8 +624,9 @@ claims:
     # The same index for the default tf = 10 s, against 16 +- 5 s. Measured (full tier, 10 seeds per member):
     # remus100/paper refuted (54 [54, 74] s, N = 8); qu_prototype/paper refuted (54 [54, 74] s, N = 8);
     # remus100/tuned refuted (54 [54, 74] s, N = 8); qu_prototype/tuned refuted (53.5 [52.6, 74] s, N = 8).
-    # gains=tuned: the sets in conf/gains/tuned/ (last changed in commit 74d1a93); if they are replaced, rerun
-    # `depthbench-claims --record --out results/reference/claims` and reread this comment.
+    # The gains=tuned verdicts were computed with the tuned sets of commit 74d1a93 (single-cost tuning),
+    # before issue 18's front selections (commit 477acd4 and later) replaced conf/gains/tuned/: they are stale
+    # until `depthbench-claims --record --out results/reference/claims` is rerun and this comment reread.
     expected:
       remus100/paper: refuted
       qu_prototype/paper: refuted
@@ -645,9 +663,10 @@ claims:
     # Depth settling time (5 % band) for tf = 10 and 13 s on eight 2 m depth changes, against 20 +- 5 s.
     # Measured (full tier, 10 seeds per member): remus100/paper inconclusive (50 [50, 70] s, N = 8);
     # qu_prototype/paper inconclusive (50 [50, 70] s, N = 8); remus100/tuned inconclusive (15.9 [7.62, 15.9]
-    # s, N = 8); qu_prototype/tuned inconclusive (15.3 [15, 15.3] s, N = 8). gains=tuned: the sets in
-    # conf/gains/tuned/ (last changed in commit 74d1a93); if they are replaced, rerun `depthbench-claims
-    # --record --out results/reference/claims` and reread this comment.
+    # s, N = 8); qu_prototype/tuned inconclusive (15.3 [15, 15.3] s, N = 8). The gains=tuned verdicts were
+    # computed with the tuned sets of commit 74d1a93 (single-cost tuning), before issue 18's front selections
+    # (commit 477acd4 and later) replaced conf/gains/tuned/: they are stale until `depthbench-claims --record
+    # --out results/reference/claims` is rerun and this comment reread.
     expected:
       remus100/paper: inconclusive
       qu_prototype/paper: inconclusive
@@ -680,9 +699,10 @@ claims:
     # Depth overshoot in % of the step over the step suite, against 0 +- 5 % (5 % is the settling band).
     # Measured (full tier, 10 seeds per member): remus100/paper refuted (23.9 [22.5, 30.9] %, N = 8);
     # qu_prototype/paper refuted (32.4 [27.1, 42.7] %, N = 8); remus100/tuned inconclusive (4.79 [3.7, 11.7]
-    # %, N = 8); qu_prototype/tuned inconclusive (3.7 [2.5, 9.63] %, N = 8). gains=tuned: the sets in
-    # conf/gains/tuned/ (last changed in commit 74d1a93); if they are replaced, rerun `depthbench-claims
-    # --record --out results/reference/claims` and reread this comment.
+    # %, N = 8); qu_prototype/tuned inconclusive (3.7 [2.5, 9.63] %, N = 8). The gains=tuned verdicts were
+    # computed with the tuned sets of commit 74d1a93 (single-cost tuning), before issue 18's front selections
+    # (commit 477acd4 and later) replaced conf/gains/tuned/: they are stale until `depthbench-claims --record
+    # --out results/reference/claims` is rerun and this comment reread.
     expected:
       remus100/paper: refuted
       qu_prototype/paper: refuted
@@ -716,9 +736,10 @@ claims:
     # sigma of the sensor noise before the ballast on 6 to 8 of the 8 members (censored at the onset), so the
     # claim is refuted. Measured (full tier, 10 seeds per member): remus100/paper refuted (68 [68, 88] s, N =
     # 8); qu_prototype/paper refuted (68 [68, 88] s, N = 8); remus100/tuned refuted (68 [68, 87.7] s, N = 8);
-    # qu_prototype/tuned refuted (68 [68, 88] s, N = 8). gains=tuned: the sets in conf/gains/tuned/ (last
-    # changed in commit 74d1a93); if they are replaced, rerun `depthbench-claims --record --out
-    # results/reference/claims` and reread this comment.
+    # qu_prototype/tuned refuted (68 [68, 88] s, N = 8). The gains=tuned verdicts were computed with the tuned
+    # sets of commit 74d1a93 (single-cost tuning), before issue 18's front selections (commit 477acd4 and
+    # later) replaced conf/gains/tuned/: they are stale until `depthbench-claims --record --out
+    # results/reference/claims` is rerun and this comment reread.
     expected:
       remus100/paper: refuted
       qu_prototype/paper: refuted
@@ -750,9 +771,10 @@ claims:
     # on any member before the ballast, so the flag is undefined everywhere and there is no verdict. Measured
     # (full tier, 10 seeds per member): remus100/paper inconclusive (undefined, N = 8); qu_prototype/paper
     # inconclusive (undefined, N = 8); remus100/tuned inconclusive (undefined, N = 8); qu_prototype/tuned
-    # inconclusive (undefined, N = 8). gains=tuned: the sets in conf/gains/tuned/ (last changed in commit
-    # 74d1a93); if they are replaced, rerun `depthbench-claims --record --out results/reference/claims` and
-    # reread this comment.
+    # inconclusive (undefined, N = 8). The gains=tuned verdicts were computed with the tuned sets of commit
+    # 74d1a93 (single-cost tuning), before issue 18's front selections (commit 477acd4 and later) replaced
+    # conf/gains/tuned/: they are stale until `depthbench-claims --record --out results/reference/claims` is
+    # rerun and this comment reread.
     expected:
       remus100/paper: inconclusive
       qu_prototype/paper: inconclusive
@@ -783,9 +805,10 @@ claims:
     # Defined only where all three layers converge; they never all do, so the flag is undefined everywhere and
     # there is no verdict. Measured (full tier, 10 seeds per member): remus100/paper inconclusive (undefined,
     # N = 8); qu_prototype/paper inconclusive (undefined, N = 8); remus100/tuned inconclusive (undefined, N =
-    # 8); qu_prototype/tuned inconclusive (undefined, N = 8). gains=tuned: the sets in conf/gains/tuned/ (last
-    # changed in commit 74d1a93); if they are replaced, rerun `depthbench-claims --record --out
-    # results/reference/claims` and reread this comment.
+    # 8); qu_prototype/tuned inconclusive (undefined, N = 8). The gains=tuned verdicts were computed with the
+    # tuned sets of commit 74d1a93 (single-cost tuning), before issue 18's front selections (commit 477acd4
+    # and later) replaced conf/gains/tuned/: they are stale until `depthbench-claims --record --out
+    # results/reference/claims` is rerun and this comment reread.
     expected:
       remus100/paper: inconclusive
       qu_prototype/paper: inconclusive
@@ -816,9 +839,10 @@ claims:
     # Per-run verdict 'converges' (final-window depth MAE within 10 % of the step) of the cascade over the
     # step suite. Measured (full tier, 10 seeds per member): remus100/paper refuted (0 share, N = 8);
     # qu_prototype/paper refuted (0 share, N = 8); remus100/tuned inconclusive (1 [0.5, 1] share, N = 8);
-    # qu_prototype/tuned pass (1 share, N = 8). gains=tuned: the sets in conf/gains/tuned/ (last changed in
-    # commit 74d1a93); if they are replaced, rerun `depthbench-claims --record --out results/reference/claims`
-    # and reread this comment.
+    # qu_prototype/tuned pass (1 share, N = 8). The gains=tuned verdicts were computed with the tuned sets of
+    # commit 74d1a93 (single-cost tuning), before issue 18's front selections (commit 477acd4 and later)
+    # replaced conf/gains/tuned/: they are stale until `depthbench-claims --record --out
+    # results/reference/claims` is rerun and this comment reread.
     expected:
       remus100/paper: refuted
       qu_prototype/paper: refuted
@@ -851,9 +875,10 @@ claims:
     # Sign test of the final-window depth MAE (which holds the ballast) of the cascade against ALOS + ADRC
     # over the step suite, min_effect 1 cm. Measured (full tier, 10 seeds per member): remus100/paper refuted
     # (-79.1 [-89.3, -65.6] cm, N = 8); qu_prototype/paper refuted (-66.2 [-69.4, -62.2] cm, N = 8);
-    # remus100/tuned pass (10 [9.03, 11] cm, N = 8); qu_prototype/tuned pass (9.52 [8.6, 10.3] cm, N = 8).
-    # gains=tuned: the sets in conf/gains/tuned/ (last changed in commit 74d1a93); if they are replaced, rerun
-    # `depthbench-claims --record --out results/reference/claims` and reread this comment.
+    # remus100/tuned pass (10 [9.03, 11] cm, N = 8); qu_prototype/tuned pass (9.52 [8.6, 10.3] cm, N = 8). The
+    # gains=tuned verdicts were computed with the tuned sets of commit 74d1a93 (single-cost tuning), before
+    # issue 18's front selections (commit 477acd4 and later) replaced conf/gains/tuned/: they are stale until
+    # `depthbench-claims --record --out results/reference/claims` is rerun and this comment reread.
     expected:
       remus100/paper: refuted
       qu_prototype/paper: refuted
@@ -885,9 +910,10 @@ claims:
     # reached until populations give more members; the effect is the distance from 2.8 cm. Measured (full
     # tier, 10 seeds per member): remus100/paper inconclusive (40.1 cm, N = 1); qu_prototype/paper
     # inconclusive (39.8 cm, N = 1); remus100/tuned inconclusive (-0.677 cm, N = 1); qu_prototype/tuned
-    # inconclusive (-0.0173 cm, N = 1). gains=tuned: the sets in conf/gains/tuned/ (last changed in commit
-    # 74d1a93); if they are replaced, rerun `depthbench-claims --record --out results/reference/claims` and
-    # reread this comment.
+    # inconclusive (-0.0173 cm, N = 1). The gains=tuned verdicts were computed with the tuned sets of commit
+    # 74d1a93 (single-cost tuning), before issue 18's front selections (commit 477acd4 and later) replaced
+    # conf/gains/tuned/: they are stale until `depthbench-claims --record --out results/reference/claims` is
+    # rerun and this comment reread.
     expected:
       remus100/paper: inconclusive
       qu_prototype/paper: inconclusive
@@ -919,9 +945,10 @@ claims:
     # Table 2's PD row (pitch AAE 11.42 deg) on the paper's experiment alone: one member, no verdict; the
     # effect is the distance from 11.42 deg. Measured (full tier, 10 seeds per member): remus100/paper
     # inconclusive (28.1 deg, N = 1); qu_prototype/paper inconclusive (26.4 deg, N = 1); remus100/tuned
-    # inconclusive (-8.94 deg, N = 1); qu_prototype/tuned inconclusive (-6.4 deg, N = 1). gains=tuned: the
-    # sets in conf/gains/tuned/ (last changed in commit 74d1a93); if they are replaced, rerun `depthbench-
-    # claims --record --out results/reference/claims` and reread this comment.
+    # inconclusive (-8.94 deg, N = 1); qu_prototype/tuned inconclusive (-6.4 deg, N = 1). The gains=tuned
+    # verdicts were computed with the tuned sets of commit 74d1a93 (single-cost tuning), before issue 18's
+    # front selections (commit 477acd4 and later) replaced conf/gains/tuned/: they are stale until
+    # `depthbench-claims --record --out results/reference/claims` is rerun and this comment reread.
     expected:
       remus100/paper: inconclusive
       qu_prototype/paper: inconclusive
@@ -951,9 +978,10 @@ claims:
     # Table 2's proposed row (depth AAE 1.3 cm) on the paper's experiment alone: one member, no verdict; the
     # effect is the distance from 1.3 cm. Measured (full tier, 10 seeds per member): remus100/paper
     # inconclusive (33.4 cm, N = 1); qu_prototype/paper inconclusive (27.1 cm, N = 1); remus100/tuned
-    # inconclusive (3.6 cm, N = 1); qu_prototype/tuned inconclusive (1.26 cm, N = 1). gains=tuned: the sets in
-    # conf/gains/tuned/ (last changed in commit 74d1a93); if they are replaced, rerun `depthbench-claims
-    # --record --out results/reference/claims` and reread this comment.
+    # inconclusive (3.6 cm, N = 1); qu_prototype/tuned inconclusive (1.26 cm, N = 1). The gains=tuned verdicts
+    # were computed with the tuned sets of commit 74d1a93 (single-cost tuning), before issue 18's front
+    # selections (commit 477acd4 and later) replaced conf/gains/tuned/: they are stale until `depthbench-
+    # claims --record --out results/reference/claims` is rerun and this comment reread.
     expected:
       remus100/paper: inconclusive
       qu_prototype/paper: inconclusive
