@@ -437,3 +437,13 @@ def test_pitch_error_is_against_its_reference_and_units():
     assert units[("depth", "SDE")] == "cm" and units[("convergence", "ordered")] == "1"
     assert units[("convergence", "estimator")] == "s" and units[("depth", "overshoot_pct")] == "%"
     assert n == 10
+
+
+def test_transient_units_and_labels():
+    traj = make_traj([1.0] * 5, [0.0] * 5)
+    del traj.meta["scenario"]
+    traj.meta["labels"] = {"gains": "paper"}
+    table = compute_metrics(traj)
+    units = {(s, m): u for s, m, u in zip(table.signal, table.metric, table.unit)}
+    assert units[("depth", "overshoot")] == "cm" and units[("depth", "settling_time")] == "s"
+    assert set(table["scenario"]) == {""} and set(table["gains"]) == {"paper"}
