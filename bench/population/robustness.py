@@ -22,6 +22,7 @@ Statistics are in members (``docs/populations.md``): N is the number of members.
 from __future__ import annotations
 
 import argparse
+import shutil
 import time
 import warnings
 from pathlib import Path
@@ -76,6 +77,25 @@ def member_rows(size: int | None = None, plants=PLANTS, gains=GAINS, pairs=PAIRS
     return pd.concat(frames, ignore_index=True)
 
 
+def rows_from_folders(folders) -> pd.DataFrame:
+    """:func:`member_rows` from stored population jobs (their ``metrics.parquet``), for ``depthbench-report
+    --robustness``: a job is one plant, gain set and pair."""
+    frames = []
+    for folder in folders:
+        for path in sorted(Path(folder).rglob("metrics.parquet")):
+            table = pd.read_parquet(path)
+            if "member_variant_Mqq" not in table.columns:
+                continue
+            if "gains" not in table.columns:
+                table["gains"] = "paper"
+            table["pair"] = table["guidance"].astype(str) + "+" + table["controller"].astype(str)
+            frames.append(_members(table))
+    if not frames:
+        raise ValueError(f"no population job with an Mqq variant (population=robustness) under "
+                         f"{list(map(str, folders))}")
+    return pd.concat(frames, ignore_index=True)
+
+
 def _members(table: pd.DataFrame) -> pd.DataFrame:
     """One row per member: verdict, status, drawn parameters and the member-mean depth AAE."""
     first = table.drop_duplicates("member")
@@ -101,13 +121,13 @@ def summary(rows: pd.DataFrame) -> pd.DataFrame:
 
 def flips(rows: pd.DataFrame) -> pd.DataFrame:
     """Per plant, gains and Mqq variant: each pair's share of members it is best on (lowest depth AAE,
-    a diverged run last), against the best by median; ``flip_share`` = members whose best pair is not
-    the overall best."""
+    a diverged run last), against the best by median (diverged members counted as worst);
+    ``flip_share`` = members whose best pair is not the overall best."""
     out = []
     for key, g in rows.groupby(["plant", "gains", "member_variant_Mqq"], sort=False):
         wide = g.pivot(index="member", columns="pair", values="depth_AAE_cm").fillna(np.inf)
         best = wide.idxmin(axis=1)
-        overall = wide.replace(np.inf, np.nan).median().idxmin()
+        overall = wide.median().idxmin()  # a diverged member counts as the worst value
         for pair in wide.columns:
             out.append(dict(zip(["plant", "gains", "Mqq"], key), pair=pair,
                             best_on=float((best == pair).mean()), overall_best=pair == overall,
@@ -149,22 +169,35 @@ def figures(rows: pd.DataFrame, out: Path) -> list[Path]:
     paths.append(out / "ecdf.png")
     fig.savefig(paths[-1], dpi=110)
     plt.close(fig)
-    sub = rows[(rows["plant"] == plants[0]) & (rows["gains"] == gains[0])
-               & (rows["member_variant_Mqq"] == "adjusted")]
-    pairs = sub["pair"].unique()
-    fig, axes = plt.subplots(1, len(pairs), figsize=(3.6 * len(pairs), 3.4), squeeze=False, sharey=True)
+    sub = rows[(rows["plant"] == plants[0]) & (rows["gains"] == gains[0])]
+    pairs = list(sub["pair"].unique())
+    fig, axes = plt.subplots(1, len(pairs) + 1, figsize=(3.3 * (len(pairs) + 1), 3.4), squeeze=False,
+                             sharey=True)
     colours = {"converges": "tab:green", "oscillates": "tab:orange", "offset": "tab:blue",
                "diverged": "tab:red"}
     for ax, pair in zip(axes[0], pairs):
         g = sub[sub["pair"] == pair]
         for verdict, colour in colours.items():
             v = g[g["verdict"] == verdict]
-            ax.scatter(v["member_Mqq"], v["member_Muw"], s=6, c=colour, label=f"{verdict} ({len(v)})")
+            ax.scatter(-v["member_Mqq"], v["member_Muw"], s=4, c=colour, label=f"{verdict} ({len(v)})")
         ax.set_title(pair, fontsize=9)
-        ax.set_xlabel("Mqq [kg m^2/rad^2]")
+    wide = sub.pivot(index="member", columns="pair", values="depth_AAE_cm").fillna(np.inf)
+    best = wide.idxmin(axis=1).where(np.isfinite(wide.min(axis=1)), "all diverged")
+    first = sub.drop_duplicates("member").set_index("member")
+    ax = axes[0][-1]
+    for n, name in enumerate([*pairs, "all diverged"]):
+        members = best.index[best == name]
+        if len(members):
+            ax.scatter(-first.loc[members, "member_Mqq"], first.loc[members, "member_Muw"], s=4,
+                       c="k" if name == "all diverged" else f"C{n}", label=f"{name} ({len(members)})")
+    ax.set_title("best pair (lowest depth AAE)", fontsize=9)
+    for ax in axes[0]:
+        ax.set_xscale("log")
+        ax.set_xlabel("-Mqq [kg m^2/rad^2] (log)")
         ax.legend(fontsize=6)
     axes[0][0].set_ylabel("Muw (Munk) [kg]")
-    fig.suptitle(f"Verdict over Mqq x Muw: {plants[0]}, gains={gains[0]}, Mqq adjusted members", fontsize=10)
+    fig.suptitle(f"Verdict and best pair over Mqq x Muw: {plants[0]}, gains={gains[0]} (both Mqq variants)",
+                 fontsize=10)
     fig.tight_layout()
     paths.append(out / "verdict_map.png")
     fig.savefig(paths[-1], dpi=110)
@@ -196,7 +229,8 @@ def write_report(rows: pd.DataFrame, out: Path, command: str, seconds: float) ->
             "hydrodynamic coefficient and on B - W, Mqq adjusted or unadjusted (own rows), ballast "
             "0.5-2.5 % of the mass at 0.1-0.4 L (every pair with ballast), actuator on (30 deg/s, 0.1 s), "
             "one seed per member; gains designed on the nominal model. N counts members.", "",
-            "## Share stabilised / converged, depth AAE (cm; median and worst 5 %)", "",
+            "## Share stabilised / converged, depth AAE (cm; median and worst 5 % of the members that did "
+            "not diverge)", "",
             _markdown(summ), "",
             "## Where rankings flip (share of members each pair is best on)", "",
             _markdown(flip), "",
@@ -220,6 +254,7 @@ def main(argv=None) -> int:
     if args.gains != ",".join(GAINS) or args.plants != ",".join(PLANTS):
         command += f" --plants {args.plants} --gains {args.gains}"
     write_report(rows, Path(args.out), command, time.perf_counter() - t0)
+    shutil.rmtree(Path(args.out) / "parts")  # only an interrupted run resumes from them (never a stale one)
     print(f"robustness report written to {args.out}")
     return 0
 

@@ -11,6 +11,7 @@ import argparse
 import sys
 from pathlib import Path
 
+from bench.console import quiet_warnings
 from bench.report.build import build_report
 from bench.report.data import NoResults
 
@@ -29,16 +30,35 @@ def main(argv: list[str] | None = None) -> int:
                         help="compare exactly two sweeps A B: matched rows, seed-paired differences B - A "
                              "(compare.md, compare.csv, stacked.csv with a sweep column; default --out: "
                              "A/report/compare)")
+    parser.add_argument("--robustness", action="store_true",
+                        help="robustness report of population jobs (population=robustness: shares stabilised "
+                             "and converged in members, ECDF, Mqq x Muw verdict map, ranking flips; "
+                             "docs/populations.md); default --out: RESULTS_DIR/report/robustness")
     parser.add_argument("--export", default="", metavar="FORMATS",
                         help="also write the results table as mat, h5 or both (comma-separated): "
                              "results.mat, results.h5 in the output folder")
+    parser.add_argument("--open", action="store_true",
+                        help="open the report's self-contained HTML page (report.html) in the web browser")
     args = parser.parse_args(argv)
+    quiet_warnings()
     formats = [f for f in args.export.split(",") if f]
     if set(formats) - {"mat", "h5"}:
         parser.error(f"--export {args.export}: choose from mat, h5 (comma-separated)")
     if args.compare and len(args.folders) != 2:
         parser.error(f"--compare takes exactly two folders (A B), got {len(args.folders)}")
     try:
+        if args.robustness:
+            from bench.population.robustness import rows_from_folders, write_report
+
+            try:
+                rows = rows_from_folders(args.folders)
+            except ValueError as exc:
+                raise NoResults(str(exc)) from None
+            out = Path(args.out or Path(args.folders[0]) / "report" / "robustness")
+            command = "depthbench-report " + " ".join(map(str, args.folders)) + " --robustness"
+            write_report(rows, out, command, 0.0)
+            print(f"report: {out / 'report.md'}")
+            return 0
         if args.compare:
             from bench.report.compare import compare_report
 
@@ -55,7 +75,11 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     for path in sorted(p for p in out.rglob("*") if p.is_file()):
         print(path)
-    print(f"report: {out / 'report.md'}")
+    print(f"report: {out / 'report.md'} (one file with its figures: {out / 'report.html'})")
+    if args.open:
+        import webbrowser
+
+        webbrowser.open((out / "report.html").resolve().as_uri())
     return 0
 
 
