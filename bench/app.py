@@ -27,6 +27,8 @@ from omegaconf import DictConfig
 
 from bench.api import Job, check_config, compose_config, execute, prepare, resolved_yaml, take_job
 from bench.config_check import ConfigError, check_output_folder
+from bench.console import closing_note, quiet_warnings
+from bench.helptext import register_resolver
 from bench.jobstore import (
     MARKER,
     STAGING_PREFIX,
@@ -43,6 +45,7 @@ from bench.jobstore import (
 from bench.metrics import summarise
 from bench.registry import PluginError, load_all
 from bench.results import write_table, write_text, write_versions
+from bench.tables import summary_text
 
 log = logging.getLogger("depthbench")
 
@@ -158,13 +161,14 @@ def report_replay(cfg: DictConfig, traj, plant, out: Path) -> None:
     print(table.to_string(index=False, float_format=lambda v: f"{v:.3g}"))
     print("order_smooth: over the stretch before w or q first changes sign, where the model is smooth\n"
           "and RK4 shows its fourth order. Over the whole run the order is irregular: w|w| and q|q|\n"
-          "have a discontinuous second derivative at zero (see README, 'Numerics').")
+          "have a discontinuous second derivative at zero (see docs/inside.md, 'Numerics').")
 
 
 def print_summary(table: pd.DataFrame, label: str, summary: pd.DataFrame | None = None) -> None:
     """Print the per-index summary of one job (``summary``: its ``summarise(table, by=["job"])``)."""
     s = summarise(table) if summary is None else summary.drop(columns="job")
     s = s[s["signal"].isin(["depth", "pitch", "elevator", "convergence"])]
+    s = s.assign(note=s["note"].where(s["note"] != "never", ""))  # the numbers say "never" already
     runs = table.drop_duplicates("run")
     first = runs.iloc[0]
     print(f"\n{first['plant']} | guidance {first['guidance']} | controller {first['controller']} | "
@@ -176,11 +180,7 @@ def print_summary(table: pd.DataFrame, label: str, summary: pd.DataFrame | None 
     if s.empty:
         print("(no indices: log=none keeps no signals, only each run's status)")
         return
-    timing = s["unit"].isin(["s", "1"])
-    for col in ("mean", "std", "min", "max"):
-        s[col] = [("never" if timing_row else "n/a") if np.isnan(v) else f"{v:.4g}"
-                  for v, timing_row in zip(s[col], timing)]
-    print(s.to_string(index=False))
+    print(summary_text(s).to_string(index=False))
     print("(indices over the final window; times 'never' = the band was not held for 5 s "
           "before the disturbance onset)")
 
@@ -208,9 +208,10 @@ def task(cfg: DictConfig) -> None:
     out = Path(hc.runtime.output_dir)
     label = job_label(hc)
     multirun = hc.mode == RunMode.MULTIRUN
+    console_logging(int(cfg.get("verbose", 0)))
     try:
         key = job_key(cfg)
-        if reuse(cfg, out, label, key):
+        if reuse(cfg, out, label, key, quiet=multirun and int(cfg.get("verbose", 0)) < 1):
             return
         withdraw(out)
         job = take_job(cfg)  # checked and prepared once (before Hydra started, or by the sweeper)
@@ -233,24 +234,39 @@ def task(cfg: DictConfig) -> None:
             record_failure(out, label, key, exc)
             return
         publish(tmp, out, key, "ok", label, config_hash(cfg))
-    print_summary(table, label, summary)
-    print(f"\nresults written to {out}")
+    verbose = int(cfg.get("verbose", 0))
+    if verbose >= 1:
+        print_summary(table, label, summary)
+        print(f"\nresults written to {out}")
+    elif not multirun:
+        envelope = (float(cfg.envelope.max_pitch_deg), float(cfg.envelope.max_depth_error))
+        print("\n" + closing_note(out, "run", envelope))
 
 
-def reuse(cfg: DictConfig, out: Path, label: str, key: str) -> bool:
+def console_logging(verbose: int) -> None:
+    """Below ``verbose=2`` the console shows warnings and errors only; the job's ``app.log`` keeps all."""
+    level = logging.INFO if verbose >= 2 else logging.WARNING
+    for handler in logging.getLogger().handlers:
+        if isinstance(handler, logging.StreamHandler) and not isinstance(handler, logging.FileHandler):
+            handler.setLevel(level)
+
+
+def reuse(cfg: DictConfig, out: Path, label: str, key: str, quiet: bool = False) -> bool:
     """Whether the job's folder holds its intact result (then it is skipped); else say why it runs again.
 
     Reused only when the marker says ``ok`` with this key and every file it
     lists has the recorded size and SHA-256 (:func:`bench.jobstore.why_recompute`).
     A folder that held a result is recomputed with its reason printed
     (``force=true``, configuration or code changed, a file missing or damaged).
+    ``quiet`` (a sweep below ``verbose=1``): a reused job is not announced on the console.
     """
     reason = "force=true" if cfg.get("force", False) else why_recompute(out, key, config_hash(cfg))
     if reason is None:
         (out / MARKER).touch()  # confirmed by this sweep (its progress bar counts it)
         log.info("job %s: already finished with this configuration and code (cached; force=true "
                  "recomputes)", label)
-        print(f"\njob {label}: cached result in {out} (force=true recomputes)")
+        if not quiet:
+            print(f"\njob {label}: cached result in {out} (force=true recomputes)")
         return True
     if (out / MARKER).exists():
         log.info("job %s: recomputing: %s", label, reason)
@@ -338,6 +354,8 @@ def main(argv: Sequence[str] | None = None) -> None:
         load_all()
     except PluginError as exc:
         sys.exit(f"depthbench: {exc}")
+    register_resolver()
+    quiet_warnings()
     args = list(sys.argv[1:] if argv is None else argv)
     debug = "--debug" in args or os.environ.get("HYDRA_FULL_ERROR") == "1"
     args = [a for a in args if a != "--debug"]

@@ -17,15 +17,13 @@ from typing import Any
 
 import yaml
 
-import conf
+from bench.claims.suites import CONF_DIR, Entry, _entries
 from bench.registry import CONTROLLERS, ESTIMATORS, GUIDANCE
 
-CONF_DIR = Path(conf.__file__).resolve().parent
-"""The package's Hydra configuration folder (scenarios, disturbances, suites)."""
 DEFAULT_FILE = CONF_DIR / "claims" / "qu2025.yaml"
 """The claims file checked when none is given (the command line and ``claims_table``)."""
 
-VERDICTS = ("pass", "fail", "inconclusive")
+VERDICTS = ("pass", "refuted", "negligible", "inconclusive")
 """Verdicts a check can give (besides ``skipped`` for an experiment that cannot run)."""
 EXPECTATIONS = (*VERDICTS, "pending")
 """Values of ``expected``; ``pending`` means "not measured yet" (e.g. a gain set not merged)."""
@@ -58,8 +56,8 @@ METRICS: dict[tuple[str, str], tuple[str, str]] = {
 convergence time, NaN when never reached (censored at the horizon, see
 :mod:`bench.claims.run`); ``flag``: 0/1 per run; ``verdict``: the per-run
 verdict of :func:`bench.metrics.verdicts` (the metric is "this verdict").
-``convergence.estimator_first`` is derived here: the estimator converged, and
-before the pitch controller (or the controller never did).
+``convergence.ordered`` and ``convergence.estimator_first`` are undefined (``NaN``)
+in a run where a time they compare does not exist (:func:`bench.metrics.transient_metrics`).
 """
 
 REQUIRED = ("id", "sentence", "source", "plants", "gains", "scenarios", "metric", "direction",
@@ -104,18 +102,6 @@ class Arm:
     def overrides(self) -> list[str]:
         extra = [] if self.parameter is None else [f"{self.parameter}={self.value}"]
         return [*self.method.overrides(), *extra]
-
-
-@dataclass(frozen=True)
-class Entry:
-    """One scenario of a claim: a reference profile and a disturbance (config names)."""
-
-    scenario: str
-    disturbance: str
-
-    @property
-    def label(self) -> str:
-        return f"{self.scenario}/{self.disturbance}"
 
 
 @dataclass
@@ -188,48 +174,15 @@ class ClaimsFile:
     seeds: int
     fast_seeds: int
     fast_plants: list[str]
+    fast_gains: list[str] = field(default_factory=lambda: list(GAIN_SETS))
+
+    def in_fast_tier(self, plant: str, gains: str) -> bool:
+        """Whether a case of a ``fast: true`` claim runs in the fast tier (its plants and gain set)."""
+        return set(plant.split("+")) <= set(self.fast_plants) and gains in self.fast_gains
 
 
 def _fail(path: Path, where: str, msg: str) -> ClaimsFileError:
     return ClaimsFileError(f"{path}: {where}: {msg}")
-
-
-def _config_names(group: str) -> list[str]:
-    return sorted(p.stem for p in (CONF_DIR / group).glob("*.yaml"))
-
-
-def suite_entries(name: str) -> list[str]:
-    """The ``scenario/disturbance`` entries of ``conf/suite/<name>.yaml``."""
-    path = CONF_DIR / "suite" / f"{name}.yaml"
-    if not path.is_file():
-        raise KeyError(f"unknown suite {name!r}; valid ones are {_config_names('suite')}")
-    data = yaml.safe_load(path.read_text(encoding="utf-8"))
-    return list(data["entries"])
-
-
-def _entries(value: Any, err) -> list[Entry]:
-    if not isinstance(value, list) or not value:
-        raise err("scenarios", "must be a non-empty list of 'scenario/disturbance' or 'suite:NAME'")
-    out: list[Entry] = []
-    for item in value:
-        if not isinstance(item, str):
-            raise err("scenarios", f"entry {item!r} is not a string")
-        if item.startswith("suite:"):
-            try:
-                out.extend(_entries(suite_entries(item[6:]), err))
-            except KeyError as exc:
-                raise err("scenarios", exc.args[0]) from None
-            continue
-        scenario, _, disturbance = item.partition("/")
-        if not disturbance:
-            raise err("scenarios", f"entry {item!r} must be 'scenario/disturbance', "
-                                   "e.g. 'qu2025_step/ballast'")
-        for group, name in (("scenario", scenario), ("disturbance", disturbance)):
-            if name not in _config_names(group):
-                raise err("scenarios", f"unknown {group} {name!r} in {item!r}; valid ones are "
-                                       f"{_config_names(group)}")
-        out.append(Entry(scenario, disturbance))
-    return out
 
 
 def _method(text: Any, err) -> Method:
@@ -282,30 +235,24 @@ def _expected(value: Any, cases: list[tuple[str, str]], err) -> dict[tuple[str, 
     return out
 
 
-def parse_claim(raw: Any, path: Path, position: int) -> Claim:
-    """Validate one claim mapping; raise :class:`ClaimsFileError` naming its id and the field."""
-    if not isinstance(raw, dict):
-        raise _fail(path, f"claim #{position}", "must be a mapping of fields")
-    cid = raw.get("id")
-    label = f"claim {cid!r}" if isinstance(cid, str) and cid else f"claim #{position}"
-
-    def err(name: str, msg: str) -> ClaimsFileError:
-        return _fail(path, f"{label}: field '{name}'", msg)
-
+def _header(raw: dict, err) -> None:
+    """Required and unknown fields, the id, the sentence and the source."""
     for name in REQUIRED:
         if name not in raw:
             raise err(name, "is missing")
     unknown = sorted(set(raw) - set(REQUIRED) - set(OPTIONAL))
     if unknown:
         raise err(unknown[0], f"is not a claims field; valid ones are {sorted(REQUIRED + OPTIONAL)}")
+    cid = raw["id"]
     if not isinstance(cid, str) or not cid.replace("-", "").replace("_", "").isalnum():
         raise err("id", f"must be a word of letters, digits, '-' and '_', got {cid!r}")
     for name in ("sentence", "source"):
         if not isinstance(raw[name], str) or not raw[name].strip():
             raise err(name, "must be a non-empty string")
-    plants = _names(raw["plants"], PLANTS, err, "plants")
-    gains = _names(raw["gains"], GAIN_SETS, err, "gains")
-    entries = _entries(raw["scenarios"], err)
+
+
+def _metric_and_test(raw: dict, err) -> tuple[tuple[str, str], str, str, float, float, str]:
+    """``(metric key, direction, test, alpha, min_effect, sensors)``, checked against each other."""
     metric = raw["metric"]
     if not isinstance(metric, dict) or set(metric) != {"signal", "index"}:
         raise err("metric", "must be a mapping with keys 'signal' and 'index', "
@@ -336,11 +283,22 @@ def parse_claim(raw: Any, path: Path, position: int) -> Claim:
         per_run = "flag" if kind in (FLAG, VERDICT) else "value"
         raise err("test", f"metric {key[0]}.{key[1]} is a per-run {per_run}"
                           f": use {'test: share' if kind in (FLAG, VERDICT) else 'a paired or within test'}")
+    return key, direction, test, alpha, min_effect, sensors
 
+
+def _tier_items(value: Any, err, name: str) -> list[Any]:
+    items = value if isinstance(value, list) else [value]
+    if not items:
+        raise err(name, "a tier is an empty list: give its members or remove it")
+    return items
+
+
+def _tiers(raw: dict, test: str, err) -> list[list[Arm]]:
+    """The arms, best tier first: methods, or values of one method's parameter."""
     methods = raw["methods"]
     if not isinstance(methods, list) or not methods:
         raise err("methods", "must be a non-empty list, best first (an item may be a list: a tier of equals)")
-    tiers_m = [[_method(m, err) for m in (tier if isinstance(tier, list) else [tier])] for tier in methods]
+    tiers_m = [[_method(m, err) for m in _tier_items(tier, err, "methods")] for tier in methods]
     parameter = raw.get("parameter")
     if parameter is None:
         tiers = [[Arm(m) for m in tier] for tier in tiers_m]
@@ -354,8 +312,7 @@ def parse_claim(raw: Any, path: Path, position: int) -> Claim:
             raise err("parameter", "values must be a non-empty list, best first")
         if len(tiers_m) != 1 or len(tiers_m[0]) != 1:
             raise err("methods", "a parameter claim compares values of one method: give exactly one")
-        method = tiers_m[0][0]
-        tiers = [[Arm(method, pname, v) for v in (t if isinstance(t, list) else [t])] for t in values]
+        tiers = [[Arm(tiers_m[0][0], pname, v) for v in _tier_items(t, err, "parameter")] for t in values]
     arms = [a for t in tiers for a in t]
     if len({a.label for a in arms}) != len(arms):
         raise err("methods" if parameter is None else "parameter", "an arm is listed twice")
@@ -363,6 +320,11 @@ def parse_claim(raw: Any, path: Path, position: int) -> Claim:
         raise err("methods", f"test {test!r} compares tiers: give at least two, best first")
     if test == "friedman" and (len(arms) < 3 or len(tiers) < 2):
         raise err("methods", "a Friedman ranking needs at least three arms in at least two tiers")
+    return tiers
+
+
+def _test_options(raw: dict, test: str, min_effect: float, err) -> dict[str, Any]:
+    """``threshold``, ``target``, ``overrides``, ``fast``, ``posthoc`` and ``pool``, each where it applies."""
     threshold = raw.get("threshold")
     if test == "share":
         if threshold is None:
@@ -391,15 +353,36 @@ def parse_claim(raw: Any, path: Path, position: int) -> Claim:
         raise err("posthoc", f"must be one of {list(POSTHOC)}, got {posthoc!r}")
     pool = raw.get("pool")
     if pool not in (None, "plants"):
-        raise err("pool", f"must be 'plants' (rank over seeds × scenarios × plants) or absent, got {pool!r}")
+        raise err("pool", f"must be 'plants' (rank over members of both plants) or absent, got {pool!r}")
     if pool is not None and test != "friedman":
         raise err("pool", "only a Friedman ranking pools plants into one case")
-    cases = _cases(plants, gains, pool)
+    return {"threshold": threshold, "target": target, "overrides": list(overrides), "fast": fast,
+            "posthoc": posthoc, "pool": pool}
+
+
+def parse_claim(raw: Any, path: Path, position: int) -> Claim:
+    """Validate one claim mapping; raise :class:`ClaimsFileError` naming its id and the field."""
+    if not isinstance(raw, dict):
+        raise _fail(path, f"claim #{position}", "must be a mapping of fields")
+    cid = raw.get("id")
+    label = f"claim {cid!r}" if isinstance(cid, str) and cid else f"claim #{position}"
+
+    def err(name: str, msg: str) -> ClaimsFileError:
+        return _fail(path, f"{label}: field '{name}'", msg)
+
+    _header(raw, err)
+    plants = _names(raw["plants"], PLANTS, err, "plants")
+    gains = _names(raw["gains"], GAIN_SETS, err, "gains")
+    entries = _entries(raw["scenarios"], err)
+    key, direction, test, alpha, min_effect, sensors = _metric_and_test(raw, err)
+    tiers = _tiers(raw, test, err)
+    options = _test_options(raw, test, min_effect, err)
+    cases = _cases(plants, gains, options["pool"])
     return Claim(
         id=cid, sentence=raw["sentence"].strip(), source=raw["source"].strip(), plants=plants, gains=gains,
         entries=entries, signal=key[0], index=key[1], direction=direction, tiers=tiers, test=test,
         alpha=alpha, min_effect=min_effect, expected=_expected(raw["expected"], cases, err), sensors=sensors,
-        threshold=threshold, target=target, overrides=list(overrides), fast=fast, posthoc=posthoc, pool=pool,
+        **options,
     )
 
 
@@ -429,15 +412,23 @@ def load_claims(path: str | Path) -> ClaimsFile:
     if isinstance(seeds, bool) or not isinstance(seeds, int) or seeds < 1:
         raise top("seeds", f"must be a positive integer, got {seeds!r}")
     fast = data.get("fast", {})
-    if not isinstance(fast, dict) or set(fast) - {"seeds", "plants"}:
-        raise top("fast", "must be a mapping with keys 'seeds' and 'plants'")
+    if not isinstance(fast, dict) or set(fast) - {"seeds", "plants", "gains"}:
+        raise top("fast", "must be a mapping with keys 'seeds', 'plants' and 'gains'")
     fast_seeds = fast.get("seeds", min(seeds, 8))
     if isinstance(fast_seeds, bool) or not isinstance(fast_seeds, int) or fast_seeds < 1:
         raise top("fast.seeds", f"must be a positive integer, got {fast_seeds!r}")
     fast_plants = _names(fast.get("plants", list(PLANTS)), PLANTS, top, "fast.plants")
+    fast_gains = _names(fast.get("gains", list(GAIN_SETS)), GAIN_SETS, top, "fast.gains")
     claims = [parse_claim(raw, path, i + 1) for i, raw in enumerate(data["claims"])]
     ids = [c.id for c in claims]
     dup = sorted({i for i in ids if ids.count(i) > 1})
     if dup:
         raise _fail(path, f"claim {dup[0]!r}: field 'id'", "is used by more than one claim")
-    return ClaimsFile(path=path, claims=claims, seeds=seeds, fast_seeds=fast_seeds, fast_plants=fast_plants)
+    spec = ClaimsFile(path=path, claims=claims, seeds=seeds, fast_seeds=fast_seeds, fast_plants=fast_plants,
+                      fast_gains=fast_gains)
+    for claim in claims:
+        if claim.fast and not any(spec.in_fast_tier(plant, g) for plant, g in claim.cases()):
+            raise _fail(path, f"claim {claim.id!r}: field 'fast'",
+                        f"no case of the claim runs on the fast tier's plants {fast_plants} and gain sets "
+                        f"{fast_gains}: its fast tier is empty")
+    return spec

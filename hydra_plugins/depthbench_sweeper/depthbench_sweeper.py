@@ -28,6 +28,7 @@ from __future__ import annotations
 
 import contextlib
 import json
+import logging
 import shutil
 import sys
 import threading
@@ -157,7 +158,7 @@ class DepthbenchSweeper(BasicSweeper):
             except SweepLocked as exc:
                 raise ConfigError(f"hydra.sweep.dir={sweep_dir}: {exc}") from None
             self._check_same_sweep(self._planned_jobs(arguments))  # before Hydra rewrites multirun.yaml
-            with progress:
+            with progress, launch_logging(int(self.config.get("verbose", 0))):
                 return super().sweep(arguments)
         except KeyboardInterrupt as exc:
             exc.sweep_dir = str(sweep_dir)  # the resume hint of bench.app.main
@@ -246,6 +247,21 @@ class DepthbenchSweeper(BasicSweeper):
         jobs = [{"num": i, "overrides": o, "label": label}
                 for i, (o, label) in enumerate(zip(self.jobs, self.labels, strict=True))]
         write_text(sweep_dir / JOBS_FILE, json.dumps(jobs, indent=2) + "\n")
+
+
+@contextlib.contextmanager
+def launch_logging(verbose: int):
+    """Below ``verbose=2``, the launchers' per-job lines ("Launching 48 jobs", "#0 : ...") are not shown."""
+    names = ("hydra", "hydra_plugins")
+    levels = {n: logging.getLogger(n).level for n in names}
+    if verbose < 2:
+        for n in names:
+            logging.getLogger(n).setLevel(logging.WARNING)
+    try:
+        yield
+    finally:
+        for n, level in levels.items():
+            logging.getLogger(n).setLevel(level)
 
 
 def unique_labels(jobs: Sequence[Sequence[str]], labels: Sequence[str], first: int) -> list[str]:
