@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -135,11 +136,10 @@ def build(t, step=2.0, onset=None, h=None, log_every=1, duration=None, window=No
     for k, v in signals.items():
         sig[k] = np.asarray(v, float).reshape(b, t.size)
     dt = t[1] - t[0]
-    meta = {"duration": duration if duration is not None else t[-1] + dt,
-            "final_window": window if window is not None else (t[-1] + dt) / 2,
-            "h": h if h is not None else dt, "log_every": log_every, "step_size": step,
-            "disturbance_onset": onset}
-    return Trajectory(t, sig, np.arange(b), np.array(["ok"] * b), [""] * b, np.full(b, np.nan), meta)
+    info = RunInfo(duration=duration if duration is not None else t[-1] + dt,
+                   final_window=window if window is not None else (t[-1] + dt) / 2,
+                   h=h if h is not None else dt, log_every=log_every, step_size=step, disturbance_onset=onset)
+    return Trajectory(t, sig, np.arange(b), np.array(["ok"] * b), [""] * b, np.full(b, np.nan), info)
 
 
 def test_rule_constants_are_the_documented_ones():
@@ -199,14 +199,14 @@ def test_converged_time_is_a_window_rms_not_a_per_sample_band():
 def test_final_window_and_transient_horizon():
     traj = build(np.arange(10.0), z=np.zeros((1, 10)), duration=10.0, window=4.0)
     np.testing.assert_array_equal(final_window(traj), np.arange(10) >= 6)
-    traj.meta["duration"], traj.meta["final_window"] = 10.0 + 5e-10, 4.0
+    traj.info = replace(traj.info, duration=10.0 + 5e-10, final_window=4.0)
     assert final_window(traj)[6]  # tolerance of 1e-9 s on the window start
-    traj.meta["duration"] = 10.0 + 2e-9
+    traj.info = replace(traj.info, duration=10.0 + 2e-9)
     assert not final_window(traj)[6]
     np.testing.assert_array_equal(transient_horizon(traj), np.ones(10, bool))
-    traj.meta["disturbance_onset"] = 7.0
+    traj.info = replace(traj.info, disturbance_onset=7.0)
     np.testing.assert_array_equal(transient_horizon(traj), np.arange(10) < 7)
-    traj.meta["disturbance_onset"] = math.inf
+    traj.info = replace(traj.info, disturbance_onset=math.inf)
     assert transient_horizon(traj).all()
 
 
@@ -361,7 +361,7 @@ def test_verdict_thresholds():
     assert verdicts(small)[0] == "offset"
     # a step of 0 counts as 1 m
     zero = make_traj([9.0, -9.0, 0.0, 0.0, 0.0], [0.0] * 5)
-    zero.meta["step_size"] = 0.0
+    zero.info = replace(zero.info, step_size=0.0)
     assert verdicts(zero)[0] == "converges"
     zero.signals["z"][0, -1] = 2.11
     assert verdicts(zero)[0] != "converges"
@@ -441,8 +441,8 @@ def test_pitch_error_is_against_its_reference_and_units():
 
 def test_transient_units_and_labels():
     traj = make_traj([1.0] * 5, [0.0] * 5)
-    del traj.meta["scenario"]
-    traj.meta["labels"] = {"gains": "paper"}
+    traj.info = replace(traj.info, scenario="")
+    traj.info = replace(traj.info, labels={"gains": "paper"})
     table = compute_metrics(traj)
     units = {(s, m): u for s, m, u in zip(table.signal, table.metric, table.unit)}
     assert units[("depth", "overshoot")] == "cm" and units[("depth", "settling_time")] == "s"
