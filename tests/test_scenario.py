@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from bench.scenario import KINDS, Scenario
+from bench.scenario import SCENARIO_KINDS, Scenario
 
 
 def test_step_from_a_start_depth_and_its_time():
@@ -61,7 +61,7 @@ def test_stored_fields_and_repr():
     d = Scenario()
     assert (d.name, d.kind, d.duration, d.final_window, d.z0, d.amplitude, d.t_step, d.offset, d.period) == (
         "qu2025_step", "step", 120.0, 60.0, 0.0, 2.0, 0.0, 0.0, 60.0)
-    assert KINDS == ("step", "staircase", "sine")
+    assert SCENARIO_KINDS == ("step", "staircase", "sine")
 
 
 STAIR = "staircase scenario needs equally many levels and times (at least one)"
