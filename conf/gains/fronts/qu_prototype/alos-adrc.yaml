@@ -3146,7 +3146,7 @@ restarts:
   - - 0.90873
     - 188.6
 provenance:
-  command: depthbench-tune --fronts --plant qu_prototype --guidance alos --controller adrc --out /work/wt-18/conf/gains/tuned
+  command: depthbench-tune --fronts --plant qu_prototype --guidance alos --controller adrc --out conf/gains/tuned
     (dedicated process)
   objectives:
     f1_depth_aae_cm: depth AAE over [35 s, T) of the tuning run, cm, mean over the tuning seeds

@@ -2505,7 +2505,7 @@ restarts:
   - - 0.82273
     - 239.37
 provenance:
-  command: depthbench-tune --fronts --out /work/wt-18/conf/gains/tuned (second process, pairs in reverse order,
+  command: depthbench-tune --fronts --out conf/gains/tuned (second process, pairs in reverse order,
     --resume)
   objectives:
     f1_depth_aae_cm: depth AAE over [35 s, T) of the tuning run, cm, mean over the tuning seeds

@@ -3048,7 +3048,7 @@ restarts:
   - - 0.56792
     - 27.217
 provenance:
-  command: depthbench-tune --fronts --out /work/wt-18/conf/gains/tuned
+  command: depthbench-tune --fronts --out conf/gains/tuned
   objectives:
     f1_depth_aae_cm: depth AAE over [35 s, T) of the tuning run, cm, mean over the tuning seeds
     f2_slew_deg_s: elevator mean slew rate over [35 s, T), deg/s, mean over the tuning seeds

@@ -2255,7 +2255,7 @@ restarts:
   - - 1.4483
     - 34.706
 provenance:
-  command: depthbench-tune --fronts --out /work/wt-18/conf/gains/tuned
+  command: depthbench-tune --fronts --out conf/gains/tuned
   objectives:
     f1_depth_aae_cm: depth AAE over [35 s, T) of the tuning run, cm, mean over the tuning seeds
     f2_slew_deg_s: elevator mean slew rate over [35 s, T), deg/s, mean over the tuning seeds

@@ -19,7 +19,7 @@ provenance:
     violation: 0.0
   front_date: '2026-12-17T18:25:40Z'
   front_command: depthbench-tune --fronts --plant qu_prototype --guidance alos --controller
-    adrc --out /work/wt-18/conf/gains/tuned (dedicated process)
+    adrc --out conf/gains/tuned (dedicated process)
   code_version:
     depthbench: 0.1.0
     git_commit: 7566f90f79fe197720e2246a26bdb3e9f04c43d3

@@ -19,7 +19,7 @@ provenance:
     f2_slew_deg_s: 2.9266
     violation: 0.0
   front_date: '2026-12-17T17:43:04Z'
-  front_command: depthbench-tune --fronts --out /work/wt-18/conf/gains/tuned
+  front_command: depthbench-tune --fronts --out conf/gains/tuned
   code_version:
     depthbench: 0.1.0
     git_commit: 91f746389826f9976e10261be84805fc2c84b9f1

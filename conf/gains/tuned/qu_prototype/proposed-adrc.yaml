@@ -18,7 +18,7 @@ provenance:
     f2_slew_deg_s: 2.5254
     violation: 0.0
   front_date: '2026-12-17T18:15:37Z'
-  front_command: depthbench-tune --fronts --out /work/wt-18/conf/gains/tuned (second
+  front_command: depthbench-tune --fronts --out conf/gains/tuned (second
     process, pairs in reverse order, --resume)
   code_version:
     depthbench: 0.1.0
