@@ -111,7 +111,7 @@ def memory_problem(parts: Mapping[str, Any], batch: int, h: float, log: str, log
     if itemsize > 4:
         remedies.append(f"log_dtype=float32 ({total(len(names), 4)})")
     every = math.ceil(log_every * logs / max(available - grid, 1))
-    if every < n_steps:
+    if every < n_steps and sum(job_bytes(len(names), batch, n_steps, every, itemsize)) <= available:
         remedies.append(f"log_every={every} ({total(len(names), itemsize, every)})")
     fits = math.floor((available - grid) / max(logs / batch, 1))
     remedies.append(f"at most {fits} seeds per job" if fits >= 1 else "a shorter scenario.duration")
