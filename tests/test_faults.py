@@ -95,7 +95,8 @@ FAST = ["scenario.duration=20", "scenario.final_window=10", "disturbance=none", 
 
 
 def sweep_args(folder: Path, seeds: str = "40", guidance: str = "los,alos,ilos,proposed") -> list[str]:
-    return ["-m", f"guidance={guidance}", f"seeds={seeds}", *FAST, f"hydra.sweep.dir={folder}"]
+    return ["-m", f"guidance={guidance}", f"seeds={seeds}", "verbose=1", *FAST,
+            f"hydra.sweep.dir={folder}"]
 
 
 def start(args: list[str], cwd: Path) -> subprocess.Popen:

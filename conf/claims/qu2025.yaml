@@ -34,16 +34,14 @@ claims:
     min_effect: 0.5
     # Tiers (cascade < PD < ALOS rows) read from Table 2's 1.3 cm and 2.8 cm and the sentence; our copy of the
     # paper lacks the other values. With the paper's gains ALOS + ADRC ranks first on every member and is the
-    # only row that converges (README "What the paper's gains do"). No case reaches a verdict: with eight
+    # only row that converges (docs/results.md). No case reaches a verdict: with eight
     # members per case and Holm over the claim's four cases, a pair needs all eight members on one side of
     # +-0.5 cm, and the cascade against proposed guidance + PD does not (the paper's gains on remus100: 2.43
     # [-7.26, 8.29] cm). Measured (full tier, 10 seeds per member): remus100/paper inconclusive (2.43 [-7.26,
     # 8.29] cm, N = 8); qu_prototype/paper inconclusive (-24.2 [-27.6, -23] cm, N = 8); remus100/tuned
-    # inconclusive (-2.28 [-2.79, -0.912] cm, N = 8); qu_prototype/tuned inconclusive (0.16 [0.0753, 0.227]
-    # cm, N = 8). The gains=tuned verdicts were computed with the tuned sets of commit 74d1a93 (single-cost
-    # tuning), before issue 18's front selections (commit 477acd4 and later) replaced conf/gains/tuned/: they
-    # are stale until `depthbench-claims --record --out results/reference/claims` is rerun and this comment
-    # reread.
+    # inconclusive (7.65 [-27.2, 27.8] cm, N = 8); qu_prototype/tuned inconclusive (0.532 [-0.807, 1.74] cm, N
+    # = 8). The gains=tuned values are for the front selections of issue 18 (gains=tuned at its default effort
+    # level), recorded on 2026-12-17 at commit 4962e3e.
     expected:
       remus100/paper: inconclusive
       qu_prototype/paper: inconclusive
@@ -78,11 +76,11 @@ claims:
     # worse (refuted); with tuned gains on REMUS 100 proposed guidance + PD beats the cascade on pitch
     # (refuted), on the prototype no pair reaches a verdict. Measured (full tier, 10 seeds per member):
     # remus100/paper refuted (-13.6 [-14.1, -9.58] deg, N = 8); qu_prototype/paper refuted (-12.3 [-12.9,
-    # -11.7] deg, N = 8); remus100/tuned refuted (-2.7 [-2.76, -1.35] deg, N = 8); qu_prototype/tuned
-    # inconclusive (0.147 [-0.252, 0.342] deg, N = 8). The gains=tuned verdicts were computed with the tuned
-    # sets of commit 74d1a93 (single-cost tuning), before issue 18's front selections (commit 477acd4 and
-    # later) replaced conf/gains/tuned/: they are stale until `depthbench-claims --record --out
-    # results/reference/claims` is rerun and this comment reread.
+    # -11.7] deg, N = 8); remus100/tuned refuted (-22.7 [-22.8, -17.2] deg, N = 8); qu_prototype/tuned
+    # inconclusive (0.581 [0.163, 0.929] deg, N = 8). Sentences above about tuned gains were written for the
+    # single-cost sets of commit 74d1a93; the measured values and expected verdicts here are for the front
+    # selections of issue 18 (gains=tuned at its default effort level), recorded on 2026-12-17 at commit
+    # 4962e3e.
     expected:
       remus100/paper: refuted
       qu_prototype/paper: refuted
@@ -116,13 +114,12 @@ claims:
     min_effect: 0.5
     # The same ranking over the members of both plants at once (16 members, two cases). Measured (full tier,
     # 10 seeds per member): remus100+qu_prototype/paper refuted (-26.1 [-28.9, -23] cm, N = 16);
-    # remus100+qu_prototype/tuned inconclusive (0.0581 [-1.41, 0.16] cm, N = 16). The gains=tuned verdicts
-    # were computed with the tuned sets of commit 74d1a93 (single-cost tuning), before issue 18's front
-    # selections (commit 477acd4 and later) replaced conf/gains/tuned/: they are stale until `depthbench-
-    # claims --record --out results/reference/claims` is rerun and this comment reread.
+    # remus100+qu_prototype/tuned refuted (-12.8 [-47.9, -3.66] cm, N = 16). The gains=tuned values are for
+    # the front selections of issue 18 (gains=tuned at its default effort level), recorded on 2026-12-17 at
+    # commit 4962e3e.
     expected:
       remus100+qu_prototype/paper: refuted
-      remus100+qu_prototype/tuned: inconclusive
+      remus100+qu_prototype/tuned: refuted
   - id: pitch-ranking-pooled
     sentence: In comparison to the PD, TSMC, and ADRC methods, the proposed control method exhibited a faster convergence
       rate, higher tracking accuracy, and reduced overshoot.
@@ -150,13 +147,12 @@ claims:
     min_effect: 0.5
     # pitch-ranking over the members of both plants at once (16 members, two cases). Measured (full tier, 10
     # seeds per member): remus100+qu_prototype/paper refuted (-12.5 [-13.3, -11.7] deg, N = 16);
-    # remus100+qu_prototype/tuned refuted (-2.31 [-2.99, -1.15] deg, N = 16). The gains=tuned verdicts were
-    # computed with the tuned sets of commit 74d1a93 (single-cost tuning), before issue 18's front selections
-    # (commit 477acd4 and later) replaced conf/gains/tuned/: they are stale until `depthbench-claims --record
-    # --out results/reference/claims` is rerun and this comment reread.
+    # remus100+qu_prototype/tuned inconclusive (-4.16 [-22, 0.457] deg, N = 16). The gains=tuned values are
+    # for the front selections of issue 18 (gains=tuned at its default effort level), recorded on 2026-12-17
+    # at commit 4962e3e.
     expected:
       remus100+qu_prototype/paper: refuted
-      remus100+qu_prototype/tuned: refuted
+      remus100+qu_prototype/tuned: inconclusive
   - id: proposed-guidance-beats-alos
     sentence: Compared to the ALOS guidance, the data listed in Table 2 demonstrate that the proposed guidance system
       with PD controller and proposed controller exhibited superior performance in the depth-tracking task.
@@ -187,11 +183,10 @@ claims:
     # verdict: with four cells (Bonferroni) and four cases (Holm) eight members that all agree give at best
     # 0.5**8 x 4 x 4 = 0.0625 > alpha. Measured (full tier, 10 seeds per member): remus100/paper inconclusive
     # (-28.4 [-30.3, -19.8] cm, N = 8); qu_prototype/paper inconclusive (-24.2 [-27.6, -23] cm, N = 8);
-    # remus100/tuned inconclusive (-1.4 [-1.79, -1.33] cm, N = 8); qu_prototype/tuned inconclusive (-0.213
-    # [-0.479, -0.0675] cm, N = 8). The gains=tuned verdicts were computed with the tuned sets of commit
-    # 74d1a93 (single-cost tuning), before issue 18's front selections (commit 477acd4 and later) replaced
-    # conf/gains/tuned/: they are stale until `depthbench-claims --record --out results/reference/claims` is
-    # rerun and this comment reread.
+    # remus100/tuned inconclusive (-44.9 [-54.6, -44] cm, N = 8); qu_prototype/tuned inconclusive (-3.33
+    # [-4.15, -3.13] cm, N = 8). Sentences above about tuned gains were written for the single-cost sets of
+    # commit 74d1a93; the measured values and expected verdicts here are for the front selections of issue 18
+    # (gains=tuned at its default effort level), recorded on 2026-12-17 at commit 4962e3e.
     expected:
       remus100/paper: inconclusive
       qu_prototype/paper: inconclusive
@@ -223,11 +218,10 @@ claims:
     fast: true
     # The cascade's maximum depth error against ALOS + TSMC and ALOS + ADRC over the ranking suite. Measured
     # (full tier, 10 seeds per member): remus100/paper refuted (-73 [-89.3, -49.4] cm, N = 8);
-    # qu_prototype/paper refuted (-65.8 [-69.4, -54.2] cm, N = 8); remus100/tuned inconclusive (-3 [-3.24,
-    # -1.97] cm, N = 8); qu_prototype/tuned inconclusive (0.185 [-0.893, 0.322] cm, N = 8). The gains=tuned
-    # verdicts were computed with the tuned sets of commit 74d1a93 (single-cost tuning), before issue 18's
-    # front selections (commit 477acd4 and later) replaced conf/gains/tuned/: they are stale until
-    # `depthbench-claims --record --out results/reference/claims` is rerun and this comment reread.
+    # qu_prototype/paper refuted (-65.8 [-69.4, -54.2] cm, N = 8); remus100/tuned inconclusive (-67.5 [-77.9,
+    # -15.7] cm, N = 8); qu_prototype/tuned inconclusive (9.9 [-0.212, 17.2] cm, N = 8). The gains=tuned
+    # values are for the front selections of issue 18 (gains=tuned at its default effort level), recorded on
+    # 2026-12-17 at commit 4962e3e.
     expected:
       remus100/paper: refuted
       qu_prototype/paper: refuted
@@ -262,16 +256,15 @@ claims:
     # refuted. With tuned gains the cascade converges 40 to 55 s later than every other row on remus100, and
     # later than ALOS + TSMC on the prototype: refuted. Measured (full tier, 10 seeds per member):
     # remus100/paper refuted (-54.6 [-61.2, -49.1] s, N = 8); qu_prototype/paper refuted (-57.1 [-67.8, -52.7]
-    # s, N = 8); remus100/tuned refuted (-54.6 [-65.2, -50.7] s, N = 8); qu_prototype/tuned refuted (-3.55
-    # [-5.84, -1.88] s, N = 8). The gains=tuned verdicts were computed with the tuned sets of commit 74d1a93
-    # (single-cost tuning), before issue 18's front selections (commit 477acd4 and later) replaced
-    # conf/gains/tuned/: they are stale until `depthbench-claims --record --out results/reference/claims` is
-    # rerun and this comment reread.
+    # s, N = 8); remus100/tuned inconclusive (never, N = 8); qu_prototype/tuned inconclusive (never, N = 8).
+    # Sentences above about tuned gains were written for the single-cost sets of commit 74d1a93; the measured
+    # values and expected verdicts here are for the front selections of issue 18 (gains=tuned at its default
+    # effort level), recorded on 2026-12-17 at commit 4962e3e.
     expected:
       remus100/paper: refuted
       qu_prototype/paper: refuted
-      remus100/tuned: refuted
-      qu_prototype/tuned: refuted
+      remus100/tuned: inconclusive
+      qu_prototype/tuned: inconclusive
   - id: less-overshoot
     sentence: In comparison to the PD, TSMC, and ADRC methods, the proposed control method exhibited [...] reduced
       overshoot.
@@ -300,15 +293,14 @@ claims:
     # overshoots more than PD (refuted); with tuned gains the differences are within or near the 1 cm that
     # matters and no verdict is reached. Measured (full tier, 10 seeds per member): remus100/paper refuted
     # (-17.3 [-24.6, -16.2] cm, N = 8); qu_prototype/paper refuted (-22.1 [-24.5, -18.3] cm, N = 8);
-    # remus100/tuned inconclusive (-1.62 [-24.2, -1.02] cm, N = 8); qu_prototype/tuned inconclusive (0.074
-    # [0.0517, 1.07] cm, N = 8). The gains=tuned verdicts were computed with the tuned sets of commit 74d1a93
-    # (single-cost tuning), before issue 18's front selections (commit 477acd4 and later) replaced
-    # conf/gains/tuned/: they are stale until `depthbench-claims --record --out results/reference/claims` is
-    # rerun and this comment reread.
+    # remus100/tuned refuted (-63.8 [-99.4, -36.5] cm, N = 8); qu_prototype/tuned inconclusive (5.97 [1.39,
+    # 13.4] cm, N = 8). Sentences above about tuned gains were written for the single-cost sets of commit
+    # 74d1a93; the measured values and expected verdicts here are for the front selections of issue 18
+    # (gains=tuned at its default effort level), recorded on 2026-12-17 at commit 4962e3e.
     expected:
       remus100/paper: refuted
       qu_prototype/paper: refuted
-      remus100/tuned: inconclusive
+      remus100/tuned: refuted
       qu_prototype/tuned: inconclusive
   - id: tf-ordering
     sentence: The depth-tracking guidance results in the first subplot verified that the longer the planning time
@@ -341,11 +333,11 @@ claims:
     # Depth settling time (5 % band) for tf = 6, 10 and 13 s over the step suite. With the paper's gains no tf
     # settles on any member (every member left out: no verdict); with tuned gains the ordering is not
     # consistent across members. Measured (full tier, 10 seeds per member): remus100/paper inconclusive
-    # (never, N = 8); qu_prototype/paper inconclusive (never, N = 8); remus100/tuned inconclusive (-1.17
-    # [-19.9, 2.11] s, N = 8); qu_prototype/tuned inconclusive (11 [-6.33, 13.8] s, N = 8). The gains=tuned
-    # verdicts were computed with the tuned sets of commit 74d1a93 (single-cost tuning), before issue 18's
-    # front selections (commit 477acd4 and later) replaced conf/gains/tuned/: they are stale until
-    # `depthbench-claims --record --out results/reference/claims` is rerun and this comment reread.
+    # (never, N = 8); qu_prototype/paper inconclusive (never, N = 8); remus100/tuned inconclusive (never, N =
+    # 8); qu_prototype/tuned inconclusive (never, N = 8). Sentences above about tuned gains were written for
+    # the single-cost sets of commit 74d1a93; the measured values and expected verdicts here are for the front
+    # selections of issue 18 (gains=tuned at its default effort level), recorded on 2026-12-17 at commit
+    # 4962e3e.
     expected:
       remus100/paper: inconclusive
       qu_prototype/paper: inconclusive
@@ -383,16 +375,16 @@ claims:
     # The stability analysis' prediction, noiseless and without ballast, on the paper's step (one member,
     # deterministic, 5 % settling band). With the paper's gains no tf settles (no verdict); with tuned gains
     # each longer tf settles later by more than 1 s. Measured (full tier, 10 seeds per member): remus100/paper
-    # inconclusive (never, N = 1); qu_prototype/paper inconclusive (never, N = 1); remus100/tuned pass (7.7 s,
-    # N = 1); qu_prototype/tuned pass (14.2 s, N = 1). The gains=tuned verdicts were computed with the tuned
-    # sets of commit 74d1a93 (single-cost tuning), before issue 18's front selections (commit 477acd4 and
-    # later) replaced conf/gains/tuned/: they are stale until `depthbench-claims --record --out
-    # results/reference/claims` is rerun and this comment reread.
+    # inconclusive (never, N = 1); qu_prototype/paper inconclusive (never, N = 1); remus100/tuned inconclusive
+    # (never, N = 1); qu_prototype/tuned inconclusive (never, N = 1). Sentences above about tuned gains were
+    # written for the single-cost sets of commit 74d1a93; the measured values and expected verdicts here are
+    # for the front selections of issue 18 (gains=tuned at its default effort level), recorded on 2026-12-17
+    # at commit 4962e3e.
     expected:
       remus100/paper: inconclusive
       qu_prototype/paper: inconclusive
-      remus100/tuned: pass
-      qu_prototype/tuned: pass
+      remus100/tuned: inconclusive
+      qu_prototype/tuned: inconclusive
   - id: tc-ordering-noiseless
     sentence: Similarly, longer planning durations tc lead to slower convergence rates in the pitch-tracking system.
     source: Qu et al. (2025), Methods, "Stability analysis of pitch-tracking control"
@@ -425,10 +417,8 @@ claims:
     # before the end of the run for any tc, with either gain set, so every pair is left out and there is no
     # verdict. Measured (full tier, 10 seeds per member): remus100/paper inconclusive (never, N = 1);
     # qu_prototype/paper inconclusive (never, N = 1); remus100/tuned inconclusive (never, N = 1);
-    # qu_prototype/tuned inconclusive (never, N = 1). The gains=tuned verdicts were computed with the tuned
-    # sets of commit 74d1a93 (single-cost tuning), before issue 18's front selections (commit 477acd4 and
-    # later) replaced conf/gains/tuned/: they are stale until `depthbench-claims --record --out
-    # results/reference/claims` is rerun and this comment reread.
+    # qu_prototype/tuned inconclusive (never, N = 1). The gains=tuned values are for the front selections of
+    # issue 18 (gains=tuned at its default effort level), recorded on 2026-12-17 at commit 4962e3e.
     expected:
       remus100/paper: inconclusive
       qu_prototype/paper: inconclusive
@@ -465,16 +455,14 @@ claims:
     # Per-run verdict 'oscillates' (final-window depth error), tf = 6 s, over the step suite. With the paper's
     # gains it oscillates on every member, as do tf = 10 and 13 s (next claim): the cause is the unstable
     # pitch loop at tc = 9 s, not tf < tc. Measured (full tier, 10 seeds per member): remus100/paper pass (1
-    # share, N = 8); qu_prototype/paper pass (1 share, N = 8); remus100/tuned inconclusive (0 [0, 0.5] share,
-    # N = 8); qu_prototype/tuned refuted (0 share, N = 8). The gains=tuned verdicts were computed with the
-    # tuned sets of commit 74d1a93 (single-cost tuning), before issue 18's front selections (commit 477acd4
-    # and later) replaced conf/gains/tuned/: they are stale until `depthbench-claims --record --out
-    # results/reference/claims` is rerun and this comment reread.
+    # share, N = 8); qu_prototype/paper pass (1 share, N = 8); remus100/tuned pass (1 share, N = 8);
+    # qu_prototype/tuned pass (1 share, N = 8). The gains=tuned values are for the front selections of issue
+    # 18 (gains=tuned at its default effort level), recorded on 2026-12-17 at commit 4962e3e.
     expected:
       remus100/paper: pass
       qu_prototype/paper: pass
-      remus100/tuned: inconclusive
-      qu_prototype/tuned: refuted
+      remus100/tuned: pass
+      qu_prototype/tuned: pass
   - id: tf10-13-no-oscillation
     sentence: The guidance system's planning time durations with tf = 10 s and tf = 13 s were specifically configured
       to exceed the controller's tc = 9 s [...] The depth-tracking results in the left subplots of Fig. 3 demonstrate
@@ -506,16 +494,14 @@ claims:
     min_effect: 0.0
     # tf = 10 and 13 s over the step suite: with the paper's gains every member oscillates (refuted). Measured
     # (full tier, 10 seeds per member): remus100/paper refuted (1 share, N = 8); qu_prototype/paper refuted (1
-    # share, N = 8); remus100/tuned inconclusive (0.05 [0, 0.45] share, N = 8); qu_prototype/tuned pass (0
-    # share, N = 8). The gains=tuned verdicts were computed with the tuned sets of commit 74d1a93 (single-cost
-    # tuning), before issue 18's front selections (commit 477acd4 and later) replaced conf/gains/tuned/: they
-    # are stale until `depthbench-claims --record --out results/reference/claims` is rerun and this comment
-    # reread.
+    # share, N = 8); remus100/tuned refuted (1 share, N = 8); qu_prototype/tuned refuted (1 share, N = 8). The
+    # gains=tuned values are for the front selections of issue 18 (gains=tuned at its default effort level),
+    # recorded on 2026-12-17 at commit 4962e3e.
     expected:
       remus100/paper: refuted
       qu_prototype/paper: refuted
-      remus100/tuned: inconclusive
-      qu_prototype/tuned: pass
+      remus100/tuned: refuted
+      qu_prototype/tuned: refuted
   - id: sequencing-mitigates-coupling
     sentence: Hereby, the predefined planning time windows for desired accelerations are set to td = 2 s for the proposed
       differentiators, tc = 9 s for the proposed pitch-tracking controller, and tf = 10 s for the proposed depth-tracking
@@ -546,16 +532,15 @@ claims:
     min_effect: 0.5
     # Depth SDE of tf = 10 and 13 s (td < tc < tf) against tf = 6 s (tf < tc), over the step suite, min_effect
     # 0.5 cm. Measured (full tier, 10 seeds per member): remus100/paper inconclusive (-2.53 [-3.46, 4.21] cm,
-    # N = 8); qu_prototype/paper inconclusive (-3.1 [-3.98, 1.94] cm, N = 8); remus100/tuned pass (0.865
-    # [0.745, 1.1] cm, N = 8); qu_prototype/tuned inconclusive (-0.0766 [-0.233, 0.635] cm, N = 8). The
-    # gains=tuned verdicts were computed with the tuned sets of commit 74d1a93 (single-cost tuning), before
-    # issue 18's front selections (commit 477acd4 and later) replaced conf/gains/tuned/: they are stale until
-    # `depthbench-claims --record --out results/reference/claims` is rerun and this comment reread.
+    # N = 8); qu_prototype/paper inconclusive (-3.1 [-3.98, 1.94] cm, N = 8); remus100/tuned inconclusive
+    # (-14.1 [-16.7, 8.37] cm, N = 8); qu_prototype/tuned pass (188 [187, 188] cm, N = 8). The gains=tuned
+    # values are for the front selections of issue 18 (gains=tuned at its default effort level), recorded on
+    # 2026-12-17 at commit 4962e3e.
     expected:
       remus100/paper: inconclusive
       qu_prototype/paper: inconclusive
-      remus100/tuned: pass
-      qu_prototype/tuned: inconclusive
+      remus100/tuned: inconclusive
+      qu_prototype/tuned: pass
   - id: pitch-converges-near-20s
     sentence: Analysis of the second subplot indicates that the pitch-tracking errors consistently achieved synchronous
       convergence at approximately 20 s, even when the depth-tracking guidance system employed different planning
@@ -590,10 +575,9 @@ claims:
     # a member that never converges is censored at the ballast onset (70 or 90 s) or the end of the run.
     # Measured (full tier, 10 seeds per member): remus100/paper inconclusive (50 [50, 70] s, N = 8);
     # qu_prototype/paper inconclusive (50 [50, 70] s, N = 8); remus100/tuned inconclusive (50 [50, 70] s, N =
-    # 8); qu_prototype/tuned inconclusive (50 [50, 70] s, N = 8). The gains=tuned verdicts were computed with
-    # the tuned sets of commit 74d1a93 (single-cost tuning), before issue 18's front selections (commit
-    # 477acd4 and later) replaced conf/gains/tuned/: they are stale until `depthbench-claims --record --out
-    # results/reference/claims` is rerun and this comment reread.
+    # 8); qu_prototype/tuned inconclusive (50 [50, 70] s, N = 8). The gains=tuned values are for the front
+    # selections of issue 18 (gains=tuned at its default effort level), recorded on 2026-12-17 at commit
+    # 4962e3e.
     expected:
       remus100/paper: inconclusive
       qu_prototype/paper: inconclusive
@@ -623,10 +607,9 @@ claims:
     min_effect: 5.0
     # The same index for the default tf = 10 s, against 16 +- 5 s. Measured (full tier, 10 seeds per member):
     # remus100/paper refuted (54 [54, 74] s, N = 8); qu_prototype/paper refuted (54 [54, 74] s, N = 8);
-    # remus100/tuned refuted (54 [54, 74] s, N = 8); qu_prototype/tuned refuted (53.5 [52.6, 74] s, N = 8).
-    # The gains=tuned verdicts were computed with the tuned sets of commit 74d1a93 (single-cost tuning),
-    # before issue 18's front selections (commit 477acd4 and later) replaced conf/gains/tuned/: they are stale
-    # until `depthbench-claims --record --out results/reference/claims` is rerun and this comment reread.
+    # remus100/tuned refuted (54 [54, 74] s, N = 8); qu_prototype/tuned refuted (54 [54, 74] s, N = 8). The
+    # gains=tuned values are for the front selections of issue 18 (gains=tuned at its default effort level),
+    # recorded on 2026-12-17 at commit 4962e3e.
     expected:
       remus100/paper: refuted
       qu_prototype/paper: refuted
@@ -662,11 +645,10 @@ claims:
     min_effect: 5.0
     # Depth settling time (5 % band) for tf = 10 and 13 s on eight 2 m depth changes, against 20 +- 5 s.
     # Measured (full tier, 10 seeds per member): remus100/paper inconclusive (50 [50, 70] s, N = 8);
-    # qu_prototype/paper inconclusive (50 [50, 70] s, N = 8); remus100/tuned inconclusive (15.9 [7.62, 15.9]
-    # s, N = 8); qu_prototype/tuned inconclusive (15.3 [15, 15.3] s, N = 8). The gains=tuned verdicts were
-    # computed with the tuned sets of commit 74d1a93 (single-cost tuning), before issue 18's front selections
-    # (commit 477acd4 and later) replaced conf/gains/tuned/: they are stale until `depthbench-claims --record
-    # --out results/reference/claims` is rerun and this comment reread.
+    # qu_prototype/paper inconclusive (50 [50, 70] s, N = 8); remus100/tuned inconclusive (50 [50, 70] s, N =
+    # 8); qu_prototype/tuned inconclusive (50 [50, 70] s, N = 8). The gains=tuned values are for the front
+    # selections of issue 18 (gains=tuned at its default effort level), recorded on 2026-12-17 at commit
+    # 4962e3e.
     expected:
       remus100/paper: inconclusive
       qu_prototype/paper: inconclusive
@@ -698,16 +680,15 @@ claims:
     fast: true
     # Depth overshoot in % of the step over the step suite, against 0 +- 5 % (5 % is the settling band).
     # Measured (full tier, 10 seeds per member): remus100/paper refuted (23.9 [22.5, 30.9] %, N = 8);
-    # qu_prototype/paper refuted (32.4 [27.1, 42.7] %, N = 8); remus100/tuned inconclusive (4.79 [3.7, 11.7]
-    # %, N = 8); qu_prototype/tuned inconclusive (3.7 [2.5, 9.63] %, N = 8). The gains=tuned verdicts were
-    # computed with the tuned sets of commit 74d1a93 (single-cost tuning), before issue 18's front selections
-    # (commit 477acd4 and later) replaced conf/gains/tuned/: they are stale until `depthbench-claims --record
-    # --out results/reference/claims` is rerun and this comment reread.
+    # qu_prototype/paper refuted (32.4 [27.1, 42.7] %, N = 8); remus100/tuned refuted (50.3 [46.4, 64.2] %, N
+    # = 8); qu_prototype/tuned refuted (14.8 [11.3, 21.5] %, N = 8). The gains=tuned values are for the front
+    # selections of issue 18 (gains=tuned at its default effort level), recorded on 2026-12-17 at commit
+    # 4962e3e.
     expected:
       remus100/paper: refuted
       qu_prototype/paper: refuted
-      remus100/tuned: inconclusive
-      qu_prototype/tuned: inconclusive
+      remus100/tuned: refuted
+      qu_prototype/tuned: refuted
   - id: estimator-converges-fast
     sentence: the filtered results of both the depth-tracking error and the pitch-tracking error converged to the
       measured values within a short time duration, thereby verifying its finite-time convergence property.
@@ -735,11 +716,9 @@ claims:
     # channels within 3 sigma RMS, against 2 +- 3 s (td = 2 s). The estimate error does not stay within 3
     # sigma of the sensor noise before the ballast on 6 to 8 of the 8 members (censored at the onset), so the
     # claim is refuted. Measured (full tier, 10 seeds per member): remus100/paper refuted (68 [68, 88] s, N =
-    # 8); qu_prototype/paper refuted (68 [68, 88] s, N = 8); remus100/tuned refuted (68 [68, 87.7] s, N = 8);
-    # qu_prototype/tuned refuted (68 [68, 88] s, N = 8). The gains=tuned verdicts were computed with the tuned
-    # sets of commit 74d1a93 (single-cost tuning), before issue 18's front selections (commit 477acd4 and
-    # later) replaced conf/gains/tuned/: they are stale until `depthbench-claims --record --out
-    # results/reference/claims` is rerun and this comment reread.
+    # 8); qu_prototype/paper refuted (68 [68, 88] s, N = 8); remus100/tuned refuted (68 [68, 88] s, N = 8);
+    # qu_prototype/tuned refuted (68 [68, 88] s, N = 8). The gains=tuned values are for the front selections
+    # of issue 18 (gains=tuned at its default effort level), recorded on 2026-12-17 at commit 4962e3e.
     expected:
       remus100/paper: refuted
       qu_prototype/paper: refuted
@@ -771,10 +750,8 @@ claims:
     # on any member before the ballast, so the flag is undefined everywhere and there is no verdict. Measured
     # (full tier, 10 seeds per member): remus100/paper inconclusive (undefined, N = 8); qu_prototype/paper
     # inconclusive (undefined, N = 8); remus100/tuned inconclusive (undefined, N = 8); qu_prototype/tuned
-    # inconclusive (undefined, N = 8). The gains=tuned verdicts were computed with the tuned sets of commit
-    # 74d1a93 (single-cost tuning), before issue 18's front selections (commit 477acd4 and later) replaced
-    # conf/gains/tuned/: they are stale until `depthbench-claims --record --out results/reference/claims` is
-    # rerun and this comment reread.
+    # inconclusive (undefined, N = 8). The gains=tuned values are for the front selections of issue 18
+    # (gains=tuned at its default effort level), recorded on 2026-12-17 at commit 4962e3e.
     expected:
       remus100/paper: inconclusive
       qu_prototype/paper: inconclusive
@@ -805,10 +782,9 @@ claims:
     # Defined only where all three layers converge; they never all do, so the flag is undefined everywhere and
     # there is no verdict. Measured (full tier, 10 seeds per member): remus100/paper inconclusive (undefined,
     # N = 8); qu_prototype/paper inconclusive (undefined, N = 8); remus100/tuned inconclusive (undefined, N =
-    # 8); qu_prototype/tuned inconclusive (undefined, N = 8). The gains=tuned verdicts were computed with the
-    # tuned sets of commit 74d1a93 (single-cost tuning), before issue 18's front selections (commit 477acd4
-    # and later) replaced conf/gains/tuned/: they are stale until `depthbench-claims --record --out
-    # results/reference/claims` is rerun and this comment reread.
+    # 8); qu_prototype/tuned inconclusive (undefined, N = 8). The gains=tuned values are for the front
+    # selections of issue 18 (gains=tuned at its default effort level), recorded on 2026-12-17 at commit
+    # 4962e3e.
     expected:
       remus100/paper: inconclusive
       qu_prototype/paper: inconclusive
@@ -838,16 +814,14 @@ claims:
     fast: true
     # Per-run verdict 'converges' (final-window depth MAE within 10 % of the step) of the cascade over the
     # step suite. Measured (full tier, 10 seeds per member): remus100/paper refuted (0 share, N = 8);
-    # qu_prototype/paper refuted (0 share, N = 8); remus100/tuned inconclusive (1 [0.5, 1] share, N = 8);
-    # qu_prototype/tuned pass (1 share, N = 8). The gains=tuned verdicts were computed with the tuned sets of
-    # commit 74d1a93 (single-cost tuning), before issue 18's front selections (commit 477acd4 and later)
-    # replaced conf/gains/tuned/: they are stale until `depthbench-claims --record --out
-    # results/reference/claims` is rerun and this comment reread.
+    # qu_prototype/paper refuted (0 share, N = 8); remus100/tuned refuted (0 share, N = 8); qu_prototype/tuned
+    # inconclusive (0 [0, 0.5] share, N = 8). The gains=tuned values are for the front selections of issue 18
+    # (gains=tuned at its default effort level), recorded on 2026-12-17 at commit 4962e3e.
     expected:
       remus100/paper: refuted
       qu_prototype/paper: refuted
-      remus100/tuned: inconclusive
-      qu_prototype/tuned: pass
+      remus100/tuned: refuted
+      qu_prototype/tuned: inconclusive
   - id: rapid-ballast-rejection
     sentence: experimental results of proposed method verified that the execution of desired acceleration facilitated
       an immediate adjustment of attack angle, thereby enabling the AUV to rapidly counteract the external disturbance
@@ -875,14 +849,13 @@ claims:
     # Sign test of the final-window depth MAE (which holds the ballast) of the cascade against ALOS + ADRC
     # over the step suite, min_effect 1 cm. Measured (full tier, 10 seeds per member): remus100/paper refuted
     # (-79.1 [-89.3, -65.6] cm, N = 8); qu_prototype/paper refuted (-66.2 [-69.4, -62.2] cm, N = 8);
-    # remus100/tuned pass (10 [9.03, 11] cm, N = 8); qu_prototype/tuned pass (9.52 [8.6, 10.3] cm, N = 8). The
-    # gains=tuned verdicts were computed with the tuned sets of commit 74d1a93 (single-cost tuning), before
-    # issue 18's front selections (commit 477acd4 and later) replaced conf/gains/tuned/: they are stale until
-    # `depthbench-claims --record --out results/reference/claims` is rerun and this comment reread.
+    # remus100/tuned refuted (-72.2 [-81.2, -30] cm, N = 8); qu_prototype/tuned pass (20.1 [11.7, 22.5] cm, N
+    # = 8). The gains=tuned values are for the front selections of issue 18 (gains=tuned at its default effort
+    # level), recorded on 2026-12-17 at commit 4962e3e.
     expected:
       remus100/paper: refuted
       qu_prototype/paper: refuted
-      remus100/tuned: pass
+      remus100/tuned: refuted
       qu_prototype/tuned: pass
   - id: pd-precise-depth
     sentence: Notably, even with prominent pitch-tracking errors using a PD controller, the proposed guidance law
@@ -909,11 +882,9 @@ claims:
     # Table 2's PD row (depth AAE 2.8 cm) on the paper's experiment alone: one member, so no verdict can be
     # reached until populations give more members; the effect is the distance from 2.8 cm. Measured (full
     # tier, 10 seeds per member): remus100/paper inconclusive (40.1 cm, N = 1); qu_prototype/paper
-    # inconclusive (39.8 cm, N = 1); remus100/tuned inconclusive (-0.677 cm, N = 1); qu_prototype/tuned
-    # inconclusive (-0.0173 cm, N = 1). The gains=tuned verdicts were computed with the tuned sets of commit
-    # 74d1a93 (single-cost tuning), before issue 18's front selections (commit 477acd4 and later) replaced
-    # conf/gains/tuned/: they are stale until `depthbench-claims --record --out results/reference/claims` is
-    # rerun and this comment reread.
+    # inconclusive (39.8 cm, N = 1); remus100/tuned inconclusive (136 cm, N = 1); qu_prototype/tuned
+    # inconclusive (16.5 cm, N = 1). The gains=tuned values are for the front selections of issue 18
+    # (gains=tuned at its default effort level), recorded on 2026-12-17 at commit 4962e3e.
     expected:
       remus100/paper: inconclusive
       qu_prototype/paper: inconclusive
@@ -945,10 +916,9 @@ claims:
     # Table 2's PD row (pitch AAE 11.42 deg) on the paper's experiment alone: one member, no verdict; the
     # effect is the distance from 11.42 deg. Measured (full tier, 10 seeds per member): remus100/paper
     # inconclusive (28.1 deg, N = 1); qu_prototype/paper inconclusive (26.4 deg, N = 1); remus100/tuned
-    # inconclusive (-8.94 deg, N = 1); qu_prototype/tuned inconclusive (-6.4 deg, N = 1). The gains=tuned
-    # verdicts were computed with the tuned sets of commit 74d1a93 (single-cost tuning), before issue 18's
-    # front selections (commit 477acd4 and later) replaced conf/gains/tuned/: they are stale until
-    # `depthbench-claims --record --out results/reference/claims` is rerun and this comment reread.
+    # inconclusive (184 deg, N = 1); qu_prototype/tuned inconclusive (-5.13 deg, N = 1). The gains=tuned
+    # values are for the front selections of issue 18 (gains=tuned at its default effort level), recorded on
+    # 2026-12-17 at commit 4962e3e.
     expected:
       remus100/paper: inconclusive
       qu_prototype/paper: inconclusive
@@ -978,10 +948,9 @@ claims:
     # Table 2's proposed row (depth AAE 1.3 cm) on the paper's experiment alone: one member, no verdict; the
     # effect is the distance from 1.3 cm. Measured (full tier, 10 seeds per member): remus100/paper
     # inconclusive (33.4 cm, N = 1); qu_prototype/paper inconclusive (27.1 cm, N = 1); remus100/tuned
-    # inconclusive (3.6 cm, N = 1); qu_prototype/tuned inconclusive (1.26 cm, N = 1). The gains=tuned verdicts
-    # were computed with the tuned sets of commit 74d1a93 (single-cost tuning), before issue 18's front
-    # selections (commit 477acd4 and later) replaced conf/gains/tuned/: they are stale until `depthbench-
-    # claims --record --out results/reference/claims` is rerun and this comment reread.
+    # inconclusive (65.1 cm, N = 1); qu_prototype/tuned inconclusive (14.4 cm, N = 1). The gains=tuned values
+    # are for the front selections of issue 18 (gains=tuned at its default effort level), recorded on
+    # 2026-12-17 at commit 4962e3e.
     expected:
       remus100/paper: inconclusive
       qu_prototype/paper: inconclusive
