@@ -18,7 +18,7 @@ its start: the model leads a continuous servo by up to one control period
 
 Sources (``docs/populations.md#actuator``): ``tau = 0.1 s`` is the stern-plane
 time constant of Fossen's REMUS 100 in the Python Vehicle Simulator (MSS
-family; ``/work/shared/REFERENCES.md`` 2.1a; an earlier version of that file
+family, ``vehicles/remus100.py``; an earlier version of our notes on it
 uses 1.0 s).  No public source gives the REMUS 100 fin slew rate: the
 population default of 30 deg/s is ASSUMED (reason: it crosses the 13.6 deg
 range in under a second, far faster than the closed loops the methods are
@@ -38,7 +38,7 @@ import numpy as np
 __all__ = ["FOSSEN_SERVO_TAU", "POPULATION_RATE_DEG", "check", "lag_factor", "rate_step"]
 
 FOSSEN_SERVO_TAU = 0.1
-"""Stern-plane servo time constant (s) of Fossen's MSS REMUS 100 (REFERENCES.md 2.1a)."""
+"""Stern-plane servo time constant (s) of Fossen's REMUS 100 (Python Vehicle Simulator, MSS)."""
 POPULATION_RATE_DEG = 30.0
 """ASSUMED elevator slew-rate limit (deg/s) of the populations (see the module notes)."""
 

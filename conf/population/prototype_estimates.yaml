@@ -1,4 +1,4 @@
-# The prototype's coefficients are estimates (REFERENCES.md 2.2): ASSUMED estimate ranges of
+# The prototype's coefficients are estimates (docs/references.md, the prototype's ASSUMED estimate): ASSUMED estimate ranges of
 # +-30 % on each, B - W +-50 % (its 0.5 % excess buoyancy is itself assumed), and Mqq adjusted
 # (-45, the Prestero-style x20) or unadjusted (-2.2) with equal weights. Actuator on.
 name: prototype_estimates

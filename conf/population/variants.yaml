@@ -1,4 +1,4 @@
-# Discrete variants of the published models (REFERENCES.md 2.1, 2.1a, 2.2), equal weights:
+# Discrete variants of the published models (Prestero 2001; Fossen's Python Vehicle Simulator; the prototype estimate of docs/references.md), equal weights:
 # Mqq adjusted or unadjusted (REMUS -188 / -9.4; prototype -45 / -2.2), B 306 or 308 N (REMUS),
 # and the Fossen form of REMUS 100 (conf/vehicles/remus100_fossen.yaml). Actuator off.
 name: variants

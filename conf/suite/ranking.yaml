@@ -1,4 +1,4 @@
-# The scenario suite for ranking claims (docs/claims.md#the-ranking-suite): a ranking must not rest
+# The scenario suite for ranking claims (docs/claims.md#the-suites-population-members): a ranking must not rest
 # on one 2 m step. The first six entries were fixed before any method was scored; the last two were
 # added on 2026-12-17 at 16:55 UTC (issue 17, before any claim was rerun with them) so that a case
 # has eight members: with six, a one-sided signed-rank test cannot go below 0.5**6 = 0.016, which

@@ -1,13 +1,13 @@
 # A second public REMUS 100: the Fossen form (Python Vehicle Simulator, MSS family,
 # github cybergalactic/PythonVehicleSimulator, vehicles/remus100.py), written in this
-# project's model form (plants/vertical.py) from the facts in REFERENCES.md 2.1a
+# project's model form (plants/vertical.py) from its published facts
 # (derivatives of its full vertical-plane force at 1.54 m/s, SI).  Its code is not used.
 # Not a plant of the benchmark: a discrete variant of populations (variant "form").
 # Differences from Prestero (2001): no Munk moment (Muw = 0), linear pitch damping from an
 # assumed damping ratio 0.8 (Mqq = 0, all in Muq), neutrally buoyant (W = B), smaller fin lift.
 params:
   name: remus100_fossen
-  m: 31.03          # kg, Fossen MSS (REFERENCES.md 2.1a)
+  m: 31.03          # kg, Fossen MSS (Fossen, Python Vehicle Simulator, vehicles/remus100.py)
   W: 304.4043       # N, = m g with g = 9.81 (neutral buoyancy: W = B), Fossen MSS
   B: 304.4043       # N, = W (neutrally buoyant), Fossen MSS
   Iyy: 4.04         # kg m^2, Fossen MSS
@@ -29,7 +29,7 @@ params:
   Muq: -7.0065      # kg m, linear pitch damping M_q = -10.79 at u = 1.54: -10.79 / 1.54, Fossen MSS
   Zuuds: -4.7647    # kg/m, Z_delta = -11.3 N/rad at u = 1.54: -11.3 / 1.54^2, Fossen MSS
   Muuds: -3.8202    # kg, M_delta = -9.06 N m/rad at u = 1.54: -9.06 / 1.54^2, Fossen MSS
-  u: 1.54           # m/s, the speed the facts were measured at (REFERENCES.md 2.1a)
+  u: 1.54           # m/s, the speed the facts were measured at (Fossen, Python Vehicle Simulator, vehicles/remus100.py)
   delta_max_deg: 13.6  # deg, ASSUMED: Prestero's limit kept (the MSS fins reach 15 deg) so a batch shares one limit
   length: 1.6       # m, Fossen MSS remus100.py (L = 1.6)
   diameter: 0.19    # m, Fossen MSS remus100.py
