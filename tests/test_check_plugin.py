@@ -193,9 +193,16 @@ def test_only_the_checks_asked_for_run(plant):
         check_plugin(Proportional, plant, checks=["nope"])
 
 
-def test_a_check_can_be_appended(plant, monkeypatch):
-    monkeypatch.setattr(testing, "CHECKS", list(testing.CHECKS))
+@pytest.fixture
+def restore_checks():
+    """Put the check list back as it was (the test below appends to the shared list in place)."""
+    saved = list(testing.CHECKS)
+    yield
+    testing.CHECKS[:] = saved
 
+
+@pytest.mark.usefixtures("restore_checks")
+def test_a_check_can_be_appended(plant):
     @testing.check("gain_is_small", kinds=("controller",))
     def check_gain_is_small(ctx: Context) -> None:
         assert ctx.make().gain < 1, f"gain {ctx.params['gain']} is not small"
