@@ -56,7 +56,7 @@ def test_launchers_give_bit_identical_metrics(tmp_path, capsys):
         assert sorted(tables[name]["job"].unique()) == sorted(tables["basic"]["job"].unique())
     for name, table in tables.items():
         pd.testing.assert_frame_equal(table, tables["basic"], check_exact=True, obj=name)
-    assert len(tables["basic"]) == 2 * 1 * 15  # jobs x seeds x indices
+    assert len(tables["basic"]) == 2 * 1 * 16  # jobs x seeds x rows (8 Table 2 indices, 8 transient)
 
 
 # --------------------------------------------------------------------------------------
@@ -169,7 +169,7 @@ def test_sweep_killed_with_sigkill_resumes_without_lost_or_duplicated_rows(tmp_p
     cli([*KILL_SWEEP, f"hydra.sweep.dir={clean}"], tmp_path)
     table, reference = sweep_metrics(folder), sweep_metrics(clean)
     assert not table.duplicated(["job", "run", "signal", "metric"]).any()
-    assert len(table) == 3 * 100 * 15
+    assert len(table) == 3 * 100 * 16  # jobs x seeds x rows per run
     pd.testing.assert_frame_equal(table, reference, check_exact=True)
     assert not list(folder.rglob(".staging-*")) and not list(folder.rglob(".*.tmp"))
     print(f"resumed: {len(done)} cached, {3 - len(done)} rerun; {len(table)} rows, "
