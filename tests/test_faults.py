@@ -206,11 +206,11 @@ def test_another_sweep_definition_is_refused_unless_forced(tmp_path):
     assert other.returncode == 2
     assert error_lines(other.stderr) == [
         f"depthbench: error: hydra.sweep.dir={folder} holds the jobs of another sweep (2 jobs in its "
-        f"jobs.json, job 0: guidance=los seeds=2 {' '.join(FAST).replace('false', 'False')}); give another "
-        "folder, or force=true to replace them"]
+        f"jobs.json, job 0: guidance=los seeds=2 verbose=1 {' '.join(FAST).replace('false', 'False')}); "
+        "give another folder, or force=true to replace them"]
     assert {p: p.read_bytes() for p in folder.rglob("*") if p.is_file()} == before  # nothing written
     forced = cli([*sweep_args(folder, seeds="2", guidance="ilos"), "force=true"], tmp_path)
-    assert "combined sweep table" in forced.stdout
+    assert f"report: {folder / 'report' / 'report.md'}" in forced.stdout
     table = pd.read_csv(folder / "sweep_table.csv")
     assert table["guidance"].tolist() == ["ilos"]  # only this sweep's job, not the earlier ones
 
