@@ -27,6 +27,7 @@ from bench.report.build import build_report
 from bench.report.data import keys_of, load_paper_values
 from bench.report.tables import PAPER_SOURCE, fmt_number, plant_grid, summary, to_markdown
 from bench.results import write_text
+from bench.tune.selection import DEFAULT_EFFORT
 
 ROOT = Path(__file__).resolve().parents[2]
 REFERENCE = ROOT / "results" / "reference"
@@ -117,7 +118,10 @@ def headline_block(reference: Path = REFERENCE) -> str:
     return (f"- With its published gains, the paper's cascade {verb} on the REMUS 100 model: depth AAE "
             f"{fmt_number(cascade['depth AAE mean'])} cm ({cascade['verdicts']}) against the {paper:g} cm "
             "the paper measured on its own vehicle ([why](docs/results.md)).\n"
-            f"- Tuned by the same procedure and budget as every other method (`gains=tuned`), it reaches "
+            "- With `gains=tuned` (for every method the point of its tracking-effort front with the least "
+            f"tracking error at a mean elevator slew of at most {DEFAULT_EFFORT:g} deg/s, one procedure and "
+            "budget for all; "
+            "[levels and fronts](docs/tuning.md#table-2-at-matched-effort)), it reaches "
             f"{fmt_number(tuned['depth AAE mean'])} cm ({tuned['verdicts']}); the lowest depth AAE of the "
             f"tuned Table 2 rows is {best['guidance']} + {best['controller']}, "
             f"{fmt_number(best['depth AAE mean'])} cm ([Table 2](docs/results.md), "
