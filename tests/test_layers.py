@@ -1,4 +1,4 @@
-"""The layers of the house and no import cycles (DESIGN.md, "Layers").
+"""The layers of the house and no import cycles (the layers stated in pyproject.toml [tool.importlinter]).
 
 The contracts are ``[tool.importlinter]`` in ``pyproject.toml``:
 plants + plug-in base < methods < engine < experiments < command line, each
