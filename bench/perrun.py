@@ -95,3 +95,14 @@ def radians(owner: str, name: str, value: Any, batch: int) -> Value:
         return math.inf
     deg = per_run(owner, name, value, batch)
     return elementwise(math.radians, deg)
+
+
+def columns(*values: Value) -> np.ndarray:
+    """Coefficients as the rows of one C-contiguous float64 array ``(len(values), W)`` for a compiled step.
+
+    ``W`` is 1 when every value is a scalar, else the length ``B`` of the per-run ones (a scalar
+    is repeated along its row).  The values are copied unchanged, so a kernel that reads column
+    ``b`` (or 0 when ``W`` is 1) computes with the same bits as numpy broadcasting them.
+    """
+    width = max(np.size(v) for v in values)
+    return np.stack([np.broadcast_to(np.asarray(v, dtype=np.float64).reshape(-1), (width,)) for v in values])

@@ -2,9 +2,10 @@
 
 from __future__ import annotations
 
+import numba
 import numpy as np
 
-from bench.perrun import per_run
+from bench.perrun import columns, per_run
 from bench.plugin import Controller, Observation, check_positive, initial_elevator
 from bench.registry import CONTROLLERS
 
@@ -76,17 +77,14 @@ class ProposedController(Controller):
         self.c6_ = 6.0 / (tc * tc)
         self.c4_ = 4.0 / tc
         self.gain_ = self.h_ * self.sigma_ * self.m_theta_
+        self.coef_ = columns(self.c6_, self.c4_, self.m_theta_, self.gain_, self.delta_max_)
+        self.batch_ = batch
 
     def step(self, t: float, obs: Observation) -> np.ndarray:
-        acc = -(self.c6_ * obs.theta_e) - self.c4_ * obs.theta_e_dot
-        raw = self.m_theta_ * acc + self.d_hat_
-        cmd = np.minimum(np.maximum(raw, -self.delta_max_), self.delta_max_)
-        inc = self.gain_ * acc
-        if self.anti_windup:
-            # skip the update while saturated and pushing further out (raw*inc > 0)
-            inc = inc * ~((raw != cmd) & (raw * inc > 0))
-        self.d_hat_ = self.d_hat_ + inc
-        self.acc_ = acc
+        out = np.empty((3, self.batch_))  # fresh arrays: the command, the next D_hat, the acceleration
+        theta_e, theta_e_dot = (np.asarray(v, dtype=np.float64) for v in (obs.theta_e, obs.theta_e_dot))
+        _control_step(theta_e, theta_e_dot, self.d_hat_, self.coef_, bool(self.anti_windup), out)
+        cmd, self.d_hat_, self.acc_ = out
         return cmd
 
     def internals(self) -> dict[str, np.ndarray]:
@@ -111,3 +109,38 @@ class ProposedController(Controller):
         return error_controller_system([[0.0]], [[self.sigma_ * self.m_theta_ * g for g in acc]], [[1.0]],
                                        [[self.m_theta_ * g for g in acc]], ["D_hat"])
 
+
+_T = numba.types
+_M = _T.float64[:, ::1]
+# theta_e, theta_e_dot, D_hat: contiguous vectors (an exact match is the fast call) or any float64 vector
+_SIGNATURES = [_T.void(v, v, v, _M, _T.boolean, _M) for v in (_T.float64[::1],
+                                                              _T.Array(_T.float64, 1, "A", readonly=True))]
+
+
+@numba.njit(_SIGNATURES, cache=True, nogil=True)
+def _control_step(theta_e, theta_e_dot, d_hat, coef, anti_windup, out):
+    """The law of :class:`ProposedController` for every run, with numpy's operations in numpy's order.
+
+    ``coef`` holds the rows ``c6 = 6 / tc^2``, ``c4 = 4 / tc``, ``M_theta``, ``h sigma M_theta`` and
+    ``delta_max`` (one column, or one per run: :func:`bench.perrun.columns`); ``out`` ``(3, B)``
+    receives the command, the next ``D_hat`` and the planned acceleration.  The clip propagates a
+    NaN as ``numpy.maximum`` and ``numpy.minimum`` do, and the anti-windup multiplies the update by
+    0 or 1 (so a NaN update stays NaN).
+    """
+    nb = out.shape[1]
+    if theta_e.shape[0] != nb or theta_e_dot.shape[0] != nb or d_hat.shape[0] != nb:
+        raise ValueError("proposed controller: theta_e, theta_e_dot and D_hat need one value per run")
+    per_run = coef.shape[1] > 1
+    for b in range(nb):
+        c = b if per_run else 0
+        acc = -(coef[0, c] * theta_e[b]) - coef[1, c] * theta_e_dot[b]
+        raw = coef[2, c] * acc + d_hat[b]
+        top = coef[4, c]
+        low = raw if raw >= -top or raw != raw else -top
+        cmd = low if low <= top or low != low else top
+        inc = coef[3, c] * acc
+        if anti_windup:  # skip the update while saturated and pushing further out (raw * inc > 0)
+            inc = inc * (0.0 if raw != cmd and raw * inc > 0 else 1.0)
+        out[0, b] = cmd
+        out[1, b] = d_hat[b] + inc
+        out[2, b] = acc

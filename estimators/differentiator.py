@@ -4,17 +4,12 @@ from __future__ import annotations
 
 import math
 
+import numba
 import numpy as np
 
 from bench.perrun import per_run
 from bench.plugin import ChannelSample, Estimator, check_positive
 from bench.registry import ESTIMATORS
-
-_add = np.add
-_multiply = np.multiply
-
-FULL_WEIGHTS_MAX = 4096
-"""Batches up to this size keep their weights repeated over the runs (see ``reset``)."""
 
 
 def fit_weights(n: int, h: float, degree: int) -> np.ndarray:
@@ -89,95 +84,122 @@ class Differentiator(Estimator):
         k, n = int(self.k), int(self.n_filter)
         h = float(h)
         p = fit_weights(k, h, 2)
-        # The filter is linear, and each step is computed as three weighted sums (numpy
-        # reductions along the rows of small blocks, vectorised over the runs):
+        # The filter is linear, and each step is three weighted sums (see _filter_step):
         #   steps 1-2   a = c . window - (6 / td^2) y_hat - (4 / td) y_hat_dot,
         #               c = 2 p2 + (6 / td^2) p0 + (4 / td) p1
         #               (one sum instead of three fits; equal up to round-off);
         #   step 3      a_f = line . (last n_filter values of a);
         #   step 4      [a_f, y_hat, y_hat_dot]_next = T [a_f, y_hat, y_hat_dot],
         #               T = [[1, 0, 0], [h^2 / 2, 1, h], [h, 0, 1]].
-        # The state block X = [a_f; y_hat; y_hat_dot] (3, width) feeds steps 1-2 and 4.
+        # Weights are columns: one for every run, or one per run when td is per run.
         g_a, g_v = 6.0 / (td * td), 4.0 / td
         self.batch_ = batch
-        self.k_ = k
-        # Time-major doubled ring buffers (rows are instants, columns runs): a sample is
-        # written at rows i and i + k, so the window ending at i is the contiguous block of
-        # rows [i + 1, i + k + 1).  Every sum runs along rows in the same order for every
-        # run; a batch of one gets a spare column so that numpy reduces it in that order
-        # too (batch invariance, bit for bit).
-        width = max(batch, 2)
-        self.ybuf_ = np.zeros((2 * k, width))
-        self.abuf_ = np.zeros((2 * n, width))
-        self.ytmp_ = np.zeros((k + 2, width))
-        self.atmp_ = np.zeros((n, width))
-        self.ttmp_ = np.zeros((3, 3, width))
-        self.x_ = np.zeros((3, width))
-        line_w = fit_weights(n, h, 1)[0][:, None]
-        taylor = np.array([[1.0, 0.0, 0.0], [0.5 * h * h, 1.0, h], [h, 0.0, 1.0]])[:, :, None]
         if np.ndim(td) == 0:
             acc_w = (2.0 * p[2] + g_a * p[0] + g_v * p[1])[:, None]
             state_w = np.array([[-g_a], [-g_v]])
-        else:  # one td per run: one weight column per run (the spare column of a batch of one: run 0's)
-            g_a, g_v = (np.resize(g, width) for g in (g_a, g_v))
+        else:
             acc_w = 2.0 * p[2][:, None] + g_a * p[0][:, None] + g_v * p[1][:, None]
             state_w = np.stack([-g_a, -g_v])
-        if width <= FULL_WEIGHTS_MAX or np.ndim(td) != 0:  # weights repeated over the runs: numpy
-            # multiplies two plain arrays 2x faster than it broadcasts a column (identical products)
-            acc_w, state_w, line_w, taylor = (np.broadcast_to(w, w.shape[:-1] + (width,)).copy()
-                                              for w in (acc_w, state_w, line_w, taylor))
-        # per step: the ring rows to write and the windows to read, cycling with the step count
-        period = k * n // math.gcd(k, n)
-        self.plan_ = [
-            (self.ybuf_[i::k, :batch], self.ybuf_[i + 1:i + k + 1],
-             self.abuf_[j::n, :batch], self.abuf_[j + 1:j + n + 1])
-            for i, j in ((s % k, s % n) for s in range(1, period + 1))
-        ]
-        x = self.x_
-        self.ops_ = (self.ytmp_[:k], acc_w, x[1:], state_w, self.ytmp_[k:], self.ytmp_, self.atmp_,
-                     line_w, x[0], taylor, x, self.ttmp_)
-        self.pos_ = -1
+        self.acc_w_, self.state_w_ = np.ascontiguousarray(acc_w), np.ascontiguousarray(state_w)
+        self.line_w_ = np.ascontiguousarray(fit_weights(n, h, 1)[0][:, None])
+        self.taylor_ = np.array([[1.0, 0.0, 0.0], [0.5 * h * h, 1.0, h], [h, 0.0, 1.0]])
+        # Time-major doubled ring buffers (rows are instants, columns runs): a sample is
+        # written at rows i and i + k, so the window ending at i is the contiguous block of
+        # rows [i + 1, i + k + 1), oldest first; ring_ holds the last rows written (i, j).
+        self.ybuf_ = np.zeros((2 * k, batch))
+        self.abuf_ = np.zeros((2 * n, batch))
+        self.ring_ = np.zeros(2, dtype=np.int64)
+        self.acc_ = np.zeros(batch)
         self.started_ = False
         self.y_hat_ = np.zeros(batch)
         self.y_hat_dot_ = np.zeros(batch)
         self.a_f_ = np.zeros(batch)
-        self.seen_ = (None, None)
 
     def step(self, t: float, sample: ChannelSample) -> tuple[np.ndarray, np.ndarray]:
-        y = sample.y
-        batch = self.batch_
+        y = np.asarray(sample.y, dtype=np.float64)
         first = not self.started_
         if first:
-            self.ybuf_[:, :batch] = y
             self.y_hat_ = y.copy()
             self.started_ = True
         y_hat, y_hat_dot = self.y_hat_, self.y_hat_dot_
-        seen_hat, seen_dot = self.seen_
-        if y_hat is not seen_hat or y_hat_dot is not seen_dot:  # state set from outside (start, a test)
-            self.x_[1, :batch] = y_hat
-            self.x_[2, :batch] = y_hat_dot
-        pos = self.pos_ = (self.pos_ + 1) % len(self.plan_)
-        y_write, y_window, a_write, a_window = self.plan_[pos]
-        fit, acc_w, state, state_w, fit_state, terms, line, line_w, a_f_row, taylor, x, taylor_terms = (
-            self.ops_)
-        # 1-2: quadratic fit of the window and planned acceleration, one weighted sum
-        y_write[...] = y
-        _multiply(y_window, acc_w, fit)
-        _multiply(state, state_w, fit_state)
-        a = _add.reduce(terms, 0)[:batch]
-        # 3: intercept of the straight line through the last n_filter accelerations
-        if first:
-            self.abuf_[:, :batch] = a
-        a_write[...] = a
-        _multiply(a_window, line_w, line)
-        _add.reduce(line, 0, None, a_f_row)
-        # 4: second-order Taylor step to the next sample (fresh arrays for the outputs)
-        _multiply(taylor, x, taylor_terms)
-        nxt = _add.reduce(taylor_terms, 1)
-        state[...] = nxt[1:]
-        self.a_f_, self.y_hat_, self.y_hat_dot_ = nxt[:, :batch]
-        self.seen_ = (self.y_hat_, self.y_hat_dot_)
+        nxt = np.empty((3, self.batch_))  # fresh arrays for the outputs
+        _filter_step(y, y_hat, y_hat_dot, first, self.ring_, self.ybuf_, self.abuf_, self.acc_w_,
+                     self.state_w_, self.line_w_, self.taylor_, self.acc_, nxt)
+        self.a_f_, self.y_hat_, self.y_hat_dot_ = nxt
         return y_hat, y_hat_dot
 
     def internals(self) -> dict[str, np.ndarray]:
         return {"y_hat": self.y_hat_, "y_hat_dot": self.y_hat_dot_, "a_f": self.a_f_}
+
+
+_T = numba.types
+_M = _T.float64[:, ::1]
+# the inputs y, y_hat, y_hat_dot: contiguous vectors (the engine's; an exact match is the fast call),
+# or any float64 vector (strided or read-only: converted, about 2 us more per call)
+_SIGNATURES = [_T.void(v, v, v, _T.boolean, _T.int64[::1], _M, _M, _M, _M, _M, _M, _T.float64[::1], _M)
+               for v in (_T.float64[::1], _T.Array(_T.float64, 1, "A", readonly=True))]
+
+
+@numba.njit(cache=True, inline="always")
+def _weighted_rows(buf, start, w, out):
+    """``out[b] = 0 + buf[start, b] w[0] + buf[start + 1, b] w[1] + ...``, added left to right.
+
+    ``w`` is ``(rows, 1)`` (one weight column for every run) or ``(rows, B)``.
+    """
+    nb = buf.shape[1]
+    for b in range(nb):
+        out[b] = 0.0
+    if w.shape[1] == 1:
+        for r in range(w.shape[0]):
+            wr = w[r, 0]
+            for b in range(nb):
+                out[b] = out[b] + buf[start + r, b] * wr
+    else:
+        for r in range(w.shape[0]):
+            for b in range(nb):
+                out[b] = out[b] + buf[start + r, b] * w[r, b]
+
+
+@numba.njit(_SIGNATURES, cache=True, nogil=True)
+def _filter_step(y, y_hat, y_hat_dot, first, ring, ybuf, abuf, acc_w, state_w, line_w, taylor, acc, nxt):
+    """One step of :class:`Differentiator` for every run: the sample ``y`` into the rings, then
+    ``nxt`` ``(3, B)`` = the next ``(a_f, y_hat, y_hat_dot)`` from the current ``y_hat, y_hat_dot``.
+
+    Every sum starts at 0 and adds its terms in order (numpy's row-by-row reductions, whatever
+    the batch: each run gets the same operations), and the Taylor step multiplies by the zeros
+    of ``taylor`` too, so a NaN or inf spreads as in the matrix product.  ``ring`` holds the
+    rows last written in ``ybuf`` and ``abuf``; ``first`` fills both rings with the first values.
+    """
+    nb = ybuf.shape[1]
+    if y.shape[0] != nb or y_hat.shape[0] != nb or y_hat_dot.shape[0] != nb:
+        raise ValueError("differentiator: the sample and the estimate need one value per run")
+    k = ybuf.shape[0] // 2
+    n = abuf.shape[0] // 2
+    i = ring[0] = (ring[0] + 1) % k
+    j = ring[1] = (ring[1] + 1) % n
+    for r in range(2 * k if first else 0):
+        for b in range(nb):
+            ybuf[r, b] = y[b]
+    for b in range(nb):
+        ybuf[i, b] = y[b]
+        ybuf[i + k, b] = y[b]
+    # 1-2: quadratic fit of the window and planned acceleration, one weighted sum
+    _weighted_rows(ybuf, i + 1, acc_w, acc)
+    per_run = state_w.shape[1] > 1
+    for b in range(nb):
+        c = b if per_run else 0
+        acc[b] = (acc[b] + y_hat[b] * state_w[0, c]) + y_hat_dot[b] * state_w[1, c]
+    # 3: intercept of the straight line through the last n_filter accelerations
+    for r in range(2 * n if first else 0):
+        for b in range(nb):
+            abuf[r, b] = acc[b]
+    for b in range(nb):
+        abuf[j, b] = acc[b]
+        abuf[j + n, b] = acc[b]
+    a_f = nxt[0]
+    _weighted_rows(abuf, j + 1, line_w, a_f)
+    # 4: second-order Taylor step to the next sample
+    for b in range(nb):
+        x0, x1, x2 = a_f[b], y_hat[b], y_hat_dot[b]
+        for r in range(3):
+            nxt[r, b] = ((0.0 + taylor[r, 0] * x0) + taylor[r, 1] * x1) + taylor[r, 2] * x2

@@ -2,9 +2,12 @@
 
 from __future__ import annotations
 
+import math
+
+import numba
 import numpy as np
 
-from bench.perrun import per_run, radians
+from bench.perrun import columns, per_run, radians
 from bench.plugin import Guidance, Observation, check_positive
 from bench.registry import GUIDANCE
 
@@ -72,18 +75,16 @@ class ProposedGuidance(Guidance):
         self.c4_ = 4.0 / tf
         self.l2_ = lookahead * lookahead
         self.gain_ = -self.h_ / (self.speed_ * lookahead)
+        # no bound is an infinite one: clipping to +-inf changes no value (NaN included)
+        self.coef_ = columns(self.c6_, self.c4_, self.l2_, self.gain_, self.theta_max_, self.alpha_max_)
+        self.batch_ = batch
 
     def step(self, t: float, obs: Observation) -> np.ndarray:
-        ze, ze_dot = obs.z_e, obs.z_e_dot
-        theta_g = np.arctan(ze / self.lookahead_) + self.alpha_hat_
-        if self.theta_max_deg is not None:
-            theta_g = np.clip(theta_g, -self.theta_max_, self.theta_max_)
-        # h * M_z * acc with M_z = -sqrt(ze^2 + L^2) / (U L)
-        alpha = self.alpha_hat_ + self.gain_ * np.sqrt(ze * ze + self.l2_) * (
-            -(self.c6_ * ze) - self.c4_ * ze_dot)
-        if self.alpha_max_deg is not None:
-            alpha = np.clip(alpha, -self.alpha_max_, self.alpha_max_)
-        self.alpha_hat_ = alpha
+        ze = np.asarray(obs.z_e, dtype=np.float64)
+        los = np.arctan(ze / self.lookahead_)  # numpy's arctan: the kernel has none with the same bits
+        out = np.empty((2, self.batch_))  # fresh arrays: theta_G and the next alpha_hat
+        _guidance_step(los, ze, np.asarray(obs.z_e_dot, dtype=np.float64), self.alpha_hat_, self.coef_, out)
+        theta_g, self.alpha_hat_ = out
         return theta_g
 
     def internals(self) -> dict[str, np.ndarray]:
@@ -105,3 +106,39 @@ class ProposedGuidance(Guidance):
 
         return guidance_system([[0.0]], [[self.c6_ / self.speed_, self.c4_ / self.speed_]], [[1.0]],
                                1.0 / self.lookahead, ["alpha_hat"])
+
+
+_T = numba.types
+_M = _T.float64[:, ::1]
+# atan(z_e / L), z_e, z_e_dot, alpha_hat: contiguous vectors (an exact match is the fast call) or any
+_SIGNATURES = [_T.void(v, v, v, v, _M, _M)
+               for v in (_T.float64[::1], _T.Array(_T.float64, 1, "A", readonly=True))]
+
+
+@numba.njit(cache=True, inline="always")
+def _clip(v, bound):
+    """``numpy.clip(v, -bound, bound)`` on a float (a NaN passes through)."""
+    low = v if v >= -bound or v != v else -bound
+    return low if low <= bound or low != low else bound
+
+
+@numba.njit(_SIGNATURES, cache=True, nogil=True)
+def _guidance_step(los, ze, ze_dot, alpha_hat, coef, out):
+    """The law of :class:`ProposedGuidance` for every run, after numpy's ``los = arctan(z_e / L)``.
+
+    ``coef`` holds the rows ``c6 = 6 / tf^2``, ``c4 = 4 / tf``, ``L^2``, ``-h / (U L)`` and the
+    bounds on ``theta_G`` and ``alpha_hat`` (rad; ``inf`` for none), one column or one per run
+    (:func:`bench.perrun.columns`); ``out`` ``(2, B)`` receives ``theta_G`` and the next
+    ``alpha_hat``, with numpy's operations in numpy's order.
+    """
+    nb = out.shape[1]
+    if los.shape[0] != nb or ze.shape[0] != nb or ze_dot.shape[0] != nb or alpha_hat.shape[0] != nb:
+        raise ValueError("proposed guidance: z_e, z_e_dot and alpha_hat need one value per run")
+    per_run = coef.shape[1] > 1
+    for b in range(nb):
+        c = b if per_run else 0
+        e = ze[b]
+        out[0, b] = _clip(los[b] + alpha_hat[b], coef[4, c])
+        # h * M_z * acc with M_z = -sqrt(ze^2 + L^2) / (U L)
+        acc = -(coef[0, c] * e) - coef[1, c] * ze_dot[b]
+        out[1, b] = _clip(alpha_hat[b] + coef[3, c] * math.sqrt(e * e + coef[2, c]) * acc, coef[5, c])
