@@ -109,6 +109,7 @@ def _loop(setup: Setup, blk: Block) -> None:
     """The closed loop of one block, with the compiled step helpers or their numpy twins."""
     k = setup.constants if blk.constants is None else blk.constants
     h, n_steps, log_every = k.h, setup.n_steps, setup.log_every
+    kt = tuple(k)  # the helpers take the plain tuple (plants.steps: numba types it faster)
     z_ref_list, z_ref_dot_list = setup.z_ref_list, setup.z_ref_dot_list
     est_z, est_th, guidance, controller = blk.est_z, blk.est_th, blk.guidance, blk.controller
     notify = type(controller).applied is not Controller.applied  # only call an overridden hook
@@ -154,7 +155,7 @@ def _loop(setup: Setup, blk: Block) -> None:
 
         # one fresh array per step for every engine-made signal a plug-in sees (views of it)
         m = np.empty((13, batch))
-        measure(x, chunk, c, t, z_ref_k, z_ref_dot_list[step], k, m, row, sl_m)
+        measure(x, chunk, c, t, z_ref_k, z_ref_dot_list[step], kt, m, row, sl_m)
         (z_ref, z_ref_dot, z_meas, th_meas, q_meas, y_z, y_z_true, ydot_z_true,
          s_y, s_true, s_rate, s_meas, new) = m
         obs = Observation(t, z_meas, th_meas, q_meas, z_ref, z_ref_dot)
@@ -163,7 +164,7 @@ def _loop(setup: Setup, blk: Block) -> None:
 
         first = theta_ref_prev is None
         prev = theta_ref if first else theta_ref_prev
-        _pitch_sample(pitch_sample, twins, (x, theta_ref, prev, first, k, m, row, sl_p, z_e, z_e_dot))
+        _pitch_sample(pitch_sample, twins, (x, theta_ref, prev, first, kt, m, row, sl_p, z_e, z_e_dot))
         theta_ref_prev = theta_ref
         obs.theta_ref = theta_ref
         th_e, th_e_dot = obs.theta_e, obs.theta_e_dot = est_th.step(
@@ -171,7 +172,7 @@ def _loop(setup: Setup, blk: Block) -> None:
         cmd = controller.step(t, obs)
 
         n_bad = _command_advance(command_advance, twins, advance, (x, cmd, delta, new, th_e, th_e_dot),
-                                 (t, z_ref_k, k, alive, bad, row, sl_c))
+                                 (t, z_ref_k, kt, alive, bad, row, sl_c))
         delta = new
         if notify:
             controller.applied(delta)
@@ -221,9 +222,9 @@ def _command_advance(command_advance, twins: NumpySteps, advance, command: tuple
         n_bad = -1
     if n_bad < 0:  # numpy for this step's command, then the kernel's advance
         x, cmd, delta, new, th_e, th_e_dot = command
-        t, z_ref_k, k, alive, bad, row, sl_c = rest
-        twins.command(cmd, delta, new, th_e, th_e_dot, k, row, sl_c)
-        n_bad = advance(x, new, t, z_ref_k, k, alive, bad)
+        t, z_ref_k, kt, alive, bad, row, sl_c = rest
+        twins.command(cmd, delta, new, th_e, th_e_dot, kt, row, sl_c)
+        n_bad = advance(x, new, t, z_ref_k, kt, alive, bad)
     return n_bad
 
 

@@ -262,8 +262,11 @@ def rk4_advance(x, delta, t0, h, n_sub, p, d):
 # signatures: an array of another dtype, read-only or not an array raises TypeError, and a
 # wrong length makes the kernel return -1 before writing anything; the engine then falls
 # back to numpy for that step (plants.steps.NumpySteps, the numpy twins).  The simulation's
-# constants (limits, period, envelope, packed plant parameters and disturbance) come as one
-# plants.steps.StepConstants record ``k``: a named tuple, whose fields numba reads by name.
+# constants (limits, period, envelope, packed plant parameters and disturbance) come as the
+# plain tuple ``kt`` of a plants.steps.StepConstants record's fields (``tuple(k)``), which
+# each kernel names again (``k = StepConstants(*kt)``, free in compiled code): numba finds
+# a plain tuple's type from a C-level fingerprint, but a named tuple's in Python, field by
+# field (about 4 us a call, most of a compiled helper's cost at B = 1).
 # A logging row ``row`` (float64 or float32, shape (n, B)) receives signal ``i`` of the
 # kernel's list (plants.steps.MEASURE_LOG, PITCH_LOG, COMMAND_LOG) in row ``slots[i]`` when
 # that is >= 0.
@@ -278,9 +281,9 @@ _C = _F8[::1]  # engine-owned vectors: contiguous
 _M = _F8[:, ::1]
 _S = _t.int64[::1]
 _BOOL = _t.boolean[::1]
-_K1 = numba.typeof(StepConstants(0.0, 0.0, 0, 0.0, 0.0, 0.0, 0.0, np.zeros(1), np.zeros(1), 1.0))
-_K2 = numba.typeof(StepConstants(0.0, 0.0, 0, 0.0, np.zeros(1), 0.0, 0.0, np.zeros((1, 1)),
-                                 np.zeros((1, 1)), np.ones(1)))
+_K1 = numba.typeof(tuple(StepConstants(0.0, 0.0, 0, 0.0, 0.0, 0.0, 0.0, np.zeros(1), np.zeros(1), 1.0)))
+_K2 = numba.typeof(tuple(StepConstants(0.0, 0.0, 0, 0.0, np.zeros(1), 0.0, 0.0, np.zeros((1, 1)),
+                                       np.zeros((1, 1)), np.ones(1))))
 _ROWS = (_F8[:, :], _t.float32[:, :])  # the log row: float64 or float32 logs, any layout
 
 
@@ -291,7 +294,7 @@ def _sigs(make):
 
 @numba.njit(_sigs(lambda k, row: _t.void(_M, _F8[:, :, ::1], _t.int64, _F8, _F8, _F8, k, _M, row, _S)),
             cache=True, nogil=True)
-def measure(x, noise, c, t, z_ref, z_ref_dot, k, out, row, slots):
+def measure(x, noise, c, t, z_ref, z_ref_dot, kt, out, row, slots):
     """Measurements and the depth channel's sample at control instant ``t``.
 
     ``x`` is ``(4, B)`` ``[w, q, z, theta]``; ``noise`` a run-major chunk
@@ -301,6 +304,7 @@ def measure(x, noise, c, t, z_ref, z_ref_dot, k, out, row, slots):
     Logs :data:`MEASURE_LOG` (``alpha = atan2(w, u)`` with ``u = k.u``; the
     ballast water at time ``t`` from the packed disturbance ``k.d``).
     """
+    k = StepConstants(*kt)
     u = k.u
     d = k.d
     log_water = slots[9] >= 0
@@ -338,7 +342,7 @@ def measure(x, noise, c, t, z_ref, z_ref_dot, k, out, row, slots):
 
 @numba.njit(_sigs(lambda k, row: _t.int64(_M, _V, _V, _t.boolean, k, _M, row, _S, _V, _V)),
             cache=True, nogil=True)
-def pitch_sample(x, theta_ref, theta_ref_prev, first, k, out, row, slots, z_e, z_e_dot):
+def pitch_sample(x, theta_ref, theta_ref_prev, first, kt, out, row, slots, z_e, z_e_dot):
     """The pitch channel's sample once the guidance has given ``theta_ref``.
 
     ``x`` is the state ``(4, B)``; ``out`` ``(n, B)`` holds :func:`measure`'s
@@ -354,7 +358,7 @@ def pitch_sample(x, theta_ref, theta_ref_prev, first, k, out, row, slots, z_e, z
     if (theta_ref.shape[0] != nb or theta_ref_prev.shape[0] != nb or z_e.shape[0] != nb
             or z_e_dot.shape[0] != nb):
         return -1
-    h = k.h
+    h = StepConstants(*kt).h
     for b in range(nb):
         ref = theta_ref[b]
         rate = 0.0 if first else (ref - theta_ref_prev[b]) / h
@@ -404,7 +408,7 @@ def _advance_live(x, delta, t0, z_ref, k, alive, bad):
 
 @numba.njit(_sigs(lambda k, row: _t.int64(_M, _V, _C, _C, _V, _V, _F8, _F8, k, _BOOL, _BOOL, row, _S)),
             cache=True, nogil=True)
-def command_advance(x, cmd, delta_prev, delta, th_e, th_e_dot, t0, z_ref, k, alive, bad, row, slots):
+def command_advance(x, cmd, delta_prev, delta, th_e, th_e_dot, t0, z_ref, kt, alive, bad, row, slots):
     """Elevator from the command, logging, RK4 over one period and the envelope test.
 
     ``delta[b]`` = ``cmd[b]`` clipped to ``+-k.delta_max``, then the actuator
@@ -416,6 +420,7 @@ def command_advance(x, cmd, delta_prev, delta, th_e, th_e_dot, t0, z_ref, k, ali
     nb = x.shape[1]
     if cmd.shape[0] != nb or th_e.shape[0] != nb or th_e_dot.shape[0] != nb:
         return -1
+    k = StepConstants(*kt)
     delta_max = k.delta_max
     for b in range(nb):
         # saturation and actuator, written out here: an inlined helper costs ~20 % speed
@@ -438,7 +443,7 @@ def command_advance(x, cmd, delta_prev, delta, th_e, th_e_dot, t0, z_ref, k, ali
 
 
 @numba.njit(cache=True, nogil=True)
-def advance_checked(x, delta, t0, z_ref, k, alive, bad):
+def advance_checked(x, delta, t0, z_ref, kt, alive, bad):
     """RK4 over one control period, then the envelope test.
 
     Every column is integrated (no branch per run, so the loop vectorises):
@@ -448,4 +453,4 @@ def advance_checked(x, delta, t0, z_ref, k, alive, bad):
     the reference ``z_ref`` by more than ``k.max_err``; returns the number of
     such runs.
     """
-    return _advance_live(x, delta, t0, z_ref, k, alive, bad)
+    return _advance_live(x, delta, t0, z_ref, StepConstants(*kt), alive, bad)

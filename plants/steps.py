@@ -11,9 +11,12 @@ plug-in's output does not fit the compiled signatures (another dtype,
 read-only, or a shape that only broadcasts).  This module needs no numba.
 
 A log row ``row`` (shape ``(n, B)``) receives signal ``i`` of a helper's list
-in row ``slots[i]`` when that is >= 0.  The constants of a simulation travel
-in one named record, :class:`StepConstants` (a ``NamedTuple``, which numba
-passes to the compiled helpers as a typed tuple: no per-field arguments).
+in row ``slots[i]`` when that is >= 0.  The constants of a simulation are one
+named record, :class:`StepConstants`, and travel to both sets of helpers as the
+plain tuple of its fields, ``kt = tuple(k)``, which each helper names again
+(``StepConstants(*kt)``): numba types a plain tuple from a C-level fingerprint,
+a named one in Python field by field (about 4 us a call, at B = 1 most of a
+compiled helper's cost).
 """
 
 from __future__ import annotations
@@ -90,16 +93,17 @@ class NumpySteps:
 
     ``kernel(x, delta, t0, h, n_sub, p, d)`` advances the states ``x`` (shape
     ``(4, B)``) in place over one control period (a plant's
-    :meth:`~plants.plant.VerticalPlane.kernel`).  ``k`` is a
-    :class:`StepConstants`.
+    :meth:`~plants.plant.VerticalPlane.kernel`).  ``kt`` is a
+    :class:`StepConstants` or the plain tuple of its fields.
     """
 
     def __init__(self, kernel) -> None:
         self.kernel = kernel
 
     @staticmethod
-    def measure(x, noise, c, t, z_ref, z_ref_dot, k, out, row, slots) -> None:
+    def measure(x, noise, c, t, z_ref, z_ref_dot, kt, out, row, slots) -> None:
         """As :func:`plants.kernels.measure`: rows 0-7 of ``out``, logs :data:`MEASURE_LOG`."""
+        k = StepConstants(*kt)
         w, q, z, th = x
         out[0] = z_ref
         out[1] = z_ref_dot
@@ -113,9 +117,9 @@ class NumpySteps:
                           lambda: ballast_mass_runs(t, k.d[0], k.d[1], k.d[2])))
 
     @staticmethod
-    def pitch_sample(x, theta_ref, theta_ref_prev, first, k, out, row, slots, z_e, z_e_dot) -> int:
+    def pitch_sample(x, theta_ref, theta_ref_prev, first, kt, out, row, slots, z_e, z_e_dot) -> int:
         """As :func:`plants.kernels.pitch_sample` (any arrays that broadcast); returns 0."""
-        rate = 0.0 if first else (theta_ref - theta_ref_prev) / k.h
+        rate = 0.0 if first else (theta_ref - theta_ref_prev) / StepConstants(*kt).h
         out[PITCH_ROW] = out[3] - theta_ref
         out[PITCH_ROW + 1] = x[3] - theta_ref
         out[PITCH_ROW + 2] = x[1] - rate
@@ -124,8 +128,9 @@ class NumpySteps:
         return 0
 
     @staticmethod
-    def command(cmd, delta_prev, delta, th_e, th_e_dot, k, row, slots) -> None:
+    def command(cmd, delta_prev, delta, th_e, th_e_dot, kt, row, slots) -> None:
         """The command part of :meth:`command_advance`: ``delta`` from ``cmd``, and the logs."""
+        k = StepConstants(*kt)
         new = np.minimum(np.maximum(cmd, -k.delta_max), k.delta_max)  # = np.clip, NaN kept
         lagged, limited = np.asarray(k.lag) < 1.0, np.asarray(k.rate_step) < math.inf
         if np.any(lagged | limited):  # the kernel's operations, run by run (where: others keep new)
@@ -136,14 +141,15 @@ class NumpySteps:
         delta[...] = new
         _log(row, slots, (new, cmd, th_e, th_e_dot))
 
-    def command_advance(self, x, cmd, delta_prev, delta, th_e, th_e_dot, t0, z_ref, k, alive, bad, row,
+    def command_advance(self, x, cmd, delta_prev, delta, th_e, th_e_dot, t0, z_ref, kt, alive, bad, row,
                         slots) -> int:
         """As :func:`plants.kernels.command_advance`: :meth:`command`, then :meth:`advance_checked`."""
-        self.command(cmd, delta_prev, delta, th_e, th_e_dot, k, row, slots)
-        return self.advance_checked(x, delta, t0, z_ref, k, alive, bad)
+        self.command(cmd, delta_prev, delta, th_e, th_e_dot, kt, row, slots)
+        return self.advance_checked(x, delta, t0, z_ref, kt, alive, bad)
 
-    def advance_checked(self, x, delta, t0, z_ref, k, alive, bad) -> int:
+    def advance_checked(self, x, delta, t0, z_ref, kt, alive, bad) -> int:
         """As :func:`plants.kernels.advance_checked`: ``kernel``, then the envelope test."""
+        k = StepConstants(*kt)
         self.kernel(x, delta, t0, k.h, k.n_sub, k.p, k.d)
         bad[...] = alive & ~(np.isfinite(x).all(axis=0) & (np.abs(x[3]) <= k.max_pitch)
                              & (np.abs(x[2] - z_ref) <= k.max_err))
