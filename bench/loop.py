@@ -153,13 +153,13 @@ def _loop(setup: Setup, blk: Block) -> None:
         else:
             row, sl_m, sl_p, sl_c = row0, m_none, p_none, c_none
 
-        # one fresh array per step for every engine-made signal a plug-in sees (views of it)
+        # one fresh array per step for every engine-made signal a plug-in sees (views of it, taken by
+        # index: cheaper than unpacking); rows 0-4 z_ref, z_ref_dot, z_meas, theta_meas, q_meas, 5-7
+        # the depth sample, 8-11 the pitch sample (PITCH_ROW), 12 the new elevator
         m = np.empty((13, batch))
         measure(x, chunk, c, t, z_ref_k, z_ref_dot_list[step], kt, m, row, sl_m)
-        (z_ref, z_ref_dot, z_meas, th_meas, q_meas, y_z, y_z_true, ydot_z_true,
-         s_y, s_true, s_rate, s_meas, new) = m
-        obs = Observation(t, z_meas, th_meas, q_meas, z_ref, z_ref_dot)
-        z_e, z_e_dot = obs.z_e, obs.z_e_dot = est_z.step(t, ChannelSample(y_z, y_z_true, ydot_z_true))
+        obs = Observation(t, m[2], m[3], m[4], m[0], m[1])
+        z_e, z_e_dot = obs.z_e, obs.z_e_dot = est_z.step(t, ChannelSample(m[5], m[6], m[7]))
         theta_ref = guidance.step(t, obs)
 
         first = theta_ref_prev is None
@@ -167,9 +167,10 @@ def _loop(setup: Setup, blk: Block) -> None:
         _pitch_sample(pitch_sample, twins, (x, theta_ref, prev, first, kt, m, row, sl_p, z_e, z_e_dot))
         theta_ref_prev = theta_ref
         obs.theta_ref = theta_ref
-        th_e, th_e_dot = obs.theta_e, obs.theta_e_dot = est_th.step(
-            t, ChannelSample(s_y, s_true, s_rate, s_meas))
+        pitch = ChannelSample(m[8], m[9], m[10], m[11])
+        th_e, th_e_dot = obs.theta_e, obs.theta_e_dot = est_th.step(t, pitch)
         cmd = controller.step(t, obs)
+        new = m[12]
 
         n_bad = _command_advance(command_advance, twins, advance, (x, cmd, delta, new, th_e, th_e_dot),
                                  (t, z_ref_k, kt, alive, bad, row, sl_c))

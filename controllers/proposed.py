@@ -82,10 +82,11 @@ class ProposedController(Controller):
 
     def step(self, t: float, obs: Observation) -> np.ndarray:
         out = np.empty((3, self.batch_))  # fresh arrays: the command, the next D_hat, the acceleration
-        theta_e, theta_e_dot = (np.asarray(v, dtype=np.float64) for v in (obs.theta_e, obs.theta_e_dot))
+        theta_e = np.asarray(obs.theta_e, dtype=np.float64)
+        theta_e_dot = np.asarray(obs.theta_e_dot, dtype=np.float64)
         _control_step(theta_e, theta_e_dot, self.d_hat_, self.coef_, bool(self.anti_windup), out)
-        cmd, self.d_hat_, self.acc_ = out
-        return cmd
+        self.d_hat_, self.acc_ = out[1], out[2]
+        return out[0]
 
     def internals(self) -> dict[str, np.ndarray]:
         return {"D_hat": self.d_hat_, "theta_dd_des": self.acc_}

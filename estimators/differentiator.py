@@ -125,7 +125,7 @@ class Differentiator(Estimator):
         nxt = np.empty((3, self.batch_))  # fresh arrays for the outputs
         _filter_step(y, y_hat, y_hat_dot, first, self.ring_, self.ybuf_, self.abuf_, self.acc_w_,
                      self.state_w_, self.line_w_, self.taylor_, self.acc_, nxt)
-        self.a_f_, self.y_hat_, self.y_hat_dot_ = nxt
+        self.a_f_, self.y_hat_, self.y_hat_dot_ = nxt[0], nxt[1], nxt[2]  # (indexing beats unpacking)
         return y_hat, y_hat_dot
 
     def internals(self) -> dict[str, np.ndarray]:

@@ -84,8 +84,8 @@ class ProposedGuidance(Guidance):
         los = np.arctan(ze / self.lookahead_)  # numpy's arctan: the kernel has none with the same bits
         out = np.empty((2, self.batch_))  # fresh arrays: theta_G and the next alpha_hat
         _guidance_step(los, ze, np.asarray(obs.z_e_dot, dtype=np.float64), self.alpha_hat_, self.coef_, out)
-        theta_g, self.alpha_hat_ = out
-        return theta_g
+        self.alpha_hat_ = out[1]
+        return out[0]
 
     def internals(self) -> dict[str, np.ndarray]:
         return {"alpha_hat": self.alpha_hat_}
