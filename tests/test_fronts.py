@@ -38,6 +38,12 @@ def test_dominance_and_coverage():
     front = np.array([[1, 1], [0.5, 3]])
     assert dominated_by_front([2, 3], front) == 2
     assert coverage(front, np.array([[2, 3], [0.1, 0.1]])) == 0.5
+    # an equal point does not dominate; NaN neither dominates nor is dominated; an empty front covers nothing
+    assert dominated_by_front([1, 1], front) == 0 and dominated_by_front([np.nan, 9], front) == 0
+    assert dominated_by_front([2, 3], [[np.nan, 0], [1, 1]]) == 1
+    assert coverage(front, np.array([[np.nan, 9], [1, 3], [1, 1]])) == pytest.approx(1 / 3)
+    assert coverage(np.empty((0, 2)), np.array([[5, 5]])) == 0.0
+    assert np.isnan(coverage(front, np.empty((0, 2))))
 
 
 # -- objectives --------------------------------------------------------------------------------------

@@ -19,9 +19,9 @@ import pandas as pd
 
 from bench.results import atomic_write, write_table, write_text
 from bench.tune.edges import edge_rows
-from bench.tune.matched import PLANTS, available_fronts, matched_effort_table, paper_table
+from bench.tune.matched import PLANTS, load_fronts, matched_effort_table, paper_table
 from bench.tune.pareto import coverage, dominated_by_front, hypervolume
-from bench.tune.selection import F1, F2, FRONTS_DIR, MATCHED_EFFORTS, front_path, load_front
+from bench.tune.selection import F1, F2, FRONTS_DIR, MATCHED_EFFORTS
 
 OUT = Path("results/reference/fronts")
 """Where the committed report of the fronts lives (relative to the working directory)."""
@@ -30,11 +30,6 @@ TABLE2_PAIRS = (("proposed", "proposed"), ("proposed", "pd"), ("alos", "tsmc"), 
 """The paper's Table 2 pairs (the rows of the Markdown matched-effort table)."""
 
 Fronts = dict[tuple[str, str, str], dict[str, Any]]
-
-
-def load_all(root: Path = FRONTS_DIR) -> Fronts:
-    """Every front under ``root``, keyed by ``(plant, guidance, controller)``."""
-    return {k: load_front(front_path(*k, root)) for k in available_fronts(root)}
 
 
 def _tuning_points(front: dict[str, Any]) -> np.ndarray:
@@ -261,12 +256,12 @@ def plot_fronts(fronts: Fronts, plant: str, path: Path) -> None:
 
 def write_report(root: Path = FRONTS_DIR, out: Path = OUT) -> dict[str, str]:
     """Write the figures and tables of every front under ``root`` to ``out``; returns the Markdown tables."""
-    fronts = load_all(root)
+    fronts = load_fronts(root)
     if not fronts:
         raise ValueError(f"no fronts under {root} (compute them with depthbench-tune --fronts)")
-    matched = pd.concat([matched_effort_table(lvl, fronts.keys(), root) for lvl in MATCHED_EFFORTS],
+    matched = pd.concat([matched_effort_table(lvl, fronts) for lvl in MATCHED_EFFORTS],
                         ignore_index=True)
-    paper = paper_table(fronts.keys(), root)
+    paper = paper_table(fronts)
     hv, dom, edges = hypervolume_table(fronts), dominance_table(fronts), edges_table(fronts)
     timing = timing_table(fronts)
     for name, table in (("matched_effort", matched), ("paper_sets", paper), ("hypervolume", hv),

@@ -11,7 +11,7 @@ aggregates any other run).  Both read data only; nothing is simulated.
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Sequence
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -50,7 +50,7 @@ def _row(front: dict[str, Any], point: dict[str, Any], effort: float | None) -> 
     return row
 
 
-def matched_effort_table(effort: float, keys: Iterable[tuple[str, str, str]] | None = None,
+def matched_effort_table(effort: float, fronts: Mapping[tuple[str, str, str], dict[str, Any]] | None = None,
                          root: Path = FRONTS_DIR) -> pd.DataFrame:
     """One row per plant and pair: the set selected at ``effort`` (deg/s) and its evaluation indices.
 
@@ -59,8 +59,7 @@ def matched_effort_table(effort: float, keys: Iterable[tuple[str, str, str]] | N
     and the selected parameters (``guidance.<name>``, ``controller.<name>``).
     """
     rows = []
-    for plant, g, c in (available_fronts(root) if keys is None else keys):
-        front = load_front(front_path(plant, g, c, root))
+    for front in _fronts(fronts, root).values():
         if not front["points"]:
             continue
         point = select(front, effort)
@@ -69,13 +68,21 @@ def matched_effort_table(effort: float, keys: Iterable[tuple[str, str, str]] | N
     return pd.DataFrame(rows)
 
 
-def paper_table(keys: Iterable[tuple[str, str, str]] | None = None, root: Path = FRONTS_DIR) -> pd.DataFrame:
+def paper_table(fronts: Mapping[tuple[str, str, str], dict[str, Any]] | None = None,
+                root: Path = FRONTS_DIR) -> pd.DataFrame:
     """The paper sets' tuning objectives and evaluation indices, one row per plant and pair."""
-    rows = []
-    for plant, g, c in (available_fronts(root) if keys is None else keys):
-        front = load_front(front_path(plant, g, c, root))
-        rows.append(_row(front, front["paper"], None))
-    return pd.DataFrame(rows)
+    return pd.DataFrame([_row(front, front["paper"], None) for front in _fronts(fronts, root).values()])
+
+
+def load_fronts(root: Path = FRONTS_DIR) -> dict[tuple[str, str, str], dict[str, Any]]:
+    """Every front under ``root``, keyed by ``(plant, guidance, controller)``."""
+    return {k: load_front(front_path(*k, root)) for k in available_fronts(root)}
+
+
+def _fronts(fronts: Mapping[tuple[str, str, str], dict[str, Any]] | None,
+            root: Path) -> Mapping[tuple[str, str, str], dict[str, Any]]:
+    """``fronts`` as given (already read), or every front under ``root``."""
+    return load_fronts(root) if fronts is None else fronts
 
 
 def matched_effort_samples(plant: str, guidance: str, controller: str, effort: float,

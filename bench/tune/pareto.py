@@ -34,9 +34,17 @@ def nondominated(points: np.ndarray) -> np.ndarray:
     return keep
 
 
+def _dominance(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """``out[i, j]``: row ``i`` of ``a`` ``(n, m)`` dominates row ``j`` of ``b`` ``(k, m)`` (NaN: never)."""
+    a, b = np.asarray(a, float)[:, None, :], np.asarray(b, float)[None, :, :]
+    return np.all(a <= b, axis=2) & np.any(a < b, axis=2)
+
+
 def dominated_by_front(point: np.ndarray, front: np.ndarray) -> int:
     """How many rows of ``front`` dominate ``point``."""
-    return int(sum(dominates(f, point) for f in np.asarray(front, float)))
+    point = np.asarray(point, float)
+    front = np.asarray(front, float).reshape(-1, point.size)
+    return int(_dominance(front, point[None, :]).sum())
 
 
 def hypervolume(points: np.ndarray, reference: tuple[float, float] = HV_REFERENCE) -> float:
@@ -60,4 +68,5 @@ def coverage(a: np.ndarray, b: np.ndarray) -> float:
     b = np.asarray(b, float)
     if len(b) == 0:
         return float("nan")
-    return float(np.mean([dominated_by_front(x, a) > 0 for x in b]))
+    a = np.asarray(a, float).reshape(-1, b.shape[1])
+    return float(np.mean(_dominance(a, b).any(axis=0)))
