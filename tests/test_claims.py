@@ -48,6 +48,8 @@ def write(tmp_path, claims, name="claims.yaml"):
 
 
 def run_cli(capsys, *args):
+    """The command in this process; one worker unless the test says (the workers' own test: at the end)."""
+    args = (*args, "--jobs", 1) if "--jobs" not in args else args
     code = cli.main([str(a) for a in args])
     out = capsys.readouterr()
     return code, out.out, out.err
@@ -162,10 +164,10 @@ def test_wrong_expectation_exits_1_naming_it(tmp_path, capsys):
     assert measured in ("pass", "refuted", "negligible", "inconclusive")
     assert code == (0 if measured == "pass" else 1)
     wrong = "refuted" if measured != "refuted" else "pass"
-    code, _, err = run_cli(capsys, write(tmp_path, [dict(BASE, expected=wrong)]), "--out", tmp_path / "b")
+    code, _, err = run_cli(capsys, write(tmp_path, [dict(BASE, expected=wrong)]), "--out", tmp_path / "a")
     assert code == 1 and f"cheap on remus100/gains=paper: expected {wrong}, got {measured}" in err
     assert "differ from the expectation" in err
-    assert run_cli(capsys, write(tmp_path, [dict(BASE, expected=measured)]), "--out", tmp_path / "b")[0] == 0
+    assert run_cli(capsys, write(tmp_path, [dict(BASE, expected=measured)]), "--out", tmp_path / "a")[0] == 0
 
 
 def test_record_writes_the_measured_verdicts_and_the_generated_sentence(tmp_path, capsys):
@@ -208,7 +210,7 @@ def test_holm_is_per_claim_not_per_file(tmp_path):
 
 
 def test_claims_table_for_reports(tmp_path, capsys):
-    frame, markdown = claims_table([write(tmp_path, [BASE])], out=tmp_path)
+    frame, markdown = claims_table([write(tmp_path, [BASE])], out=tmp_path, jobs=1)
     assert list(frame["claim"]) == ["cheap"] and frame.loc[0, "verdict"] in ("pass", "refuted", "negligible",
                                                                           "inconclusive")
     assert markdown.startswith("| claim | plant | gains | source says |") and "cheap" in markdown

@@ -147,14 +147,15 @@ def stored_table(path: str | Path) -> tuple[pd.DataFrame, str]:
 
 
 def claims_table(files: Sequence[str | Path] | None = None, fast: bool = False,
-                 out: Path | None = None) -> tuple[pd.DataFrame, str]:
+                 out: Path | None = None, jobs: int | None = None) -> tuple[pd.DataFrame, str]:
     """Check claims files and return the verdict table as a DataFrame and as a Markdown table.
 
     For reports (e.g. the ``table2`` report).  ``files`` defaults to
-    ``conf/claims/qu2025.yaml``; ``out`` is the folder for diagrams and the run cache.
+    ``conf/claims/qu2025.yaml``; ``out`` is the folder for diagrams and the run cache;
+    ``jobs`` the worker processes (default: the usable cores; the verdicts do not depend on it).
     """
     results: list[CaseResult] = []
     for path in files or [DEFAULT_FILE]:
-        results += check_file(path, fast=fast, out=out)
+        results += check_file(path, fast=fast, out=out, jobs=jobs)
     frame = verdict_table(results)
     return frame, markdown_table(frame[list(SHOWN)])
