@@ -15,6 +15,11 @@ import plants
 
 PLANT_CONF = Path(__file__).resolve().parents[1] / "conf" / "plant"
 
+SHORT = ["scenario.duration=12", "scenario.final_window=6", "disturbance=none", "plot=false",
+         "report_figures=false"]
+"""Overrides of a short, cheap run: 12 s without ballast, no figures (a sweep's report: tables only).
+The figures have their own tests (tests/test_report.py, tests/test_backend_untouched.py)."""
+
 
 def trimmed_plant(name: str = "remus100", **overrides) -> plants.VerticalPlane:
     """A plant from ``conf/plant/<name>.yaml`` with overrides, its trim already computed.

@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import pytest
-from _support import cli
+from _support import SHORT, cli
 from hydra import compose, initialize_config_module
 from hydra.utils import instantiate
 
@@ -18,7 +18,6 @@ from bench.registry import REGISTRIES
 from guidance.proposed import ProposedGuidance
 
 CONF = Path(__file__).resolve().parents[1] / "conf"
-SHORT = ["scenario.duration=12", "scenario.final_window=6", "disturbance=none", "plot=false"]
 
 
 def options(group: str) -> list[str]:

@@ -9,7 +9,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 import pytest
-from _support import cli
+from _support import SHORT, cli
 
 import bench
 from bench.registry import CONTROLLERS, GUIDANCE
@@ -20,7 +20,6 @@ example = pytest.importorskip(
     reason="the example plug-in is not installed: pip install ./examples/depthbench-example-controller",
 )
 
-SHORT = ["scenario.duration=12", "scenario.final_window=6", "disturbance=none", "plot=false"]
 DIST = "depthbench-example-controller"
 
 

@@ -11,6 +11,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from _support import SHORT
 
 import bench
 from bench.api import compose_config
@@ -20,7 +21,6 @@ from bench.plugin_configs import constructor_node, find_config_file, store_plugi
 from bench.registry import CONTROLLERS, REGISTRIES
 
 ROOT = Path(__file__).resolve().parents[1]
-SHORT = ["scenario.duration=12", "scenario.final_window=6", "disturbance=none", "plot=false"]
 NAME = "gentle_no_yaml"
 
 class Gentle(Controller):

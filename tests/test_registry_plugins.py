@@ -16,7 +16,7 @@ from pathlib import Path
 
 import pandas as pd
 import pytest
-from _support import cli
+from _support import SHORT, cli
 from hydra import compose, initialize_config_module
 from hydra.core.hydra_config import HydraConfig
 from hydra.test_utils.test_utils import SweepTaskFunction
@@ -27,7 +27,6 @@ from bench.plugin import Controller
 from bench.registry import CONTROLLERS, GUIDANCE, PluginError, Registry, check_config_packages, matrix_list
 from hydra_plugins.depthbench_searchpath.depthbench_searchpath import DepthbenchSearchPathPlugin
 
-SHORT = ["scenario.duration=12", "scenario.final_window=6", "disturbance=none", "plot=false"]
 # load the real registries now, before any test puts a fake distribution on the path
 CONTROLLERS.names()
 

@@ -13,13 +13,11 @@ from pathlib import Path
 
 import pandas as pd
 import pytest
-from _support import cli
+from _support import SHORT, cli
 
 from bench.callbacks import collect
 from bench.jobstore import MARKER, finished_jobs, is_finished, publish, read_marker, staging, withdraw
 from bench.results import write_text
-
-SHORT = ["scenario.duration=12", "scenario.final_window=6", "disturbance=none", "plot=false"]
 
 
 def depthbench(args: list[str], capsys) -> str:

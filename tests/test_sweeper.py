@@ -8,7 +8,7 @@ from pathlib import Path
 
 import pandas as pd
 import pytest
-from _support import cli
+from _support import SHORT, cli
 from hydra._internal.config_loader_impl import ConfigLoaderImpl
 from hydra.core.hydra_config import HydraConfig
 from hydra.errors import ConfigCompositionException
@@ -17,8 +17,6 @@ from omegaconf import OmegaConf
 
 from bench.app import SWEEPER_PLUGIN, sweeper_fallback
 from hydra_plugins.depthbench_sweeper.depthbench_sweeper import DepthbenchSweeper, PrecomposedConfigLoader
-
-SHORT = ["scenario.duration=12", "scenario.final_window=6", "disturbance=none", "plot=false"]
 
 
 def sweep_in_process(tmp_path: Path, overrides: list[str], task=None) -> list:
