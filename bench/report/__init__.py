@@ -14,7 +14,22 @@ Nothing is simulated.  The console script is ``depthbench-report``
 :func:`build_report` at the end of every multirun.
 """
 
-from bench.report.build import build_report, render_tables
-from bench.report.data import NoResults
+from __future__ import annotations
+
+from typing import Any
 
 __all__ = ["NoResults", "build_report", "render_tables"]
+
+
+def __getattr__(name: str) -> Any:
+    """The package's names, imported on first use: reading results (``bench.report.data``, as the
+    console's closing note does) does not import matplotlib with the figure modules."""
+    if name in ("build_report", "render_tables"):
+        from bench.report import build
+
+        return getattr(build, name)
+    if name == "NoResults":
+        from bench.report.data import NoResults
+
+        return NoResults
+    raise AttributeError(f"module 'bench.report' has no attribute {name!r}")
