@@ -60,7 +60,7 @@ def sweep(folder: Path, overrides: list[str]) -> pd.DataFrame:
     run.calling_file, run.calling_module = None, "bench.app"
     run.config_path, run.config_name = "pkg://conf", "config"
     run.temp_dir = str(folder)
-    run.overrides = [*overrides, *SHORT, "seeds=5", "plot=false"]
+    run.overrides = [*overrides, *SHORT, "seeds=5", "plot=false", "report_figures=false"]
     run.task_function = task
     with run:  # the sweep runs on entry; leaving the block deletes the folder
         return pd.read_parquet(folder / "sweep_metrics.parquet")
@@ -223,10 +223,18 @@ def test_another_sweep_definition_is_refused_unless_forced(tmp_path):
     ("truncate", "its file metrics.parquet is damaged (size or SHA-256 differs from the marker's)"),
     pytest.param("remove", "its file metrics.parquet is missing", marks=pytest.mark.slow),
 ])
-def test_a_damaged_job_is_recomputed_and_the_resume_says_why(tmp_path, damage, reason):
+@pytest.mark.usefixtures("restore_logging")
+def test_a_damaged_job_is_recomputed_and_the_resume_says_why(tmp_path, damage, reason, capsys):
+    """(In this process: the command's resume logic; the killed sweep above runs the real command.)"""
+    from bench.app import main
+
+    def depthbench(args: list[str]) -> str:
+        main(args)
+        return capsys.readouterr().out
+
     folder = tmp_path / "sweep"
     args = sweep_args(folder, seeds="2", guidance="los,alos")
-    cli(args, tmp_path)
+    depthbench(args)
     job = folder / "0"
     if damage == "marker":
         (job / MARKER).write_text('{"status": "ok", "key": ')
@@ -235,9 +243,9 @@ def test_a_damaged_job_is_recomputed_and_the_resume_says_why(tmp_path, damage, r
         (job / "metrics.parquet").write_bytes(data[: len(data) // 2])
     else:
         (job / "metrics.parquet").unlink()
-    rerun = cli(args, tmp_path)
-    assert f"recomputing the result in {job}: {reason}" in rerun.stdout
-    assert f"cached result in {folder / '1'}" in rerun.stdout
+    rerun = depthbench(args)
+    assert f"recomputing the result in {job}: {reason}" in rerun
+    assert f"cached result in {folder / '1'}" in rerun
     assert len(pd.read_parquet(job / "metrics.parquet")) > 0 and published(folder) == {"0": "ok", "1": "ok"}
 
 

@@ -323,13 +323,13 @@ def test_perf_quick(tmp_path, capsys):
     from benchmarks.perf import main
 
     out = tmp_path / "perf.json"
-    assert main(["--quick", "--batches", "1,4", "--duration", "2", "--json", str(out)]) == 0
+    assert main(["--quick", "--batches", "4", "--duration", "2", "--json", str(out)]) == 0
     text = capsys.readouterr().out
     assert "Throughput" in text and "reference" in text
     figures = json.loads(out.read_text())
     assert set(figures["engine"]) == {"all", "metrics"}
     assert figures["engine"]["all"]["4"]["ok_runs"] == 4
-    assert figures["reference"]["1"]["runs_per_s"] > 0
+    assert figures["reference"]["1"]["runs_per_s"] > 0  # the plain loop: batch 1 in quick mode
     assert math.isfinite(figures["time_linearity"]) and math.isfinite(figures["time_fixed_s"])
     assert "ms fixed +" in text
 

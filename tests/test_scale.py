@@ -35,15 +35,20 @@ def sweep_metrics(folder: Path) -> pd.DataFrame:
 # --------------------------------------------------------------------------------------
 # launchers: the same numbers whichever one ran the jobs
 # --------------------------------------------------------------------------------------
+LAUNCHERS = {
+    "joblib": ["hydra/launcher=joblib", "hydra.launcher.n_jobs=2"],
+    "submitit_local": ["hydra/launcher=submitit_local"],
+}
+
+
 @pytest.mark.usefixtures("restore_logging")
-def test_launchers_give_bit_identical_metrics(tmp_path, capsys):
-    """Basic launcher, joblib with 2 worker processes, submitit's local executor: identical tables."""
+@pytest.mark.parametrize("launcher", [
+    "joblib", pytest.param("submitit_local", marks=pytest.mark.slow)])  # slow: a process per job
+def test_launchers_give_bit_identical_metrics(tmp_path, capsys, launcher):
+    """Hydra's basic launcher and joblib with 2 worker processes, or submitit's local executor: identical
+    tables."""
     args = ["-m", "controller=pd,pid", "seeds=1", *SHORT]
-    launchers = {
-        "basic": [],
-        "joblib": ["hydra/launcher=joblib", "hydra.launcher.n_jobs=2"],
-        "submitit_local": ["hydra/launcher=submitit_local"],
-    }
+    launchers = {"basic": [], launcher: LAUNCHERS[launcher]}
     tables = {}
     for name, extra in launchers.items():
         folder = tmp_path / name
