@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import shutil
 from pathlib import Path
 from typing import Any
 
@@ -14,7 +15,7 @@ from omegaconf import DictConfig
 from bench.console import closing_note
 from bench.jobstore import finished_jobs, note_write_error, unlock_sweep
 from bench.metrics import headline_table, summarise
-from bench.results import write_table, write_text
+from bench.results import atomic_write, write_table, write_text
 from bench.trajectory import RunInfo, Trajectory
 
 
@@ -31,10 +32,46 @@ def collect(sweep_dir: Path) -> pd.DataFrame:
 
 def concat_metrics(jobs: list[Path]) -> pd.DataFrame:
     """Concatenate the ``metrics.parquet`` of the job folders ``jobs`` (those that have one)."""
-    files = [j / "metrics.parquet" for j in jobs if (j / "metrics.parquet").exists()]
-    if not files:
-        return pd.DataFrame()
-    return pd.concat([pd.read_parquet(f) for f in files], ignore_index=True)
+    frames = job_metrics(jobs)
+    return pd.concat(frames.values(), ignore_index=True) if frames else pd.DataFrame()
+
+
+def job_metrics(jobs: list[Path]) -> dict[Path, pd.DataFrame]:
+    """``{job folder: its metrics.parquet}`` for the job folders ``jobs`` that have one, in order."""
+    return {j: pd.read_parquet(j / "metrics.parquet") for j in jobs if (j / "metrics.parquet").exists()}
+
+
+def write_sweep_metrics(frames: dict[Path, pd.DataFrame], stem: Path) -> pd.DataFrame:
+    """Write the jobs' tables concatenated, as ``stem.parquet`` and ``stem.csv``; return the table.
+
+    The CSV of a large sweep is most of the time the sweep's end takes (pandas formats every
+    value; 256 000 rows of a population sweep: about 30 s, in one process whatever the
+    launcher), and each job has already written the same rows as its own ``metrics.csv``.  When
+    every job's table has the same columns and dtypes (so that concatenating them converts
+    nothing) and each job's CSV exists, ``stem.csv`` is the first job's CSV followed by the others
+    without their header line: the bytes ``to_csv`` of the concatenated table gives, written at
+    the speed of a file copy (``tests/test_scale.py`` compares both).  Otherwise it is written by
+    ``to_csv``.
+    """
+    table = pd.concat(frames.values(), ignore_index=True)
+    write_table(table, stem, csv=False)
+    csvs = [job / "metrics.csv" for job in frames]
+    schemas = {tuple(zip(f.columns, map(str, f.dtypes))) for f in frames.values()}
+    if len(schemas) == 1 and all(c.is_file() for c in csvs):
+        atomic_write(stem.with_suffix(".csv"), lambda path: _join_csv(csvs, path))
+    else:
+        atomic_write(stem.with_suffix(".csv"), lambda path: table.to_csv(path, index=False))
+    return table
+
+
+def _join_csv(files: list[Path], out: Path) -> None:
+    """``out``: the first CSV file whole, then each other one without its header line."""
+    with out.open("wb") as sink:
+        for i, name in enumerate(files):
+            with name.open("rb") as source:
+                if i:
+                    source.readline()
+                shutil.copyfileobj(source, sink, 1 << 20)
 
 
 def load_preview(job_dir: Path) -> Trajectory | None:
@@ -68,11 +105,11 @@ class AggregateSweep(Callback):
 
     def _aggregate(self, config: DictConfig, sweep_dir: Path) -> None:
         jobs = finished_jobs(sweep_dir)
-        table = concat_metrics(jobs)
-        if table.empty:
+        frames = job_metrics(jobs)
+        if not any(len(f) for f in frames.values()):
             print(f"no job results found under {sweep_dir}")
             return
-        write_table(table, sweep_dir / "sweep_metrics")
+        table = write_sweep_metrics(frames, sweep_dir / "sweep_metrics")
         write_table(summarise(table, by=["job"]), sweep_dir / "sweep_summary")
         wide = headline_table(table, by=["job", "plant", "guidance", "controller", "estimator"])
         write_table(wide, sweep_dir / "sweep_table")

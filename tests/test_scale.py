@@ -11,6 +11,7 @@ import sys
 import time
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 import pytest
 from _support import SHORT, cli
@@ -60,6 +61,50 @@ def test_launchers_give_bit_identical_metrics(tmp_path, capsys, launcher):
     for name, table in tables.items():
         pd.testing.assert_frame_equal(table, tables["basic"], check_exact=True, obj=name)
     assert len(tables["basic"]) == 2 * 1 * 16  # jobs x seeds x rows (8 Table 2 indices, 8 transient)
+
+
+# --------------------------------------------------------------------------------------
+# the sweep's tidy table: the jobs' tables concatenated, the CSV joined when nothing converts
+# --------------------------------------------------------------------------------------
+def _jobs(tmp_path: Path, frames: list[pd.DataFrame]) -> dict[Path, pd.DataFrame]:
+    from bench.results import write_table
+
+    out = {}
+    for i, frame in enumerate(frames):
+        write_table(frame, tmp_path / str(i) / "metrics")
+        out[tmp_path / str(i)] = pd.read_parquet(tmp_path / str(i) / "metrics.parquet")
+    return out
+
+
+@pytest.mark.parametrize("second", [
+    pd.DataFrame({"run": [2], "value": [0.1 + 0.2], "flag": [True], "note": ['say "x", then y']}),
+    # an int column that is float in another job: concatenating converts (1 -> 1.0), so to_csv writes it
+    pd.DataFrame({"run": [2.5], "value": [np.nan], "flag": [False], "note": [None]}),
+    # other columns: to_csv, with an empty cell where a job has no such column
+    pd.DataFrame({"run": [2], "value": [-0.0], "other": ["z"]}),
+])
+def test_the_sweep_csv_is_to_csv_of_the_concatenated_table(tmp_path, second):
+    from bench.callbacks import write_sweep_metrics
+
+    first = pd.DataFrame({"run": [0, 1], "value": [1e-17, 3.0], "flag": [True, False], "note": ["a", "b,c"]})
+    frames = _jobs(tmp_path, [first, second])
+    table = write_sweep_metrics(frames, tmp_path / "sweep_metrics")
+    expected = pd.concat(frames.values(), ignore_index=True)  # the jobs' tables as read back
+    assert (tmp_path / "sweep_metrics.csv").read_text() == expected.to_csv(index=False)
+    pd.testing.assert_frame_equal(table, expected)
+    expected.to_parquet(tmp_path / "expected.parquet", index=False)
+    pd.testing.assert_frame_equal(pd.read_parquet(tmp_path / "sweep_metrics.parquet"),
+                                  pd.read_parquet(tmp_path / "expected.parquet"))
+
+
+def test_a_job_without_its_csv_gets_the_sweep_csv_from_to_csv(tmp_path):
+    from bench.callbacks import write_sweep_metrics
+
+    frames = _jobs(tmp_path, [pd.DataFrame({"run": [0], "value": [0.5]}), pd.DataFrame({"run": [1],
+                                                                                      "value": [2.0]})])
+    (tmp_path / "1" / "metrics.csv").unlink()
+    write_sweep_metrics(frames, tmp_path / "sweep_metrics")
+    assert (tmp_path / "sweep_metrics.csv").read_text() == "run,value\n0,0.5\n1,2.0\n"
 
 
 # --------------------------------------------------------------------------------------
