@@ -145,6 +145,7 @@ def _current_umask() -> int:
     return mask
 
 
+@pytest.mark.slow  # in this process, the default tier: tests/test_plant.py (replay and RK4 order)
 def test_cli_replay_matches_independent_integration(tmp_path):
     """The must-show of the model check: 1e-5 m over 30 s, fourth order on the smooth stretch."""
     import re
