@@ -7,8 +7,8 @@ from pathlib import Path
 
 import pandas as pd
 
-from bench.report import figures, page, tables
-from bench.report.data import REPORT_DIR, keys_of, load_jobs, results_table
+from bench.report import page, tables
+from bench.report.data import FORMATS, REPORT_DIR, keys_of, load_jobs, results_table
 from bench.report.html import write_html
 from bench.results import write_table, write_text
 
@@ -26,7 +26,7 @@ def _render(table: pd.DataFrame, keys: list[str], caption: str) -> dict[str, str
 
 def build_report(folder: str | Path | Sequence[str | Path], out: str | Path | None = None,
                  plots: bool = True, command: str | None = None,
-                 formats: Sequence[str] = figures.FORMATS) -> Path:
+                 formats: Sequence[str] = FORMATS) -> Path:
     """Write the report of one results folder (or several, combined) and return its folder.
 
     Parameters
@@ -59,7 +59,11 @@ def build_report(folder: str | Path | Sequence[str | Path], out: str | Path | No
     write_text(out / "table.md", rendered["md"])
     write_text(out / "table.tex", rendered["tex"])
     write_text(out / "table.csv", rendered["csv"].to_csv(index=False))
-    written = figures.all_figures(results, table, keys, jobs, out, formats) if plots else []
+    written = []
+    if plots:  # matplotlib is imported only for figures
+        from bench.report import figures
+
+        written = figures.all_figures(results, table, keys, jobs, out, formats)
     command = command or "depthbench-report " + " ".join(str(f) for f in folders)
     write_text(out / "report.md", page.render(f"Report: {title}", command, jobs, rendered["md"],
                                               written, out))

@@ -32,6 +32,10 @@ IGNORED_OVERRIDES = ("results_dir", "plot", "report_figures", "save_trajectory",
 REPORT_DIR = "report"
 """The default output folder's name, inside the (first) results folder; never read as results."""
 
+FORMATS = ("png", "pdf")
+"""Figure formats written by default (PNG at 300 dpi; PDF with vector lines and rasterised bands)."""
+
+
 
 class NoResults(ValueError):
     """A folder holds no stored job results."""

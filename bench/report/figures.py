@@ -24,7 +24,7 @@ from matplotlib.patches import Rectangle
 
 from bench.colours import STYLES, method_colour, variant_colour
 from bench.registry import CONTROLLERS, GUIDANCE
-from bench.report.data import Job
+from bench.report.data import FORMATS, Job
 from bench.report.tables import INDEX_COLUMNS
 from bench.results import atomic_write
 
@@ -32,10 +32,6 @@ COLUMN_WIDTH = 3.5
 """Figure width (in): one column of a two-column paper."""
 FONT = {"font.size": 7, "axes.labelsize": 7, "axes.titlesize": 7, "legend.fontsize": 6,
         "xtick.labelsize": 6, "ytick.labelsize": 6, "lines.linewidth": 1.0}
-FORMATS = ("png", "pdf")
-"""Figure formats written by default (PNG at 300 dpi; PDF with vector lines and rasterised bands)."""
-
-
 def _subplots(nrows: int, ncols: int, figsize: tuple[float, float], **kw) -> tuple[Figure, np.ndarray]:
     """A figure and its grid of axes, made without :mod:`matplotlib.pyplot`.
 
