@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import pytest
-from _support import cli
+from _support import SHORT, cli
 from hydra import compose, initialize_config_module
 from hydra.utils import instantiate
 
@@ -18,7 +18,6 @@ from bench.registry import REGISTRIES
 from guidance.proposed import ProposedGuidance
 
 CONF = Path(__file__).resolve().parents[1] / "conf"
-SHORT = ["scenario.duration=12", "scenario.final_window=6", "disturbance=none", "plot=false"]
 
 
 def options(group: str) -> list[str]:
@@ -146,6 +145,7 @@ def _current_umask() -> int:
     return mask
 
 
+@pytest.mark.slow  # in this process, the default tier: tests/test_plant.py (replay and RK4 order)
 def test_cli_replay_matches_independent_integration(tmp_path):
     """The must-show of the model check: 1e-5 m over 30 s, fourth order on the smooth stretch."""
     import re
