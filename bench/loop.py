@@ -118,10 +118,8 @@ def _loop(setup: Setup, blk: Block) -> None:
     logging = bool(logs.slot)
 
     x, delta = _start(setup, blk, batch)  # every kernel advances x in place
-    alive = np.ones(batch, dtype=bool)
-    dead = None  # mask of the failed runs, once there are any
-    bad = np.zeros(batch, dtype=bool)
-    theta_ref_prev = None
+    alive, bad = np.ones(batch, dtype=bool), np.zeros(batch, dtype=bool)
+    dead = theta_ref_prev = None  # dead: mask of the failed runs, once there are any
     j = -1
 
     twins = NumpySteps(setup.kernel)
@@ -153,9 +151,8 @@ def _loop(setup: Setup, blk: Block) -> None:
         else:
             row, sl_m, sl_p, sl_c = row0, m_none, p_none, c_none
 
-        # one fresh array per step for every engine-made signal a plug-in sees (views of it, taken by
-        # index: cheaper than unpacking); rows 0-4 z_ref, z_ref_dot, z_meas, theta_meas, q_meas, 5-7
-        # the depth sample, 8-11 the pitch sample (PITCH_ROW), 12 the new elevator
+        # one fresh array per step for every engine-made signal a plug-in sees (views, by index: faster than
+        # unpacking): z_ref, z_ref_dot, z_meas, theta_meas, q_meas, depth sample 5-7, pitch 8-11, elevator
         m = np.empty((13, batch))
         measure(x, chunk, c, t, z_ref_k, z_ref_dot_list[step], kt, m, row, sl_m)
         obs = Observation(t, m[2], m[3], m[4], m[0], m[1])

@@ -26,6 +26,8 @@ class ProposedController(Controller):
     to the elevator limit; with ``anti_windup`` the ``D_hat`` update is skipped
     while the command is saturated and the update would push further into
     saturation (conditional integration, an addition to the paper's law).
+    The step is one compiled call (numba), with numpy's operations in numpy's
+    order (the same results bit for bit).
 
     Parameters
     ----------

@@ -41,7 +41,8 @@ class Differentiator(Estimator):
        ``y_hat += h y_hat_dot + h**2 / 2 a_f``, ``y_hat_dot += h a_f``.
 
     The step returns the current estimate ``(y_hat, y_hat_dot)`` and then
-    applies the update for the next sample.  The estimate starts at
+    applies the update for the next sample, in one compiled call (numba, with
+    numpy's order of operations: the results are those of the numpy sums).  The estimate starts at
     ``(y, 0)``; before ``k`` (or ``N``) samples exist the history is padded with
     the first sample, so the first fits see a constant signal.
 

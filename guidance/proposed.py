@@ -24,7 +24,9 @@ class ProposedGuidance(Guidance):
 
     ``alpha_hat`` is integrated by forward Euler at the control period; the
     step returns ``theta_G`` with the current estimate and then updates it.
-    ``U`` is the plant's surge speed (cruise speed; ``w`` is small).
+    ``U`` is the plant's surge speed (cruise speed; ``w`` is small).  The step
+    is numpy's ``arctan`` and one compiled call (numba) for the rest, with
+    numpy's operations in numpy's order (the same results bit for bit).
 
     Parameters
     ----------
