@@ -31,7 +31,6 @@ from pathlib import Path
 
 import numpy as np
 import pandas as pd
-import scikit_posthocs as sp
 from matplotlib.figure import Figure
 from omegaconf import DictConfig, OmegaConf, open_dict
 
@@ -249,6 +248,8 @@ class CaseResult:
 
 
 def _cd_diagram(ranking: stats.Ranking, groups: list[list[str]], title: str, path: Path) -> None:
+    import scikit_posthocs as sp  # 3 s to import (seaborn, pyplot): only for a diagram
+
     fig = Figure(figsize=(8, 2.8))
     ax = fig.subplots()
     sp.critical_difference_diagram(ranking.mean_ranks, ranking.posthoc, ax=ax)

@@ -24,9 +24,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 import pandas as pd
-import scikit_posthocs as sp
 from scipy import stats
-from statsmodels.stats.multitest import multipletests
 
 BOOTSTRAP_RESAMPLES = 2000
 BOOTSTRAP_SEED = 2025
@@ -73,6 +71,8 @@ def holm(pvalues: list[float]) -> np.ndarray:
     """Holm step-down adjusted p-values (statsmodels ``multipletests(method="holm")``)."""
     if len(pvalues) == 0:
         return np.array([])
+    from statsmodels.stats.multitest import multipletests  # 2.7 s to import: only when judging
+
     return multipletests(np.asarray(pvalues, float), method="holm")[1]
 
 
@@ -238,6 +238,8 @@ def friedman(data: pd.DataFrame, direction: str, posthoc: str = "conover", alpha
         stat, p = 0.0, 1.0
         ph = pd.DataFrame(1.0, index=data.columns, columns=data.columns)
     else:
+        import scikit_posthocs as sp  # 2.3 s to import (seaborn, statsmodels): only for a ranking
+
         stat, p = stats.friedmanchisquare(*values.T)
         with np.errstate(divide="ignore", invalid="ignore"):  # perfectly concordant ranks: t = inf, p = 0
             ph = (sp.posthoc_conover_friedman(oriented, p_adjust="holm") if posthoc == "conover"
