@@ -249,7 +249,8 @@ def test_committed_report_is_the_committed_fronts_report(tmp_path):
     from bench.report.fronts import OUT, write_report
 
     root = Path(__file__).resolve().parents[1]
-    md = write_report(FRONTS_DIR, tmp_path)
+    md = write_report(FRONTS_DIR, tmp_path, figures=False)  # the figures: the constructed front's test
+    assert not list(tmp_path.glob("*.png"))
     for name in REPORT_TABLES:
         assert (root / OUT / f"{name}.md").read_text() == md[name] + "\n", name
 

@@ -254,8 +254,9 @@ def plot_fronts(fronts: Fronts, plant: str, path: Path) -> None:
     atomic_write(path, lambda p: fig.savefig(p, format="png", dpi=100))
 
 
-def write_report(root: Path = FRONTS_DIR, out: Path = OUT) -> dict[str, str]:
-    """Write the figures and tables of every front under ``root`` to ``out``; returns the Markdown tables."""
+def write_report(root: Path = FRONTS_DIR, out: Path = OUT, figures: bool = True) -> dict[str, str]:
+    """Write the figures (unless ``figures=False``) and tables of every front under ``root`` to ``out``;
+    returns the Markdown tables."""
     fronts = load_fronts(root)
     if not fronts:
         raise ValueError(f"no fronts under {root} (compute them with depthbench-tune --fronts)")
@@ -274,7 +275,7 @@ def write_report(root: Path = FRONTS_DIR, out: Path = OUT) -> dict[str, str]:
     md["status"] = status_markdown(fronts)
     for name, text in md.items():
         write_text(out / f"{name}.md", text + "\n")
-    for plant in PLANTS:
+    for plant in PLANTS if figures else ():
         if any(k[0] == plant for k in fronts):
             plot_fronts(fronts, plant, out / f"fronts_{plant}.png")
     return md
