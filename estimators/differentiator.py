@@ -161,6 +161,19 @@ def _weighted_rows(buf, start, w, out):
                 out[b] = out[b] + buf[start + r, b] * w[r, b]
 
 
+@numba.njit(cache=True, inline="always")
+def _push(buf, pos, values, fill):
+    """Write ``values`` ``(B,)`` at rows ``pos`` and ``pos + len(buf) // 2`` of the doubled ring ``buf``
+    (every row with ``fill``: the first sample)."""
+    half = buf.shape[0] // 2
+    for r in range(2 * half if fill else 0):
+        for b in range(buf.shape[1]):
+            buf[r, b] = values[b]
+    for b in range(buf.shape[1]):
+        buf[pos, b] = values[b]
+        buf[pos + half, b] = values[b]
+
+
 @numba.njit(_SIGNATURES, cache=True, nogil=True)
 def _filter_step(y, y_hat, y_hat_dot, first, ring, ybuf, abuf, acc_w, state_w, line_w, taylor, acc, nxt):
     """One step of :class:`Differentiator` for every run: the sample ``y`` into the rings, then
@@ -178,12 +191,7 @@ def _filter_step(y, y_hat, y_hat_dot, first, ring, ybuf, abuf, acc_w, state_w, l
     n = abuf.shape[0] // 2
     i = ring[0] = (ring[0] + 1) % k
     j = ring[1] = (ring[1] + 1) % n
-    for r in range(2 * k if first else 0):
-        for b in range(nb):
-            ybuf[r, b] = y[b]
-    for b in range(nb):
-        ybuf[i, b] = y[b]
-        ybuf[i + k, b] = y[b]
+    _push(ybuf, i, y, first)
     # 1-2: quadratic fit of the window and planned acceleration, one weighted sum
     _weighted_rows(ybuf, i + 1, acc_w, acc)
     per_run = state_w.shape[1] > 1
@@ -191,12 +199,7 @@ def _filter_step(y, y_hat, y_hat_dot, first, ring, ybuf, abuf, acc_w, state_w, l
         c = b if per_run else 0
         acc[b] = (acc[b] + y_hat[b] * state_w[0, c]) + y_hat_dot[b] * state_w[1, c]
     # 3: intercept of the straight line through the last n_filter accelerations
-    for r in range(2 * n if first else 0):
-        for b in range(nb):
-            abuf[r, b] = acc[b]
-    for b in range(nb):
-        abuf[j, b] = acc[b]
-        abuf[j + n, b] = acc[b]
+    _push(abuf, j, acc, first)
     a_f = nxt[0]
     _weighted_rows(abuf, j + 1, line_w, a_f)
     # 4: second-order Taylor step to the next sample
