@@ -235,3 +235,34 @@ def test_bad_hyper_parameters(kwargs, match):
 def test_bad_period(h):
     with pytest.raises(ValueError, match="h must be a positive"):
         Differentiator().reset(None, h, 2)
+
+
+def test_any_float64_layout_gives_the_same_bits_and_a_nan_stays_in_its_run():
+    """The compiled step takes contiguous, strided and read-only samples alike; a NaN sample (run 1,
+    from step 3 on) poisons its own run only; every run equals the same run alone."""
+    rng = np.random.default_rng(7)
+    y = rng.normal(size=(30, 3))
+    y[3:, 1] = np.nan
+
+    def feed(layout):
+        d = started(batch=3)
+        out = []
+        for i, yi in enumerate(y):
+            sample = layout(yi)
+            y_hat, y_hat_dot = d.step(i * H, ChannelSample(sample, sample, np.zeros(3)))
+            out.append([y_hat.copy(), y_hat_dot.copy()])
+        return np.array(out)
+
+    def frozen(v):
+        v = v.copy()
+        v.flags.writeable = False
+        return v
+
+    contiguous = feed(np.copy)
+    np.testing.assert_array_equal(feed(lambda v: np.repeat(v, 2)[::2]), contiguous)
+    np.testing.assert_array_equal(feed(frozen), contiguous)
+    assert np.isnan(contiguous[4:, :, 1]).all() and np.isfinite(contiguous[:, :, [0, 2]]).all()
+    for r in (0, 2):
+        alone = run(started(), y[:, r])
+        np.testing.assert_array_equal(alone[0, :, 0], contiguous[:, 0, r])
+        np.testing.assert_array_equal(alone[1, :, 0], contiguous[:, 1, r])

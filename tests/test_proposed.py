@@ -276,3 +276,33 @@ def test_per_run_parameters_match_scalar_runs(remus):
             assert cmd[j] == c.step(0.0, obs_for(th_e[j], th_e_dot[j]))[0]
             assert theta_g[j] == g.step(0.0, obs_for(0.0, z_e=z_e[j]))[0]
     assert abs(gd.alpha_hat_[0]) == pytest.approx(math.radians(1.0))  # run 0 hit its own clip
+
+
+def _layouts(values: np.ndarray) -> list[np.ndarray]:
+    """The same float64 values contiguous, as a strided view and read-only (the compiled steps' inputs)."""
+    frozen = values.copy()
+    frozen.flags.writeable = False
+    return [values.copy(), np.repeat(values, 2)[::2], frozen]
+
+
+def _steps(plugin, remus, n: int, **signals) -> np.ndarray:
+    """``n`` steps of a reset plug-in fed the same signals each step; the outputs ``(n, B)``."""
+    plugin.reset(remus, 0.05, len(next(iter(signals.values()))))
+    obs = obs_for(0.0, batch=len(next(iter(signals.values()))))
+    for name, value in signals.items():
+        setattr(obs, name, value)
+    return np.array([plugin.step(0.05 * k, obs) for k in range(n)])
+
+
+@pytest.mark.parametrize("make, names", [(ProposedController, ("theta_e", "theta_e_dot")),
+                                         (ProposedGuidance, ("z_e", "z_e_dot"))])
+def test_any_float64_layout_gives_the_same_bits_and_a_nan_stays_in_its_run(remus, make, names):
+    e, rate = np.array([0.3, np.nan, -2.0, 0.0]), np.array([-0.1, 0.2, np.inf, -0.0])
+    outs = [_steps(make(), remus, 5, **dict(zip(names, pair, strict=True)))
+            for pair in zip(_layouts(e), _layouts(rate), strict=True)]
+    for out in outs[1:]:
+        np.testing.assert_array_equal(out, outs[0])  # NaN in the same places, the same bits elsewhere
+    assert np.isnan(outs[0][:, 1]).all() and np.isfinite(outs[0][:, [0, 3]]).all()
+    for run in (0, 3):  # each run as if alone
+        alone = _steps(make(), remus, 5, **{n: v[[run]] for n, v in zip(names, (e, rate), strict=True)})
+        np.testing.assert_array_equal(alone[:, 0], outs[0][:, run])
