@@ -48,6 +48,14 @@ def cli(args, cwd, check=True, env: dict[str, str] | None = None) -> subprocess.
     return proc
 
 
+def depthbench(args: list[str], capsys) -> str:
+    """Run the command line in this process (``bench.app.main``); return what it printed."""
+    from bench.app import main
+
+    main(args)
+    return capsys.readouterr().out
+
+
 def assert_same_run(a, i, b, j):
     """Run ``i`` of trajectory ``a`` is bit-identical to run ``j`` of ``b``."""
     assert a.signals.keys() == b.signals.keys()

@@ -16,7 +16,7 @@ import numpy as np
 import pandas as pd
 import pytest
 from _faulty import FaultyPD
-from _support import cli
+from _support import cli, depthbench
 from hydra.test_utils.test_utils import SweepTaskFunction
 
 import bench
@@ -226,15 +226,9 @@ def test_another_sweep_definition_is_refused_unless_forced(tmp_path):
 @pytest.mark.usefixtures("restore_logging")
 def test_a_damaged_job_is_recomputed_and_the_resume_says_why(tmp_path, damage, reason, capsys):
     """(In this process: the command's resume logic; the killed sweep above runs the real command.)"""
-    from bench.app import main
-
-    def depthbench(args: list[str]) -> str:
-        main(args)
-        return capsys.readouterr().out
-
     folder = tmp_path / "sweep"
     args = sweep_args(folder, seeds="2", guidance="los,alos")
-    depthbench(args)
+    depthbench(args, capsys)
     job = folder / "0"
     if damage == "marker":
         (job / MARKER).write_text('{"status": "ok", "key": ')
@@ -243,7 +237,7 @@ def test_a_damaged_job_is_recomputed_and_the_resume_says_why(tmp_path, damage, r
         (job / "metrics.parquet").write_bytes(data[: len(data) // 2])
     else:
         (job / "metrics.parquet").unlink()
-    rerun = depthbench(args)
+    rerun = depthbench(args, capsys)
     assert f"recomputing the result in {job}: {reason}" in rerun
     assert f"cached result in {folder / '1'}" in rerun
     assert len(pd.read_parquet(job / "metrics.parquet")) > 0 and published(folder) == {"0": "ok", "1": "ok"}

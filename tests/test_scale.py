@@ -14,19 +14,11 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import pytest
-from _support import SHORT, cli
+from _support import SHORT, cli, depthbench
 
 from bench.callbacks import collect
 from bench.jobstore import MARKER, finished_jobs, is_finished, publish, read_marker, staging, withdraw
 from bench.results import write_text
-
-
-def depthbench(args: list[str], capsys) -> str:
-    """Run the command line in this process (``bench.app.main``); return what it printed."""
-    from bench.app import main
-
-    main(args)
-    return capsys.readouterr().out
 
 
 def sweep_metrics(folder: Path) -> pd.DataFrame:
