@@ -14,8 +14,7 @@ any run)."""
 
 def dominates(a: np.ndarray, b: np.ndarray) -> bool:
     """True when point ``a`` is no worse than ``b`` in every objective and better in one."""
-    a, b = np.asarray(a, float), np.asarray(b, float)
-    return bool(np.all(a <= b) and np.any(a < b))
+    return bool(_dominance(np.atleast_2d(a), np.atleast_2d(b))[0, 0])
 
 
 def nondominated(points: np.ndarray) -> np.ndarray:
