@@ -18,9 +18,7 @@ sweep made it and it holds nothing else), writes the list of the sweep's jobs
 to ``jobs.json`` (so that aggregation reads only this sweep's jobs), and shows
 a progress bar of finished jobs when stderr is a terminal.  These work with
 any launcher: the progress counts the jobs' completion markers
-(:mod:`bench.jobstore`) in the sweep folder.  With Hydra's joblib launcher,
-the worker processes start (and import depthbench) while the jobs are being
-checked (:mod:`bench.workers`).
+(:mod:`bench.jobstore`) in the sweep folder.
 
 This module imports only Hydra and OmegaConf at import time: Hydra imports
 every plug-in module whenever it starts.
@@ -187,29 +185,21 @@ class DepthbenchSweeper(BasicSweeper):
         """
         from bench.api import check_config
         from bench.config_check import ConfigError
-        from bench.workers import start_joblib_workers
 
         assert self.precomposed is not None and self.config is not None
         self.precomposed.clear()
         first = len(self.jobs)
-        workers = None
         with warnings.catch_warnings(record=True) as caught:  # shown once the whole batch is valid
             warnings.simplefilter("always")
-            try:
-                for overrides in batch:
-                    cfg = self.precomposed.compose(self.config, overrides)
-                    try:
-                        check_config(cfg)
-                    except ConfigError as exc:
-                        job = " ".join(overrides) or "(no overrides)"
-                        raise ConfigError(f"{exc} [job {len(self.jobs)}: {job}]") from exc
-                    if len(self.jobs) == first:  # the kernels are loaded: the workers start on a warm cache
-                        workers = start_joblib_workers(self.config.hydra.launcher, len(batch))
-                    self.jobs.append(list(overrides))
-                    self.labels.append(cfg.hydra.job.override_dirname or "default")
-            finally:
-                if workers is not None:  # the launcher gets the started pool (or a refused sweep ends)
-                    workers.join()
+            for overrides in batch:
+                cfg = self.precomposed.compose(self.config, overrides)
+                try:
+                    check_config(cfg)
+                except ConfigError as exc:
+                    job = " ".join(overrides) or "(no overrides)"
+                    raise ConfigError(f"{exc} [job {len(self.jobs)}: {job}]") from exc
+                self.jobs.append(list(overrides))
+                self.labels.append(cfg.hydra.job.override_dirname or "default")
         self.labels = unique_labels(self.jobs, self.labels, first)
         for w in {(str(w.message), w.category, w.filename, w.lineno): w for w in caught}.values():
             warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
