@@ -60,14 +60,14 @@ class Logs:
     ``store`` has shape ``(n_signals, n_log, b)`` (a view of the batch's
     store); row ``j``, ``store[:, j, :]``, receives instant ``j`` of every
     signal, contiguous over the runs, straight from the kernels and the
-    plug-ins.  ``spare`` is a float64 row the kernels get at instants that
-    are not logged (they write nothing to it).
+    plug-ins.  ``spare`` is a row of the store's dtype the kernels get at
+    instants that are not logged (they write nothing to it).
     """
 
     def __init__(self, store: np.ndarray, names: Sequence[str]) -> None:
         self.store = store
         self.slot = {name: i for i, name in enumerate(names)}
-        self.spare = np.empty((1, store.shape[2]))
+        self.spare = np.empty((1, store.shape[2]), dtype=store.dtype)
 
     def slots(self, names: Sequence[str]) -> np.ndarray:
         """Rows of ``names`` in the store (-1 for a signal that is not logged)."""

@@ -31,12 +31,16 @@ engine's per-step glue, which in numpy costs a dozen array calls each (see
 
 They also write the engine's logged signals into the current row of the log
 store, and release the GIL (``nogil``), so that blocks of runs can be
-simulated in threads.
+simulated in threads.  Each is typed for one kind of constants (one vehicle
+per batch, or one per run) and one log dtype, and compiled when a simulation
+first asks for that combination (:func:`fused`), so a first run after
+installing compiles only what it uses.
 """
 
 from __future__ import annotations
 
 import math
+from typing import Any, NamedTuple
 
 import numba
 import numpy as np
@@ -270,9 +274,14 @@ def rk4_advance(x, delta, t0, h, n_sub, p, d):
 # A logging row ``row`` (float64 or float32, shape (n, B)) receives signal ``i`` of the
 # kernel's list (plants.steps.MEASURE_LOG, PITCH_LOG, COMMAND_LOG) in row ``slots[i]`` when
 # that is >= 0.
+#
+# Each helper has four signatures (one vehicle or one per run, times a float64 or float32
+# log), and each takes seconds to compile.  They are compiled when a simulation first needs
+# them (:func:`fused`: a default run compiles one of the four), and then come from numba's
+# on-disk cache like every kernel here.
 
-__all__ = ["COMMAND_LOG", "MEASURE_LOG", "PITCH_LOG", "PITCH_ROW", "StepConstants", "advance_checked",
-           "command_advance", "measure", "pitch_sample", "rk4_advance", "sincos"]
+__all__ = ["COMMAND_LOG", "MEASURE_LOG", "PITCH_LOG", "PITCH_ROW", "Fused", "StepConstants", "Typed",
+           "advance_checked", "command_advance", "fused", "measure", "pitch_sample", "rk4_advance", "sincos"]
 
 _t = numba.types
 _F8 = _t.float64
@@ -284,16 +293,40 @@ _BOOL = _t.boolean[::1]
 _K1 = numba.typeof(tuple(StepConstants(0.0, 0.0, 0, 0.0, 0.0, 0.0, 0.0, np.zeros(1), np.zeros(1), 1.0)))
 _K2 = numba.typeof(tuple(StepConstants(0.0, 0.0, 0, 0.0, np.zeros(1), 0.0, 0.0, np.zeros((1, 1)),
                                        np.zeros((1, 1)), np.ones(1))))
-_ROWS = (_F8[:, :], _t.float32[:, :])  # the log row: float64 or float32 logs, any layout
+_ROWS = {np.dtype(np.float64): _F8[:, :], np.dtype(np.float32): _t.float32[:, :]}  # the log row, any layout
 
 
-def _sigs(make):
-    """One signature per constants type (one vehicle, or per-run) and log row type."""
-    return [make(k, row) for k in (_K1, _K2) for row in _ROWS]
+class Typed:
+    """A fused helper whose typed versions are compiled on first request (one per constants and log type).
+
+    ``make(k, row)`` gives the numba signature for the constants type ``k``
+    (one vehicle, or per-run) and the log row type ``row``.  The Python
+    function itself stays callable (uncompiled) as :attr:`py_func`.
+    """
+
+    def __init__(self, py_func, make) -> None:
+        self.py_func, self.make = py_func, make
+        self.__doc__, self.__name__ = py_func.__doc__, py_func.__name__
+        self._compiled: dict[tuple, numba.core.registry.CPUDispatcher] = {}
+
+    def typed(self, per_run: bool, log_dtype) -> numba.core.registry.CPUDispatcher:
+        """The compiled helper for one vehicle per batch (``per_run=False``) or per run, and the log's dtype.
+
+        It has the one signature: other argument types raise ``TypeError``.
+        """
+        key = (bool(per_run), np.dtype(log_dtype))
+        if key not in self._compiled:
+            sig = self.make(_K2 if key[0] else _K1, _ROWS[key[1]])
+            self._compiled[key] = numba.njit([sig], cache=True, nogil=True)(self.py_func)
+        return self._compiled[key]
 
 
-@numba.njit(_sigs(lambda k, row: _t.void(_M, _F8[:, :, ::1], _t.int64, _F8, _F8, _F8, k, _M, row, _S)),
-            cache=True, nogil=True)
+def _typed(make):
+    """Decorator: the function as a :class:`Typed` helper with signatures ``make(k, row)``."""
+    return lambda py_func: Typed(py_func, make)
+
+
+@_typed(lambda k, row: _t.void(_M, _F8[:, :, ::1], _t.int64, _F8, _F8, _F8, k, _M, row, _S))
 def measure(x, noise, c, t, z_ref, z_ref_dot, kt, out, row, slots):
     """Measurements and the depth channel's sample at control instant ``t``.
 
@@ -340,8 +373,7 @@ def measure(x, noise, c, t, z_ref, z_ref_dot, kt, out, row, slots):
             row[slots[9], b] = _water(t, d, b)
 
 
-@numba.njit(_sigs(lambda k, row: _t.int64(_M, _V, _V, _t.boolean, k, _M, row, _S, _V, _V)),
-            cache=True, nogil=True)
+@_typed(lambda k, row: _t.int64(_M, _V, _V, _t.boolean, k, _M, row, _S, _V, _V))
 def pitch_sample(x, theta_ref, theta_ref_prev, first, kt, out, row, slots, z_e, z_e_dot):
     """The pitch channel's sample once the guidance has given ``theta_ref``.
 
@@ -406,8 +438,7 @@ def _advance_live(x, delta, t0, z_ref, k, alive, bad):
     return n_bad
 
 
-@numba.njit(_sigs(lambda k, row: _t.int64(_M, _V, _C, _C, _V, _V, _F8, _F8, k, _BOOL, _BOOL, row, _S)),
-            cache=True, nogil=True)
+@_typed(lambda k, row: _t.int64(_M, _V, _C, _C, _V, _V, _F8, _F8, k, _BOOL, _BOOL, row, _S))
 def command_advance(x, cmd, delta_prev, delta, th_e, th_e_dot, t0, z_ref, kt, alive, bad, row, slots):
     """Elevator from the command, logging, RK4 over one period and the envelope test.
 
@@ -454,3 +485,22 @@ def advance_checked(x, delta, t0, z_ref, kt, alive, bad):
     such runs.
     """
     return _advance_live(x, delta, t0, z_ref, StepConstants(*kt), alive, bad)
+
+
+class Fused(NamedTuple):
+    """The closed loop's compiled helpers for one constants type and log dtype (:func:`fused`)."""
+
+    measure: Any
+    pitch_sample: Any
+    command_advance: Any
+    advance_checked: Any
+
+
+def fused(per_run: bool, log_dtype=np.float64) -> Fused:
+    """The fused helpers for one vehicle per batch (``per_run=False``) or per run, and the log's dtype.
+
+    Compiles the three typed helpers for that combination when a process
+    first asks for it (or loads them from numba's cache).
+    """
+    return Fused(measure.typed(per_run, log_dtype), pitch_sample.typed(per_run, log_dtype),
+                 command_advance.typed(per_run, log_dtype), advance_checked)

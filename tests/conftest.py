@@ -8,26 +8,32 @@ import pytest
 
 
 def pytest_configure(config: pytest.Config) -> None:
-    """Under pytest-xdist, the controller builds numba's kernel cache (``plants/__pycache__``) before
-    the workers start, when it is stale or missing, so no two workers compile and write it at once.
+    """Under pytest-xdist, the controller fills numba's kernel caches (``plants/__pycache__`` and the
+    plug-ins') before the workers start, so no two workers compile and write one at once.
 
-    A warm cache is only read (by workers and the CLI subprocesses the tests start): nothing to do.
+    Every signature the tests use is asked for: a warm cache is only read (about 2 s), and whatever
+    is missing (after an edit of a kernel's file, say) is compiled here, once.
     """
     if hasattr(config, "workerinput") or not getattr(config.option, "numprocesses", None):
         return
     from plants import backend
 
-    if backend.refresh_cache():  # stale or never built (the stale kernels are deleted here)
-        _compile_kernels()
+    backend.refresh_cache()  # deletes the kernels compiled from other sources of the inlined files
+    _compile_kernels()
 
 
 def _compile_kernels() -> None:
-    """Compile the kernels: the typed ones on import, the rest by one short closed-loop run and one
-    direct RK4 advance (as the tests of the kernels call it)."""
+    """Compile the kernels: the plug-ins' on import, the engine's helpers for all four constants and log
+    types, the rest by one short closed-loop run and one direct RK4 advance (as the tests call it)."""
     import numpy as np
     from _support import trimmed_plant
 
     import plants
+    from plants import kernels
+
+    for per_run in (False, True):
+        for log_dtype in (np.float64, np.float32):
+            kernels.fused(per_run, log_dtype)
     from bench.scenario import Scenario
     from bench.simulate import simulate
     from controllers.proposed import ProposedController
