@@ -23,30 +23,22 @@ def pytest_configure(config: pytest.Config) -> None:
 
 
 def _compile_kernels() -> None:
-    """Compile the kernels: the plug-ins' on import, the engine's helpers for all four constants and log
-    types, the rest by one short closed-loop run and one direct RK4 advance (as the tests call it)."""
-    import numpy as np
-    from _support import trimmed_plant
+    """Compile (or load) every kernel the tests use, in two processes at once (``_warm_kernels.py``)."""
+    import subprocess
+    import sys
+    from pathlib import Path
 
-    import plants
-    from plants import kernels
+    import _warm_kernels
 
-    for per_run in (False, True):
-        for log_dtype in (np.float64, np.float32):
-            kernels.fused(per_run, log_dtype)
-    from bench.scenario import Scenario
-    from bench.simulate import simulate
-    from controllers.proposed import ProposedController
-    from estimators.differentiator import Differentiator
-    from guidance.proposed import ProposedGuidance
-
-    plant = trimmed_plant(backend="numba")
-    ballast = plants.Ballast(onset=1.0)
-    simulate(plant, ProposedGuidance(), ProposedController(), Differentiator(),
-             Scenario(duration=2.0, final_window=1.0), plants.Sensors(), ballast, seeds=2)
-    x0, delta = plant.trim()
-    plant.kernel()(np.repeat(x0[:, None], 2, axis=1), np.full(2, delta), 0.0, 0.05, 5, plant.p,
-                   ballast.pack(plant.params))
+    other = subprocess.Popen([sys.executable, "-c", "import _warm_kernels; _warm_kernels.sampling_half()"],
+                             cwd=Path(__file__).parent, stderr=subprocess.PIPE, text=True)
+    try:
+        _warm_kernels.integrator_half()
+    finally:
+        _, err = other.communicate()
+    if other.returncode:
+        raise RuntimeError(f"compiling the sampling kernels failed:\n{err[-3000:]}")
+    _warm_kernels.closed_loop()
 
 
 @pytest.fixture

@@ -138,15 +138,13 @@ def test_malformed_file_level(tmp_path, capsys):
         load_claims(write(tmp_path, []))
 
 
-def test_bad_usage_exits_2_without_traceback(tmp_path):
+def test_bad_usage_exits_2_without_traceback(tmp_path, capsys):
     proc = subprocess.run([sys.executable, "-m", "bench.claims", "--nope"], capture_output=True, text=True,
-                          timeout=120)
+                          timeout=120)  # the module's entry point, as a command
     assert proc.returncode == 2 and "Traceback" not in proc.stderr and "--nope" in proc.stderr
-    path = write(tmp_path, [dict(BASE, alpha=2)])
-    proc = subprocess.run([sys.executable, "-m", "bench.claims", str(path)], capture_output=True, text=True,
-                          timeout=120)
-    assert proc.returncode == 2 and "Traceback" not in proc.stderr
-    assert "claim 'cheap': field 'alpha'" in proc.stderr
+    code, _, err = run_cli(capsys, write(tmp_path, [dict(BASE, alpha=2)]))
+    assert code == 2 and "Traceback" not in err
+    assert "claim 'cheap': field 'alpha'" in err
 
 
 def test_an_out_below_a_file_exits_2_before_simulating(tmp_path, capsys):

@@ -9,7 +9,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 import pytest
-from _support import SHORT, cli
+from _support import SHORT, depthbench
 
 import bench
 from bench.registry import CONTROLLERS, GUIDANCE
@@ -58,22 +58,25 @@ def test_bench_run_by_name():
     assert {"controller.integral", "controller.derivative"} <= traj.signals.keys()
 
 
-def matrix_sweep(tmp_path, extra: list[str]) -> pd.DataFrame:
-    cli(["-m", "+experiment=matrix", "seeds=2", *extra, f"results_dir={tmp_path}"], tmp_path)
-    sweep = next((tmp_path / "multirun").iterdir())
-    return pd.read_csv(sweep / "sweep_table.csv")
+def matrix_sweep(tmp_path, extra: list[str], capsys) -> pd.DataFrame:
+    """The matrix sweep, run by the command line in this process (the plug-in found by its entry point)."""
+    depthbench(["-m", "+experiment=matrix", "seeds=2", *extra, f"results_dir={tmp_path}",
+                f"hydra.sweep.dir={tmp_path / 'multirun' / 'matrix'}"], capsys)
+    return pd.read_csv(tmp_path / "multirun" / "matrix" / "sweep_table.csv")
 
 
-def test_it_joins_a_two_seed_matrix_sweep(tmp_path):
+@pytest.mark.usefixtures("restore_logging")
+def test_it_joins_a_two_seed_matrix_sweep(tmp_path, capsys):
     """Fast variant: one guidance law, every matrix controller, a 12 s scenario."""
-    table = matrix_sweep(tmp_path, [*SHORT, "hydra.sweeper.params.guidance=proposed"])
+    table = matrix_sweep(tmp_path, [*SHORT, "hydra.sweeper.params.guidance=proposed"], capsys)
     assert sorted(table.controller) == CONTROLLERS.matrix_names()
     assert "pidf" in set(table.controller) and "replay" not in set(table.controller)
     assert set(table.ok) == {"2/2"}
 
 
 @pytest.mark.slow
-def test_it_joins_the_full_two_seed_matrix(tmp_path):
-    table = matrix_sweep(tmp_path, [])
+@pytest.mark.usefixtures("restore_logging")
+def test_it_joins_the_full_two_seed_matrix(tmp_path, capsys):
+    table = matrix_sweep(tmp_path, [], capsys)
     pairs = set(zip(table.guidance, table.controller))
     assert pairs == {(g, c) for g in GUIDANCE.matrix_names() for c in CONTROLLERS.matrix_names()}

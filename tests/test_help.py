@@ -4,8 +4,6 @@ from __future__ import annotations
 
 import ast
 import re
-import subprocess
-import sys
 from pathlib import Path
 
 import pytest
@@ -43,20 +41,23 @@ def test_help_hides_internal_groups_and_hydras_stock_page(page):
     assert re.search(r"^\s+guidance\s.*alos \| ilos \| los \| proposed", page, flags=re.MULTILINE)
 
 
-def _hydra_page(args: list[str], cwd: Path) -> str:
+def _hydra_page(args: list[str], capsys) -> str:
     """The page Hydra renders (composition, resolvers), bypassing the fast path of ``depthbench``."""
-    code = f"from bench.app import main; main({['--help', *args]!r})"
-    proc = subprocess.run([sys.executable, "-c", code], cwd=cwd, capture_output=True, text=True,
-                          timeout=300)
-    assert proc.returncode == 0, proc.stderr[-3000:]
-    return proc.stdout
+    from bench.app import main
+
+    capsys.readouterr()
+    with pytest.raises(SystemExit) as exit_:
+        main(["--help", *args])
+    assert not exit_.value.code, capsys.readouterr().err[-3000:]
+    return capsys.readouterr().out
 
 
 @pytest.mark.parametrize("args", [[], ["plant=qu_prototype", "gains=tuned", "seeds=3", "log=metrics"]])
-def test_fast_page_is_the_page_hydra_renders(args, tmp_path):
-    fast = cli([*args, "--help"], tmp_path).stdout
+def test_fast_page_is_the_page_hydra_renders(args, tmp_path, monkeypatch, capsys):
+    fast = cli([*args, "--help"], tmp_path).stdout  # the console command's own fast path
     assert fast == fast_page([*args, "--help"]) + "\n"
-    assert fast == _hydra_page(args, tmp_path)
+    monkeypatch.chdir(tmp_path)
+    assert fast == _hydra_page(args, capsys)
 
 
 @pytest.mark.parametrize("args", [["--hydra-help"], ["+experiment=table2", "--help"],
