@@ -40,6 +40,7 @@ installing compiles only what it uses.
 from __future__ import annotations
 
 import math
+import threading
 from typing import Any, NamedTuple
 
 import numba
@@ -308,6 +309,7 @@ class Typed:
         self.py_func, self.make = py_func, make
         self.__doc__, self.__name__ = py_func.__doc__, py_func.__name__
         self._compiled: dict[tuple, numba.core.registry.CPUDispatcher] = {}
+        self._lock = threading.Lock()  # blocks of one batch start in threads: one compiles, the others wait
 
     def typed(self, per_run: bool, log_dtype) -> numba.core.registry.CPUDispatcher:
         """The compiled helper for one vehicle per batch (``per_run=False``) or per run, and the log's dtype.
@@ -315,10 +317,11 @@ class Typed:
         It has the one signature: other argument types raise ``TypeError``.
         """
         key = (bool(per_run), np.dtype(log_dtype))
-        if key not in self._compiled:
-            sig = self.make(_K2 if key[0] else _K1, _ROWS[key[1]])
-            self._compiled[key] = numba.njit([sig], cache=True, nogil=True)(self.py_func)
-        return self._compiled[key]
+        with self._lock:
+            if key not in self._compiled:
+                sig = self.make(_K2 if key[0] else _K1, _ROWS[key[1]])
+                self._compiled[key] = numba.njit([sig], cache=True, nogil=True)(self.py_func)
+            return self._compiled[key]
 
 
 def _typed(make):

@@ -104,6 +104,19 @@ def test_population_run_equals_scalar_runs_bit_for_bit(parts):
     assert {"member_Mqq", "member_variant_Mqq", "member_net_buoyancy"} <= set(table.columns)
 
 
+def test_per_run_vehicles_log_in_float32_as_the_float64_log_rounded(parts):
+    """Per-run vehicles logged in float32 (their own compiled version): the float64 values, rounded."""
+    base = parts["plant"]
+    members = load_population("robustness", size=3).members(base.params)
+    batch = VerticalPlane(base.params, base.dt, vehicles=[m.vehicle for m in members])
+    args = (batch, parts["guidance"], parts["controller"], parts["estimator"], parts["scenario"])
+    kw = dict(sensors=parts["sensors"], disturbance=parts["disturbance"], seeds=[0, 1, 2], log="metrics")
+    f64, f32 = simulate(*args, **kw), simulate(*args, **kw, log_dtype=np.float32)
+    for name in ("z", "theta", "delta_s"):
+        assert f32[name].dtype == np.float32
+        assert np.array_equal(f32[name], f64[name].astype(np.float32), equal_nan=True), name
+
+
 def test_actuator_lag_and_rate_limit():
     """The servo moves lag x the gap, at most rate x h per period (hand-computed first steps)."""
     from plants.actuator import lag_factor, rate_step
