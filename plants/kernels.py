@@ -40,7 +40,6 @@ installing compiles only what it uses.
 from __future__ import annotations
 
 import math
-import threading
 from typing import Any, NamedTuple
 
 import numba
@@ -50,6 +49,7 @@ from numba.extending import overload
 
 from plants import vertical
 from plants.steps import COMMAND_LOG, MEASURE_LOG, PITCH_LOG, PITCH_ROW, StepConstants
+from plants.typed import typed_by
 
 _rhs_sc = numba.njit(cache=True, inline="always")(vertical.rhs_sc)
 _ballast = numba.njit(cache=True, inline="always")(vertical.ballast_mass)
@@ -281,7 +281,7 @@ def rk4_advance(x, delta, t0, h, n_sub, p, d):
 # them (:func:`fused`: a default run compiles one of the four), and then come from numba's
 # on-disk cache like every kernel here.
 
-__all__ = ["COMMAND_LOG", "MEASURE_LOG", "PITCH_LOG", "PITCH_ROW", "Fused", "StepConstants", "Typed",
+__all__ = ["COMMAND_LOG", "MEASURE_LOG", "PITCH_LOG", "PITCH_ROW", "Fused", "StepConstants",
            "advance_checked", "command_advance", "fused", "measure", "pitch_sample", "rk4_advance", "sincos"]
 
 _t = numba.types
@@ -297,36 +297,12 @@ _K2 = numba.typeof(tuple(StepConstants(0.0, 0.0, 0, 0.0, np.zeros(1), 0.0, 0.0, 
 _ROWS = {np.dtype(np.float64): _F8[:, :], np.dtype(np.float32): _t.float32[:, :]}  # the log row, any layout
 
 
-class Typed:
-    """A fused helper whose typed versions are compiled on first request (one per constants and log type).
-
-    ``make(k, row)`` gives the numba signature for the constants type ``k``
-    (one vehicle, or per-run) and the log row type ``row``.  The Python
-    function itself stays callable (uncompiled) as :attr:`py_func`.
-    """
-
-    def __init__(self, py_func, make) -> None:
-        self.py_func, self.make = py_func, make
-        self.__doc__, self.__name__ = py_func.__doc__, py_func.__name__
-        self._compiled: dict[tuple, numba.core.registry.CPUDispatcher] = {}
-        self._lock = threading.Lock()  # blocks of one batch start in threads: one compiles, the others wait
-
-    def typed(self, per_run: bool, log_dtype) -> numba.core.registry.CPUDispatcher:
-        """The compiled helper for one vehicle per batch (``per_run=False``) or per run, and the log's dtype.
-
-        It has the one signature: other argument types raise ``TypeError``.
-        """
-        key = (bool(per_run), np.dtype(log_dtype))
-        with self._lock:
-            if key not in self._compiled:
-                sig = self.make(_K2 if key[0] else _K1, _ROWS[key[1]])
-                self._compiled[key] = numba.njit([sig], cache=True, nogil=True)(self.py_func)
-            return self._compiled[key]
+_CONSTANTS = {False: _K1, True: _K2}
 
 
 def _typed(make):
-    """Decorator: the function as a :class:`Typed` helper with signatures ``make(k, row)``."""
-    return lambda py_func: Typed(py_func, make)
+    """Decorator: the function as a :class:`~plants.typed.Typed` helper with signatures ``make(k, row)``."""
+    return typed_by(make, _CONSTANTS, _ROWS)
 
 
 @_typed(lambda k, row: _t.void(_M, _F8[:, :, ::1], _t.int64, _F8, _F8, _F8, k, _M, row, _S))
