@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import ast
 import re
+import sys
 from pathlib import Path
 
 import pytest
@@ -57,6 +58,7 @@ def test_fast_page_is_the_page_hydra_renders(args, tmp_path, monkeypatch, capsys
     fast = cli([*args, "--help"], tmp_path).stdout  # the console command's own fast path
     assert fast == fast_page([*args, "--help"]) + "\n"
     monkeypatch.chdir(tmp_path)
+    monkeypatch.setattr(sys, "argv", list(sys.argv))  # the command line sets it
     assert fast == _hydra_page(args, capsys)
 
 
