@@ -50,3 +50,33 @@ def test_backend_selection():
     assert backend.fused_steps(rk4_advance_numpy) is None
     with pytest.raises(ValueError, match=r"unknown backend 'gpu'; valid ones are 'auto', 'numba', 'numpy'"):
         backend.rk4_kernel("gpu")
+
+
+def test_a_typed_helper_takes_its_own_signature_only():
+    """``fused(per_run, log_dtype)``: the measurement helper for that kind, hand-checked on two runs at
+    rest; a float32 log row or one-vehicle constants given to another version raise ``TypeError``
+    (the engine's cue to fall back to numpy)."""
+    import numpy as np
+
+    from plants.steps import MEASURE_LOG, StepConstants
+
+    kernels = backend.compiled_kernels()
+    kt = tuple(StepConstants(u=1.5, h=0.05, n_sub=5, delta_max=0.2, rate_step=np.inf, max_pitch=1.0,
+                             max_err=10.0, p=np.zeros(23), d=np.zeros(5), lag=1.0))
+    x = np.zeros((4, 2))
+    x[2] = [3.0, -2.0]  # depths z
+    noise = np.zeros((2, 1, 3))
+    noise[:, 0, 0] = [0.5, 0.0]  # depth noise of run 0
+    out, slots = np.zeros((13, 2)), np.full(len(MEASURE_LOG), -1, dtype=np.int64)
+    slots[0] = 0  # log z in row 0
+    row = np.zeros((1, 2))
+    measure = kernels.fused(False, np.float64).measure
+    measure(x, noise, 0, 0.0, 1.0, 0.25, kt, out, row, slots)
+    assert out[0].tolist() == [1.0, 1.0] and out[2].tolist() == [3.5, -2.0]  # z_ref; z + noise
+    assert out[5].tolist() == [2.5, -3.0] and out[6].tolist() == [2.0, -3.0]  # z_meas - z_ref; z - z_ref
+    assert out[7].tolist() == [-0.25, -0.25]  # z_dot - z_ref_dot, at rest
+    assert row[0].tolist() == [3.0, -2.0]
+    with pytest.raises(TypeError):
+        measure(x, noise, 0, 0.0, 1.0, 0.25, kt, out, row.astype(np.float32), slots)
+    with pytest.raises(TypeError):
+        kernels.fused(True, np.float64).measure(x, noise, 0, 0.0, 1.0, 0.25, kt, out, row, slots)
