@@ -326,6 +326,8 @@ def prepare(
                            in_place=own and len(bounds) == 2)
 
     constants, x0, delta0 = _vehicle_constants(plant, disturbance, scenario, envelope, h, n_sub, len(seeds))
+    if fused is not None:  # compiled (or loaded) here, so a sweep's check compiles before any worker runs
+        fused.fused(np.ndim(constants.p) == 2, log_dtype)
     dvec = constants.d
     t_grid = h * np.arange(n_steps)
     z_ref_all, z_ref_dot_all = scenario.reference(t_grid)
