@@ -207,8 +207,10 @@ def prepare(cfg: DictConfig, objects: Mapping[str, Any] | None = None, seeds: Se
         log_every=log_every, envelope=parts["envelope"], log=log, log_dtype=log_dtype,
         labels={"gains": parts["gains"]},
         on_reset_error=_reset_error, own=not objects and pop is None)  # the job's own parts
-    if pop is not None and simulation.setup.fused is not None:  # batches of one vehicle per run, float64 logs
-        simulation.setup.fused.fused(True, "float64")  # compiled now, as prepare_simulation does
+    if pop is not None:
+        from bench.population import compile_helpers
+
+        compile_helpers(parts["plant"])  # its batches' version, compiled now as prepare_simulation does
     return Job(cfg, parts, simulation, pop, log)
 
 

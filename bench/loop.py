@@ -44,9 +44,9 @@ small cost in generator calls; 256 made the measurement kernel 1.5-3x slower."""
 class Setup:
     """What every block of runs shares (read only).
 
-    ``kernel`` is the plant's RK4 advance, ``fused`` the module of the compiled step
-    helpers (:mod:`plants.kernels`; each block takes the ones typed for its constants
-    and log dtype, :func:`plants.kernels.fused`) or ``None``; ``constants`` the step helpers'
+    ``kernel`` is the plant's RK4 advance, ``fused`` the compiled step helpers typed
+    for the simulation's constants and log dtype (:func:`plants.kernels.fused`) or
+    ``None``; ``constants`` the step helpers'
     :class:`~plants.steps.StepConstants`; ``x0`` and ``delta0`` the trimmed start.
     """
 
@@ -124,8 +124,7 @@ def _loop(setup: Setup, blk: Block) -> None:
     j = -1
 
     twins = NumpySteps(setup.kernel)
-    # the compiled helpers typed for this block's constants (one vehicle or one per run) and log dtype
-    steps = twins if setup.fused is None else setup.fused.fused(np.ndim(k.p) == 2, logs.store.dtype)
+    steps = setup.fused or twins
     measure, pitch_sample = steps.measure, steps.pitch_sample
     command_advance, advance = steps.command_advance, steps.advance_checked
     m_slots, p_slots, c_slots = logs.slots(MEASURE_LOG), logs.slots(PITCH_LOG), logs.slots(COMMAND_LOG)

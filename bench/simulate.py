@@ -319,15 +319,16 @@ def prepare(
     if n_steps < 1:
         raise ValueError(f"scenario duration {scenario.duration} s is shorter than h = {h} s")
     kernel = plant.kernel()
-    fused = fused_steps(kernel)
-    bounds = _block_bounds(len(seeds), fused is not None)
+    kernels = fused_steps(kernel)
+    bounds = _block_bounds(len(seeds), kernels is not None)
     pair = estimator if isinstance(estimator, Sequence) else (estimator, estimator)
     layers = _reset_blocks((*pair, guidance, controller), plant, h, bounds, stacklevel + 1, on_reset_error,
                            in_place=own and len(bounds) == 2)
 
     constants, x0, delta0 = _vehicle_constants(plant, disturbance, scenario, envelope, h, n_sub, len(seeds))
-    if fused is not None:  # compiled (or loaded) here, so a sweep's check compiles before any worker runs
-        fused.fused(np.ndim(constants.p) == 2, log_dtype)
+    # typed for these constants (one vehicle or one per run) and log dtype, compiled (or loaded) here:
+    # a sweep's check compiles them before any worker runs
+    fused = None if kernels is None else kernels.fused(np.ndim(constants.p) == 2, log_dtype)
     dvec = constants.d
     t_grid = h * np.arange(n_steps)
     z_ref_all, z_ref_dot_all = scenario.reference(t_grid)

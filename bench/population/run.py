@@ -28,6 +28,7 @@ from bench.metrics import compute_metrics
 from bench.population.members import Member, Population
 from bench.simulate import simulate
 from bench.trajectory import Trajectory
+from plants.backend import fused_steps
 from plants.disturbances import Ballast
 from plants.plant import TrimError, VerticalPlane, member_trim
 from plants.sensors import Sensors
@@ -97,6 +98,14 @@ def _failure_rows(failed: list[tuple[Member, str, str]], seeds_per_member: int, 
                          "signal": "run", "metric": "status", "unit": "", "value": np.nan, **meta,
                          "verdict": "diverged"})
     return pd.DataFrame(rows)
+
+
+def compile_helpers(plant: VerticalPlane) -> None:
+    """Compile (or load) the engine's step helpers in the version :func:`run_population`'s batches use
+    (one vehicle per run, float64 logs), so that a sweep's check does it before any worker runs."""
+    kernels = fused_steps(plant.kernel())
+    if kernels is not None:
+        kernels.fused(True, np.float64)
 
 
 def run_population(parts: dict[str, Any], population: Population, h: float = 0.05, log_every: int = 1,
