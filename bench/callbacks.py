@@ -127,8 +127,10 @@ class AggregateSweep(Callback):
                 plot_runs(previews, None, sweep_dir / "sweep_figure.png",
                           title=f"sweep {sweep_dir.name}: seed 0 of each job")
         from bench.report import build_report
+        from bench.report.data import load_jobs
 
-        report = build_report(sweep_dir, plots=bool(config.get("report_figures", True)))
+        stored = load_jobs([sweep_dir])  # read once, for the report and the closing note
+        report = build_report(sweep_dir, plots=bool(config.get("report_figures", True)), jobs=stored)
         envelope = (float(config.envelope.max_pitch_deg), float(config.envelope.max_depth_error))
-        print("\n" + closing_note(sweep_dir, "sweep", envelope))
+        print("\n" + closing_note(sweep_dir, "sweep", envelope, jobs=stored))
         print(f"report: {report / 'report.md'}")

@@ -21,12 +21,15 @@ import threading
 import warnings
 from collections.abc import Callable, Iterable, Iterator, Sequence
 from pathlib import Path
-from typing import TypeVar
+from typing import TYPE_CHECKING, TypeVar
 
 import numpy as np
 import pandas as pd
 
 from bench.metrics import CONVERGED_FRACTION, HEADLINE
+
+if TYPE_CHECKING:
+    from bench.report.data import Job
 
 T = TypeVar("T")
 
@@ -151,12 +154,17 @@ def file_lines(folder: Path, kind: str = "run") -> list[str]:
     return lines
 
 
-def closing_note(folder: Path, kind: str, envelope: tuple[float, float] = (80.0, 50.0)) -> str:
-    """The default console output of a finished run (``kind="run"``) or sweep (``"sweep"``)."""
+def closing_note(folder: Path, kind: str, envelope: tuple[float, float] = (80.0, 50.0),
+                 jobs: Sequence[Job] | None = None) -> str:
+    """The default console output of a finished run (``kind="run"``) or sweep (``"sweep"``).
+
+    ``jobs``: the jobs of ``folder`` when the caller has read them already
+    (:func:`bench.report.data.load_jobs`); default: read here.
+    """
     from bench.report.data import load_jobs, results_table
     from bench.report.tables import PAPER_SOURCE, summary
 
-    results, keys = results_table(load_jobs([folder]))
+    results, keys = results_table(list(jobs) if jobs is not None else load_jobs([folder]))
     table = summary(results)
     verdicts = [v for v in results.drop_duplicates(["row", "run"])["verdict"].astype(str)]
     out = [headline_text(table, keys)]

@@ -130,12 +130,21 @@ def test_precomposed_loader_hands_out_each_configuration_once():
     pre.compose(master, ["x=2"])
     assert pre.load_sweep_config(OmegaConf.create({}), ["x=2"]).n == 5  # another master: composed
     pre.compose(master, ["x=3"])
-    copied = pickle.loads(pickle.dumps(pre))  # e.g. sent to a launcher's worker process: holds none
-    assert copied.load_sweep_config(master, ["x=3"]).n == 7 and loader.calls == 6
+    # sent to a launcher's worker process (where the master is another object): carries the two
+    # configurations not handed out, each handed out once there, then composed afresh
+    copied = pickle.loads(pickle.dumps(pre))
+    other = OmegaConf.create({})
+    assert copied.load_sweep_config(other, ["x=3"]).n == 6 and copied.load_sweep_config(other, ["x=2"]).n == 4
+    assert copied.load_sweep_config(other, ["x=3"]).n == 7 and loader.calls == 6  # by its own copy
     assert pre.load_sweep_config(master, ["x=3"]).n == 6 and pre.load_sweep_config(master, ["x=2"]).n == 4
+    assert copied.pending() == 0 and pre.pending() == 0
     pre.compose(master, ["x=4"])
     pre.clear()  # forgets what was not handed out
     assert pre.load_sweep_config(master, ["x=4"]).n == 8
+    pre.compose(master, ["x=5"])  # n=9
+    pre.SHIP_LIMIT = 10  # bytes: more than that is not carried; the worker composes
+    assert pickle.loads(pickle.dumps(pre)).load_sweep_config(other, ["x=5"]).n == 10
+    assert pre.load_sweep_config(master, ["x=5"]).n == 9
 
 
 def test_sweeper_fallback_only_without_the_plugin(monkeypatch, capsys):

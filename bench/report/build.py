@@ -8,7 +8,7 @@ from pathlib import Path
 import pandas as pd
 
 from bench.report import page, tables
-from bench.report.data import FORMATS, REPORT_DIR, keys_of, load_jobs, results_table
+from bench.report.data import FORMATS, REPORT_DIR, Job, keys_of, load_jobs, results_table
 from bench.report.html import write_html
 from bench.results import write_table, write_text
 
@@ -26,7 +26,7 @@ def _render(table: pd.DataFrame, keys: list[str], caption: str) -> dict[str, str
 
 def build_report(folder: str | Path | Sequence[str | Path], out: str | Path | None = None,
                  plots: bool = True, command: str | None = None,
-                 formats: Sequence[str] = FORMATS) -> Path:
+                 formats: Sequence[str] = FORMATS, jobs: Sequence[Job] | None = None) -> Path:
     """Write the report of one results folder (or several, combined) and return its folder.
 
     Parameters
@@ -42,6 +42,9 @@ def build_report(folder: str | Path | Sequence[str | Path], out: str | Path | No
         Figure formats (default PNG and PDF).
     command : str, optional
         What produced the results, for the page (default: the ``depthbench-report`` call).
+    jobs : sequence of Job, optional
+        The jobs of ``folder`` already read (:func:`bench.report.data.load_jobs`), so that a
+        caller that has them does not read them again; default: read here.
 
     Raises
     ------
@@ -50,7 +53,7 @@ def build_report(folder: str | Path | Sequence[str | Path], out: str | Path | No
     """
     folders = [Path(folder)] if isinstance(folder, str | Path) else [Path(f) for f in folder]
     out = Path(out) if out is not None else folders[0] / REPORT_DIR
-    jobs = load_jobs(folders)
+    jobs = list(jobs) if jobs is not None else load_jobs(folders)
     results, keys = results_table(jobs)
     write_table(results, out / "results", csv=False)
     title = ", ".join(f.name for f in folders)

@@ -22,6 +22,7 @@ import pandas as pd
 import yaml
 
 from bench.jobstore import MARKER, is_published, job_order
+from bench.yamldata import load_data
 
 METHOD_KEYS = ("guidance", "controller")
 """Row columns every report has."""
@@ -64,7 +65,7 @@ class Job:
 
 
 def _read_yaml(path: Path) -> Any:
-    return yaml.safe_load(path.read_text()) if path.exists() else None
+    return load_data(path.read_text()) if path.exists() else None
 
 
 def _read_json(path: Path) -> dict[str, Any]:
@@ -178,7 +179,7 @@ def row_keys(jobs: Sequence[Job]) -> list[str]:
 
 def load_paper_values() -> dict[str, Any]:
     """The values the paper reports (``bench/report/paper_values.yaml``)."""
-    return yaml.safe_load(resources.files("bench.report").joinpath("paper_values.yaml").read_text())
+    return load_data(resources.files("bench.report").joinpath("paper_values.yaml").read_text())
 
 
 def paper_match(job: Job, paper: dict[str, Any]) -> str:

@@ -5,7 +5,7 @@ point with the least tracking objective ``f1`` among those whose effort
 objective ``f2`` is at most the level ``L``; when no point is that calm, the
 least-effort point, with ``level_met: False``.  It reads the tuning
 objectives only, never the evaluation.  Fronts are data, read with a
-safe loader (:data:`SAFE_LOADER`).
+safe loader (:func:`bench.yamldata.load_data`).
 """
 
 from __future__ import annotations
@@ -13,16 +13,11 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-import yaml
-
 import conf
+from bench.yamldata import load_data
 
 FRONTS_DIR = Path(conf.__file__).parent / "gains" / "fronts"
 """Where the fronts live, one folder per plant."""
-
-SAFE_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
-"""libyaml's safe loader where PyYAML was built with it (8x faster on the fronts, same data), else
-PyYAML's: both build plain data only (``yaml.safe_load`` semantics)."""
 
 DEFAULT_EFFORT = 3.0
 """Effort level of ``gains=tuned`` (mean elevator slew rate on the tuning set, deg/s)."""
@@ -43,7 +38,7 @@ def load_front(path: Path) -> dict[str, Any]:
     if not Path(path).is_file():
         raise FileNotFoundError(f"no tracking-effort front {path} (compute it with depthbench-tune --fronts, "
                                 "docs/tuning.md)")
-    data = yaml.load(Path(path).read_text(encoding="utf-8"), Loader=SAFE_LOADER)
+    data = load_data(Path(path).read_text(encoding="utf-8"))
     if not isinstance(data, dict) or not {"points", "paper", "provenance"} <= data.keys():
         raise ValueError(f"front {path} must hold the keys 'points', 'paper' and 'provenance'")
     return data

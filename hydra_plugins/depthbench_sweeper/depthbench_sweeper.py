@@ -29,6 +29,7 @@ from __future__ import annotations
 import contextlib
 import json
 import logging
+import pickle
 import shutil
 import sys
 import threading
@@ -54,12 +55,24 @@ class PrecomposedConfigLoader(ConfigLoader):
     configuration and overrides returns that object (it is not composed
     again, and not shared: a second request composes afresh).  Everything
     else is delegated to the wrapped loader.
+
+    A launcher that runs jobs in other processes (joblib) pickles the loader
+    with each job: the copy carries the configurations not handed out yet,
+    pickled once, up to :attr:`SHIP_LIMIT` bytes in all, and a worker takes
+    its job's from there instead of composing it again (a larger batch is
+    composed in the workers, as Hydra does).
     """
+
+    SHIP_LIMIT = 4 * 2**20
+    """Bytes of pickled configurations a pickled loader carries at most (each job's copy carries
+    them all: 4 MiB is about 150 depthbench configurations of 28 kB)."""
 
     def __init__(self, loader: ConfigLoader) -> None:
         self.loader = loader
         self._master: DictConfig | None = None
         self._ready: dict[tuple[str, ...], list[DictConfig]] = {}
+        self._shipped: dict[tuple[str, ...], list[bytes]] = {}  # in a pickled copy: what it carries
+        self._blobs: dict[tuple[str, ...], list[bytes]] | None = None  # _ready pickled, until it changes
 
     def compose(self, master_config: DictConfig, overrides: Sequence[str]) -> DictConfig:
         """Compose one job's configuration (raising as Hydra does) and keep it for the launcher."""
@@ -68,11 +81,13 @@ class PrecomposedConfigLoader(ConfigLoader):
             self._ready.clear()
             self._master = master_config
         self._ready.setdefault(tuple(overrides), []).append(cfg)
+        self._blobs = None
         return cfg
 
     def clear(self) -> None:
         """Forget the configurations not handed out yet."""
         self._ready.clear()
+        self._blobs = None
 
     def pending(self) -> int:
         """How many composed configurations wait for the launcher."""
@@ -82,10 +97,14 @@ class PrecomposedConfigLoader(ConfigLoader):
         key = tuple(sweep_overrides)
         ready = self._ready.get(key)
         if ready and master_config is self._master:
+            self._blobs = None
             cfg = ready.pop(0)
             if not ready:
                 del self._ready[key]
             return cfg
+        shipped = self._shipped.get(key)
+        if shipped:  # a worker's copy: composed by the sweep that pickled it, for this master config
+            return pickle.loads(shipped.pop(0))
         return self.loader.load_sweep_config(master_config=master_config, sweep_overrides=sweep_overrides)
 
     # the rest of the interface: delegated
@@ -113,8 +132,13 @@ class PrecomposedConfigLoader(ConfigLoader):
         return self.loader.compute_defaults_list(config_name, overrides, run_mode)
 
     def __getstate__(self) -> dict[str, Any]:
-        # a launcher that runs jobs in other processes pickles its context: there, compose afresh
-        return {"loader": self.loader, "_master": None, "_ready": {}}
+        # a launcher that runs jobs in other processes pickles its context (once per job)
+        if self._blobs is None:
+            self._blobs = {k: [pickle.dumps(c) for c in v] for k, v in self._ready.items()}
+            if sum(len(b) for v in self._blobs.values() for b in v) > self.SHIP_LIMIT:
+                self._blobs = {}  # too many to carry with every job: the workers compose them
+        return {"loader": self.loader, "_master": None, "_ready": {}, "_shipped": self._blobs,
+                "_blobs": {}}
 
     def __setstate__(self, state: dict[str, Any]) -> None:
         self.__dict__.update(state)
