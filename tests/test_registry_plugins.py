@@ -243,7 +243,8 @@ def test_the_matrix_lists_come_from_the_registries():
     assert params.controller == ",".join(CONTROLLERS.matrix_names())
 
 
-@pytest.mark.parametrize("sweeper", ["depthbench", "basic"])
+@pytest.mark.parametrize("sweeper", [  # slow: Hydra's basic sweeper (the fallback) composes every job twice
+    "depthbench", pytest.param("basic", marks=pytest.mark.slow)])
 @pytest.mark.usefixtures("restore_logging")
 def test_a_matrix_sweep_runs_every_registered_controller(tmp_path, sweeper):
     """With depthbench's sweeper and with Hydra's basic one (the lists are resolved before either runs)."""

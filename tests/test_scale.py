@@ -149,7 +149,8 @@ def test_collect_reads_only_finished_jobs_of_this_sweep(tmp_path):
 # --------------------------------------------------------------------------------------
 @pytest.mark.usefixtures("restore_logging")
 def test_force_recomputes_finished_jobs(tmp_path, capsys):
-    """(Skipping finished jobs is shown by the kill-and-resume test below.)"""
+    """(Skipping finished jobs when the same sweep runs again: the kill-and-resume test of
+    tests/test_faults.py; the SIGKILL one below is in the slow tier.)"""
     folder = tmp_path / "sweep"
     args = ["-m", "controller=pd,pid", "seeds=1", "verbose=1", *SHORT, f"hydra.sweep.dir={folder}"]
     first = depthbench(args, capsys)
@@ -157,8 +158,6 @@ def test_force_recomputes_finished_jobs(tmp_path, capsys):
     markers = {j: (folder / j / MARKER).read_text() for j in ("0", "1")}
     jobs = [pd.read_parquet(folder / j / "metrics.parquet") for j in ("0", "1")]
     pd.testing.assert_frame_equal(sweep_metrics(folder), pd.concat(jobs, ignore_index=True))
-    cached = depthbench(args, capsys)
-    assert cached.count("cached result in") == 2
     forced = depthbench([*args, "force=true"], capsys)
     assert "cached result in" not in forced and forced.count("\nresults written to") == 2
     assert {j: (folder / j / MARKER).read_text() for j in ("0", "1")} != markers

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import pandas as pd
 import pytest
-from _support import SHORT, cli
+from _support import SHORT, cli, depthbench
 from hydra._internal.config_loader_impl import ConfigLoaderImpl
 from hydra.core.hydra_config import HydraConfig
 from hydra.errors import ConfigCompositionException
@@ -161,9 +161,11 @@ def test_sweeper_fallback_only_without_the_plugin(monkeypatch, capsys):
     assert sweeper_fallback(["-m", "hydra/sweeper=basic"]) == []
 
 
-def test_cli_sweep_runs_every_job_with_its_label(tmp_path):
-    proc = cli(["-m", "controller=pd,pid", "seeds=1", *SHORT, f"results_dir={tmp_path}"], tmp_path)
-    assert "verdicts (per seed):" in proc.stdout and "sweep_table.csv, sweep_table.parquet" in proc.stdout
+@pytest.mark.usefixtures("restore_logging")
+def test_a_sweep_runs_every_job_with_its_label(tmp_path, capsys):
+    """In this process (the sweep as a command: tests/test_faults.py, killed and resumed)."""
+    out = depthbench(["-m", "controller=pd,pid", "seeds=1", *SHORT, f"results_dir={tmp_path}"], capsys)
+    assert "verdicts (per seed):" in out and "sweep_table.csv, sweep_table.parquet" in out
     sweep = next((tmp_path / "multirun").iterdir())
     table = pd.read_csv(sweep / "sweep_table.csv")
     labels = [f"controller={c},disturbance=none,scenario.duration=12,scenario.final_window=6"
