@@ -6,7 +6,8 @@ anything runs), and again when the launcher runs the job.  Composition costs
 about 0.1 s per depthbench job, as much as simulating 10 seeds of the 120 s
 scenario.  :class:`DepthbenchSweeper` keeps the validation up front, with the
 same errors, and hands the configurations it composed to the launcher instead
-of composing them again.  Everything else (the cartesian product of the sweep,
+of composing them again (a launcher's worker processes get them with each job:
+:class:`PrecomposedConfigLoader`).  Everything else (the cartesian product of the sweep,
 ``params``, ``max_batch_size``, the configured launcher) is the basic
 sweeper's.  Its configuration is ``conf/hydra/sweeper/depthbench.yaml``,
 selected in ``conf/config.yaml``.
