@@ -16,7 +16,7 @@ import yaml
 
 import bench
 from bench.claims import claims_table, cli, load_claims, stored_table
-from bench.claims.run import gains_available
+from bench.claims.configs import gains_available
 from bench.claims.schema import FLAG, METRICS, TIME, VALUE, VERDICT, ClaimsFileError
 
 QU2025 = cli.DEFAULT_FILE
@@ -310,7 +310,7 @@ def test_member_means_over_seeds_and_population_ids(tmp_path):
 
 def test_a_gain_set_at_an_effort_level(tmp_path):
     """``tuned@L`` is ``gains=tuned tuned_effort=L``; anything else after ``@`` is a file error."""
-    from bench.claims.run import arm_overrides
+    from bench.claims.configs import arm_overrides
 
     claim = dict(BASE, gains=["tuned@10", "tuned@2.5"], expected="pending")
     (spec,) = load_claims(write(tmp_path, [claim])).claims

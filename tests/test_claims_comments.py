@@ -9,7 +9,7 @@ from omegaconf import OmegaConf
 
 from bench.api import compose_config
 from bench.claims import comments
-from bench.claims.run import arm_overrides, compose_split
+from bench.claims.configs import arm_overrides, compose_split
 from bench.claims.schema import DEFAULT_FILE, load_claims
 
 FILE = """\

@@ -25,7 +25,8 @@ from bench.simulate import usable_cores
 
 
 def prefetch(needed: Sequence[tuple[Hashable, tuple]], run: Callable[..., pd.DataFrame],
-             jobs: int | None = None) -> dict[Hashable, pd.DataFrame]:
+             jobs: int | None = None,
+             extra: Callable[[tuple], tuple] | None = None) -> dict[Hashable, pd.DataFrame]:
     """``{key: run(*args)}`` for every ``(key, args)`` of ``needed``, computed in ``jobs`` processes.
 
     Parameters
@@ -39,6 +40,11 @@ def prefetch(needed: Sequence[tuple[Hashable, tuple]], run: Callable[..., pd.Dat
         :func:`bench.simulate.usable_cores`); with ``jobs == 1`` or fewer than
         two configurations nothing is computed here (the caller runs them in its
         own process).
+    extra
+        Further arguments of ``run`` computed in this process from ``args``, each just before its
+        configuration is handed to a worker (``run(*args, *extra(args))``): work every worker
+        would otherwise repeat for itself, such as composing a configuration whose parts others
+        share.
 
     Returns
     -------
@@ -54,7 +60,7 @@ def prefetch(needed: Sequence[tuple[Hashable, tuple]], run: Callable[..., pd.Dat
     context = multiprocessing.get_context("spawn")
     with (ProcessPoolExecutor(min(jobs, len(needed)), mp_context=context, initializer=quiet_warnings) as pool,
           progress(len(needed), "configurations", unit="config") as bar):
-        futures = {pool.submit(run, *args): key for key, args in needed}
+        futures = {pool.submit(run, *args, *(extra(args) if extra else ())): key for key, args in needed}
         for future in as_completed(futures):
             if future.exception() is None:
                 tables[futures[future]] = future.result()

@@ -20,7 +20,6 @@ each member first (:func:`member_values`), and the tests run on the members.
 from __future__ import annotations
 
 import contextlib
-import copy
 import functools
 import hashlib
 import math
@@ -32,35 +31,25 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 from matplotlib.figure import Figure
-from omegaconf import DictConfig, OmegaConf, open_dict
+from omegaconf import DictConfig, OmegaConf
 
-from bench.api import Job, compose_config, execute, prepare
+from bench.api import execute
 from bench.claims import stats
+from bench.claims.configs import Unavailable, arm_overrides, checked_job, compose_split, composed_for_worker
 from bench.claims.parallel import prefetch
 from bench.claims.schema import (
     FLAG,
     TIME,
     VERDICT,
-    Arm,
     Claim,
     ClaimsFile,
     ClaimsFileError,
-    Entry,
-    effort_level,
     load_claims,
 )
 from bench.config_check import ConfigError
 from bench.console import progress
-from bench.gains import MissingGainSet
 from bench.jobstore import SOURCE_PACKAGES
 from bench.results import atomic_write, write_table
-
-
-@functools.cache
-def gains_available() -> bool:
-    """Whether this checkout has gain sets (a top-level ``gains`` key in ``conf/config.yaml``)."""
-    return "gains" in compose_config()
-
 
 NOT_SIMULATION = ("bench/claims", "conf/claims", "conf/suite")
 """Source folders a stored run does not depend on: the claims code, claims files and suites
@@ -83,55 +72,6 @@ def simulation_hash() -> str:
     return digest.hexdigest()
 
 
-class Unavailable(Exception):
-    """An experiment that cannot run here (e.g. a gain set that is not available)."""
-
-
-ENTRY_GROUPS = ("scenario", "disturbance")
-"""The config groups a claim's scenario entry sets (:func:`compose_split` composes them apart)."""
-
-
-def _is_entry(override: str) -> bool:
-    return override.split("=", 1)[0].lstrip("+~").split(".")[0] in ENTRY_GROUPS
-
-
-def compose_split(overrides: list[str]) -> DictConfig:
-    """:func:`bench.api.compose_config` of ``overrides``, composed as two cached halves.
-
-    The method half (plant, methods, sensors, gains, parameters) and the entry
-    half (``scenario``, ``disturbance`` and their keys) are composed apart
-    (each kept by ``compose_config``) and the entry's two groups replace the
-    method half's: a claim's methods x entries then cost one Hydra composition
-    per method and one per entry instead of one per pair.  The result equals
-    the whole composition (``tests/test_claims.py`` compares them on the
-    ledger's configurations); a gain set never depends on the scenario.
-    """
-    entry = [o for o in overrides if _is_entry(o)]
-    method = [o for o in overrides if not _is_entry(o)]
-    if not entry or not method:
-        return compose_config(overrides)
-    cfg, groups = compose_config(method), compose_config(entry)
-    with open_dict(cfg):
-        for group in ENTRY_GROUPS:
-            cfg[group] = copy.deepcopy(groups[group])
-    return cfg
-
-
-def arm_overrides(claim: Claim, plant: str, gains: str, arm: Arm, entry: Entry) -> list[str]:
-    """The Hydra overrides of one configuration of a claim (``tuned@L``: ``gains=tuned tuned_effort=L``)."""
-    out = [f"plant={plant}", *arm.overrides(), f"scenario={entry.scenario}",
-           f"disturbance={entry.disturbance}", f"sensors={claim.sensors}", *entry.overrides]
-    level = effort_level(gains)
-    if gains_available():
-        out.append(f"gains={gains.partition('@')[0]}")
-        if level is not None:
-            out.append(f"tuned_effort={level:g}")
-    elif gains != "paper":
-        raise Unavailable(f"gain set {gains!r} is not available in this checkout "
-                          "(conf/config.yaml has no 'gains' key; see the tuning work)")
-    return [*out, *claim.overrides]
-
-
 def run_config(overrides: list[str], seeds: int, cache: Path | None,
                memo: dict | None = None) -> pd.DataFrame:
     """The tidy metrics table of one configuration over seeds ``0..seeds-1``, with its ``horizon``.
@@ -147,9 +87,10 @@ def run_config(overrides: list[str], seeds: int, cache: Path | None,
     return table
 
 
-def _run_config(overrides: list[str], seeds: int, cache: Path | None) -> pd.DataFrame:
+def _run_config(overrides: list[str], seeds: int, cache: Path | None,
+                composed: DictConfig | None = None) -> pd.DataFrame:
     try:
-        cfg, job = checked_job(overrides, seeds)
+        cfg, job = checked_job(overrides, seeds, composed)
     except ConfigError as exc:  # a refused configuration is a file error (exit 2), not a skip
         raise ClaimsFileError(f"refused configuration {' '.join(overrides)}: {exc}") from None
     text = OmegaConf.to_yaml(cfg, resolve=True)
@@ -432,31 +373,6 @@ def check_configurations(path: Path, claim: Claim, field_name: str) -> None:
                                   f"[{arm.label} on {plant}/{gains}]") from None
 
 
-def checked_job(overrides: list[str], seeds: int) -> tuple[DictConfig, Job]:
-    """Compose ``overrides`` and check and build them as the command line does: the config and its job.
-
-    The config pipeline's :func:`bench.api.prepare` (top-level keys, the
-    ``_target_`` allowlist, the gain set, every group's constructor, the
-    parts together, each plug-in reset once) for ``seeds`` runs logging
-    ``metrics``.  A configuration that does not compose or a missing tuned
-    set is :class:`Unavailable` (a skip with its reason); any other refusal
-    is a :class:`~bench.config_check.ConfigError`.
-    """
-    try:
-        cfg = compose_split(overrides)
-    except MissingGainSet as exc:
-        raise Unavailable(str(exc)) from None
-    except Exception as exc:  # Hydra/OmegaConf raise many types; the message says what is missing
-        raise Unavailable(f"cannot compose {' '.join(overrides)}: {str(exc).splitlines()[0]}") from None
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", UserWarning)  # trim and td < tc < tf notes: the claims are the point
-        try:
-            job = prepare(cfg, seeds=range(seeds), log="metrics")
-        except MissingGainSet as exc:
-            raise Unavailable(str(exc)) from None
-    return cfg, job
-
-
 def needed_configs(todo: list[tuple[Claim, str, str]], seeds: int, out: Path | None) -> list[tuple]:
     """The distinct configurations of ``todo``'s cases, as ``(memo key, _run_config arguments)``."""
     cache = out / "cache" if out is not None else None
@@ -488,7 +404,7 @@ def check_file(path: str | Path, fast: bool = False, out: Path | None = None,
         raise ClaimsFileError(f"{path}: no claim to check" + (" in the fast tier (mark some 'fast: true')"
                                                                if fast else ""))
     results: list[CaseResult] = []
-    memo: dict = prefetch(needed_configs(todo, seeds, out), _run_config, jobs)
+    memo: dict = prefetch(needed_configs(todo, seeds, out), _run_config, jobs, extra=composed_for_worker)
     with progress(len(todo), "claims", unit="case") as bar:
         for claim, plant, gains in todo:
             if bar.disable and log is not None:
