@@ -15,6 +15,7 @@ import yaml
 from bench.report.data import Job
 from bench.report.linear import linear_section
 from bench.targets import instantiate_allowed
+from bench.yamldata import load_data
 
 SETUP_GROUPS = ("plant", "scenario", "disturbance", "sensors")
 METHOD_GROUPS = ("guidance", "controller", "estimator")
@@ -57,7 +58,7 @@ def tuned_provenance(job: Job) -> str:
         text = path.read_text()
     except OSError:
         return f"{path.relative_to(TUNED_DIR.parents[2])} is not in this install"
-    value = (yaml.safe_load(text) or {}).get("provenance", "")
+    value = (load_data(text) or {}).get("provenance", "")
     return value if isinstance(value, str) else yaml.safe_dump(value, sort_keys=False).strip()
 
 
