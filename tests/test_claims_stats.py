@@ -25,8 +25,15 @@ def case(cells, alpha=0.05):
 
 def test_holm_by_hand_and_against_statsmodels():
     np.testing.assert_allclose(stats.holm([0.01, 0.04, 0.03]), [0.03, 0.06, 0.06])
-    p = np.random.default_rng(1).uniform(0, 0.2, 12)
-    np.testing.assert_allclose(stats.holm(p), multipletests(p, method="holm")[1])
+    np.testing.assert_allclose(stats.holm([0.04, 0.01]), [0.04, 0.02])  # the order given is kept
+    np.testing.assert_allclose(stats.holm([0.01, 0.02, 0.011]), [0.03, 0.03, 0.03])  # the running maximum
+    np.testing.assert_allclose(stats.holm([0.02, 0.5, 0.02]), [0.06, 0.5, 0.06])  # ties
+    np.testing.assert_allclose(stats.holm([0.6, 0.7]), [1.0, 1.0])  # capped at 1 (1.2 and 0.7)
+    np.testing.assert_allclose(stats.holm([0.2]), [0.2])
+    rng = np.random.default_rng(1)
+    for size in (2, 3, 12, 40):
+        p = rng.uniform(0, 0.3, size)
+        np.testing.assert_allclose(stats.holm(p), multipletests(p, method="holm")[1], rtol=0, atol=1e-15)
     assert stats.holm([]).size == 0
 
 

@@ -1,6 +1,7 @@
 """The statistics of a claim: tests on population members, Friedman rankings, Holm per claim.
 
-All tests and intervals come from scipy.stats, scikit-posthocs and statsmodels.
+All tests and intervals come from scipy.stats and scikit-posthocs; Holm's adjustment is
+:func:`holm` (checked against statsmodels).
 The unit of replication is the population member (``docs/claims.md``, "Rules
 fixed before the rerun"): every function here receives **member values**
 (each member's mean over its seeds), never single runs.
@@ -68,12 +69,20 @@ class Cell:
 
 
 def holm(pvalues: list[float]) -> np.ndarray:
-    """Holm step-down adjusted p-values (statsmodels ``multipletests(method="holm")``)."""
-    if len(pvalues) == 0:
-        return np.array([])
-    from statsmodels.stats.multitest import multipletests  # 2.7 s to import: only when judging
+    """Holm step-down adjusted p-values, in the order given.
 
-    return multipletests(np.asarray(pvalues, float), method="holm")[1]
+    With the ``m`` p-values sorted ascending, the ``k``-th smallest (from 0)
+    is multiplied by ``m - k``; the running maximum of these products, capped
+    at 1, is its adjusted value (Holm 1979).  Equal to statsmodels'
+    ``multipletests(method="holm")[1]`` (``tests/test_claims_stats.py``),
+    which is not called here: it runs a full garbage collection on every
+    call (about 0.15 s in a process that holds many configurations).
+    """
+    p = np.asarray(pvalues, float)
+    order = np.argsort(p, kind="stable")
+    adjusted = np.empty_like(p)
+    adjusted[order] = np.minimum(np.maximum.accumulate(p[order] * np.arange(p.size, 0, -1)), 1.0)
+    return adjusted
 
 
 def verdict(p: dict[str, float], alpha: float) -> str:
