@@ -92,23 +92,102 @@ def compose_config(overrides: Sequence[str] = ()) -> DictConfig:
     A registered plug-in without a config file composes from its
     constructor's defaults (:func:`bench.plugin_configs.store_plugin_configs`).
     The gain set ``gains`` selects is merged in (:func:`bench.gains.apply_gain_set`);
-    parameters set explicitly in ``overrides`` keep their values.  Outside
-    an initialised Hydra, a composition is kept per override list and config
-    files' modification times, and a copy of it is returned (composing
-    costs about as much as simulating one seed; plug-in packages' config
-    folders are read when first composed).
+    parameters set explicitly in ``overrides`` keep their values.
+
+    Outside an initialised Hydra, the config groups an override list chooses
+    are composed once per process (kept with the config files' modification
+    times; plug-in packages' config folders are read when first composed),
+    and its value overrides (``key=value``, ``+key=value``, ``~key``, ...)
+    are applied to a copy by Hydra's own override step
+    (:func:`_with_value_overrides`), which is what Hydra does after
+    composing the groups.  A list that this cannot take (a ``hydra`` or
+    sweep override), or whose value overrides fail, is composed whole by
+    Hydra, so an error is always Hydra's own.  ``tests/test_compose_cache.py``
+    compares both ways.
     """
     overrides = list(overrides)
     store_plugin_configs()  # a registered plug-in without a config file composes from its constructor
     if GlobalHydra.instance().is_initialized():
         cfg = compose(config_name="config", overrides=overrides)
     else:
-        key = (tuple(overrides), _conf_fingerprint(), stored_state())
-        if key not in _composed:
-            with initialize_config_module(config_module="conf", version_base="1.3"):
-                _composed[key] = compose(config_name="config", overrides=overrides)
-        cfg = _composed[key].copy()
+        state = (_conf_fingerprint(), stored_state())
+        split = _split_overrides(overrides, state)
+        cfg = None
+        if split is not None and split[1]:
+            cfg = _with_value_overrides(*split, state)
+        if cfg is None:
+            cfg = _composed_copy(overrides, state)
     return apply_gain_set(cfg, overrides)
+
+
+def _composed_copy(overrides: list[str], state: tuple) -> DictConfig:
+    """A copy of Hydra's composition of ``overrides``, composed once per ``state``."""
+    key = (tuple(overrides), state)
+    if key not in _composed:
+        with initialize_config_module(config_module="conf", version_base="1.3"):
+            _composed[key] = compose(config_name="config", overrides=overrides)
+    return _composed[key].copy()
+
+
+def _split_overrides(overrides: list[str], state: tuple) -> tuple[list[str], list] | None:
+    """``overrides`` as (config-group choices, parsed value overrides), as Hydra tells them apart.
+
+    Hydra takes an override for a group choice when its key names a config
+    group and its value is not a dict; everything else is applied to the
+    composed config.  ``None`` for a list with a sweep or ``hydra`` override,
+    or one that does not parse (Hydra composes those whole, and reports).
+    """
+    from hydra.core.override_parser.overrides_parser import OverridesParser
+
+    try:
+        parsed = OverridesParser.create().parse_overrides(overrides=overrides)
+    except Exception:  # Hydra's whole composition raises its own error for it
+        return None
+    groups = _config_groups(state)
+    choices, values = [], []
+    for override in parsed:
+        if override.is_sweep_override() or override.is_hydra_override():
+            return None
+        if override.key_or_group in groups and not isinstance(override.value(), dict):
+            choices.append(override.input_line)
+        else:
+            values.append(override)
+    return choices, values
+
+
+_groups: dict[tuple, frozenset[str]] = {}
+
+
+def _config_groups(state: tuple) -> frozenset[str]:
+    """Every config group's path (``plant``, ``hydra/launcher``, ...) that composition sees."""
+    if state not in _groups:
+        with initialize_config_module(config_module="conf", version_base="1.3"):
+            loader = GlobalHydra.instance().config_loader()
+            found, stack = set(), [""]
+            while stack:
+                parent = stack.pop()
+                for name in loader.list_groups(parent):
+                    path = f"{parent}/{name}" if parent else name
+                    found.add(path)
+                    stack.append(path)
+        _groups[state] = frozenset(found)
+    return _groups[state]
+
+
+def _with_value_overrides(choices: list[str], values: list, state: tuple) -> DictConfig | None:
+    """The composition of ``choices`` (kept) with the parsed ``values`` applied by Hydra's own step.
+
+    ``None`` when either fails: the caller composes the whole list, so that
+    the error a user sees is the one Hydra gives for it.
+    """
+    from hydra._internal.config_loader_impl import ConfigLoaderImpl
+
+    try:
+        cfg = _composed_copy(choices, state)
+        ConfigLoaderImpl._apply_overrides_to_config(values, cfg)
+    except Exception:  # Hydra/OmegaConf raise many types; the whole composition raises Hydra's own
+        return None
+    return cfg
 
 
 def _task_overrides(cfg: DictConfig) -> list[str]:
