@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import pytest
-from _support import SHORT, cli
+from _support import SHORT, cli, depthbench
 from hydra import compose, initialize_config_module
 from hydra.utils import instantiate
 
@@ -64,10 +64,13 @@ def test_run_api_names_classes_and_instances():
         bench.run(guidance="nope")
 
 
-def test_cli_single_run_writes_results(tmp_path):
-    proc = cli(["seeds=2", *SHORT, "plot=true", "save_trajectory=true", f"results_dir={tmp_path}"],
-               tmp_path)
-    assert "depth" in proc.stdout and "AAE" in proc.stdout and "IACI" in proc.stdout
+@pytest.mark.usefixtures("restore_logging")
+@pytest.mark.filterwarnings("ignore::UserWarning")  # the trim note of REMUS 100
+def test_cli_single_run_writes_results(tmp_path, capsys):
+    """In this process; the command as a process: tests/test_one_path.py."""
+    out = depthbench(["seeds=2", *SHORT, "plot=true", "save_trajectory=true", f"results_dir={tmp_path}"],
+                     capsys)
+    assert "depth" in out and "AAE" in out and "IACI" in out
     run_dir = next((tmp_path / "runs").iterdir())
     for name in ("metrics.parquet", "metrics.csv", "summary.csv", "config_resolved.yaml",
                  "versions.json", "figure.png", "trajectory.parquet"):
@@ -110,11 +113,15 @@ def test_cli_sweep_combined_table_and_failed_job(tmp_path, capsys):
     assert read_marker(folder / "1")["status"] == "error"
 
 
-def test_cli_unknown_option_lists_valid_ones(tmp_path):
-    proc = cli(["guidance=nope", f"results_dir={tmp_path}"], tmp_path, check=False)
-    assert proc.returncode == 2
-    assert proc.stderr.strip() == ("depthbench: error: guidance=nope: no such option in config group "
-                                   "'guidance'; valid ones are ['alos', 'ilos', 'los', 'proposed']")
+def test_cli_unknown_option_lists_valid_ones(tmp_path, capsys):
+    from bench.app import main
+
+    with pytest.raises(SystemExit) as exit_:
+        main(["guidance=nope", f"results_dir={tmp_path}"])
+    assert exit_.value.code == 2
+    assert capsys.readouterr().err.strip() == (
+        "depthbench: error: guidance=nope: no such option in config group "
+        "'guidance'; valid ones are ['alos', 'ilos', 'los', 'proposed']")
     assert not (tmp_path / "runs").exists()
 
 

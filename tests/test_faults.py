@@ -114,6 +114,15 @@ def wait_for(path: Path, proc: subprocess.Popen, timeout: float = 240) -> None:
         time.sleep(0.1)
 
 
+def refused(args: list[str], capsys) -> tuple[int, str]:
+    """Run the command line in this process; its exit code and what it printed on stderr."""
+    from bench.app import main
+
+    with pytest.raises(SystemExit) as info:
+        main(args)
+    return info.value.code, capsys.readouterr().err
+
+
 def error_lines(stderr: str) -> list[str]:
     return [line for line in stderr.splitlines() if line.startswith("depthbench:")]
 
@@ -123,16 +132,19 @@ def published(folder: Path) -> dict[str, str]:
     return {p.parent.name: json.loads(p.read_text())["status"] for p in sorted(folder.glob(f"*/{MARKER}"))}
 
 
-def test_a_killed_sweep_resumes_with_nothing_half_published(tmp_path):
+@pytest.mark.usefixtures("restore_logging")
+@pytest.mark.filterwarnings("ignore::UserWarning")  # the trim note of REMUS 100
+def test_a_killed_sweep_resumes_with_nothing_half_published(tmp_path, capsys):
+    """The sweep killed is the real command; the resume runs in this process."""
     folder = tmp_path / "sweep"
     proc = start(sweep_args(folder), tmp_path)
     wait_for(folder / "0" / MARKER, proc)
     proc.kill()  # SIGKILL: no handler runs
-    proc.wait()
+    proc.communicate()  # its end, and its pipes closed
     done = published(folder)
     assert set(done.values()) == {"ok"} and len(done) < 4
-    rerun = cli(sweep_args(folder), tmp_path)  # the lock died with the process
-    assert f"cached result in {folder / '0'}" in rerun.stdout
+    rerun = depthbench(sweep_args(folder), capsys)  # the lock died with the process
+    assert f"cached result in {folder / '0'}" in rerun
     assert published(folder) == {str(i): "ok" for i in range(4)}
     assert not list(folder.glob("*/.staging-*"))
     assert len(pd.read_csv(folder / "sweep_table.csv")) == 4
@@ -174,16 +186,17 @@ def test_ctrl_c_in_a_single_run_leaves_no_run_folder(tmp_path):
     assert list(runs.iterdir()) == []
 
 
-def test_a_second_sweep_into_a_folder_in_use_is_refused(tmp_path):
-    """The folder's lock is held (here by this test process, as by a running sweep): refused in one line."""
+def test_a_second_sweep_into_a_folder_in_use_is_refused(tmp_path, capsys):
+    """The folder's lock is held (here by this test, as by a running sweep; an flock belongs to its open
+    file, so the command in this same process is refused too): refused in one line."""
     from filelock import FileLock
 
     folder = tmp_path / "sweep"
     folder.mkdir()
     with FileLock(folder / LOCK_FILE, timeout=0):
-        proc = cli(sweep_args(folder, seeds="2"), tmp_path, check=False)
-    assert proc.returncode == 2
-    assert error_lines(proc.stderr) == [
+        code, err = refused(sweep_args(folder, seeds="2"), capsys)
+    assert code == 2
+    assert error_lines(err) == [
         f"depthbench: error: hydra.sweep.dir={folder}: {folder} is in use by another sweep (it holds "
         f"{LOCK_FILE}); wait for it to finish or give another hydra.sweep.dir"]
     assert sorted(p.name for p in folder.iterdir()) == [LOCK_FILE]
@@ -340,12 +353,12 @@ def read_only(tmp_path):
 
 
 @pytest.mark.parametrize("key", ["results_dir", pytest.param("hydra.sweep.dir", marks=pytest.mark.slow)])
-def test_a_read_only_folder_is_refused_before_anything_runs(tmp_path, read_only, key):
+def test_a_read_only_folder_is_refused_before_anything_runs(read_only, key, capsys):
     args = ([f"results_dir={read_only}", "seeds=1"] if key == "results_dir"
             else sweep_args(read_only / "sweep", seeds="1", guidance="los"))
-    proc = cli(args, tmp_path, check=False)
-    assert proc.returncode == 2
+    code, err = refused(args, capsys)
+    assert code == 2
     target = read_only if key == "results_dir" else read_only / "sweep"
-    assert error_lines(proc.stderr) == [f"depthbench: error: {key}={target}: cannot write in {read_only} "
+    assert error_lines(err) == [f"depthbench: error: {key}={target}: cannot write in {read_only} "
                                         "(" + ("Read-only file system" if os.geteuid() == 0 else
                                                "Permission denied") + "); choose a folder you can write to"]

@@ -2,13 +2,6 @@
 
 from __future__ import annotations
 
-import inspect
-import os
-import subprocess
-import sys
-import textwrap
-from pathlib import Path
-
 import numpy as np
 import pytest
 from _support import SHORT
@@ -20,7 +13,6 @@ from bench.plugin import Controller, Observation, check_positive, initial_elevat
 from bench.plugin_configs import constructor_node, find_config_file, store_plugin_configs
 from bench.registry import CONTROLLERS, REGISTRIES
 
-ROOT = Path(__file__).resolve().parents[1]
 NAME = "gentle_no_yaml"
 
 class Gentle(Controller):
@@ -98,26 +90,17 @@ def test_names_with_a_config_file_get_no_structured_config():
     assert set(cfg.controller) == {"_target_", "kp", "kd", "bias", "bandwidth_tc", "bandwidth_sigma"}
 
 
-def test_command_line_runs_it_by_name(tmp_path):
-    module = tmp_path / "gentle_plugin.py"
-    header = ("import numpy as np\nfrom bench.plugin import Controller, Observation, check_positive, "
-              "initial_elevator\nfrom bench.registry import CONTROLLERS\n\n\n")
-    module.write_text(header + inspect.getsource(Gentle) + f"\n\nCONTROLLERS.register({NAME!r})(Gentle)\n")
-    code = textwrap.dedent("""
-        import sys, gentle_plugin
-        from bench.app import main
-        main(sys.argv[1:])
-    """)
-    env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(tmp_path), str(ROOT)]), HYDRA_FULL_ERROR="0")
+@pytest.mark.usefixtures("restore_logging", "gentle")
+def test_command_line_runs_it_by_name(tmp_path, capsys):
+    """The command line in this process, the plug-in registered in code before it (as a user's script)."""
+    from bench.app import main
 
-    def depthbench(*args):
-        return subprocess.run([sys.executable, "-c", code, *args], cwd=tmp_path, env=env, capture_output=True,
-                              text=True, timeout=300)
-
-    ok = depthbench(f"controller={NAME}", "seeds=1", *SHORT, f"results_dir={tmp_path / 'out'}")
-    assert ok.returncode == 0, ok.stderr[-2000:]
+    main([f"controller={NAME}", "seeds=1", *SHORT, f"results_dir={tmp_path / 'out'}"])
     resolved = next((tmp_path / "out").rglob("config_resolved.yaml")).read_text()
-    assert "_target_: gentle_plugin.Gentle\n  kp: 2.0\n  kd: 1.0\n  bias: trim" in resolved
-    bad = depthbench("controller=nope", "seeds=1", f"results_dir={tmp_path / 'out'}")
-    assert bad.returncode == 2
-    assert bad.stderr.strip().count("\n") == 0 and f"'{NAME}'" in bad.stderr and "'pd'" in bad.stderr
+    assert f"_target_: {__name__}.Gentle\n  kp: 2.0\n  kd: 1.0\n  bias: trim" in resolved
+    capsys.readouterr()
+    with pytest.raises(SystemExit) as bad:
+        main(["controller=nope", "seeds=1", f"results_dir={tmp_path / 'out'}"])
+    err = capsys.readouterr().err
+    assert bad.value.code == 2
+    assert err.strip().count("\n") == 0 and f"'{NAME}'" in err and "'pd'" in err

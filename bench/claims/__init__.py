@@ -8,16 +8,20 @@
 >>> frame, markdown = stored_table("results/reference/claims/claims.json")  # no simulation  # doctest: +SKIP
 """
 
-from bench.claims.run import CaseResult, check_file
-from bench.claims.schema import Claim, ClaimsFileError, load_claims
-from bench.claims.table import (
-    claims_table,
-    markdown_table,
-    stored_table,
-    verdict_json,
-    verdict_markdown,
-    verdict_table,
-)
+from __future__ import annotations
 
-__all__ = ["CaseResult", "Claim", "ClaimsFileError", "check_file", "claims_table", "load_claims",
-           "markdown_table", "stored_table", "verdict_json", "verdict_markdown", "verdict_table"]
+import importlib
+
+_HOME = {"CaseResult": "run", "check_file": "run", "Claim": "schema", "ClaimsFileError": "schema",
+         "load_claims": "schema", "claims_table": "table", "markdown_table": "table", "stored_table": "table",
+         "verdict_json": "table", "verdict_markdown": "table", "verdict_table": "table"}
+"""Each public name's module: imported when the name is first used, so that ``depthbench-claims
+--help`` and its usage errors answer before the engine, Hydra and pandas are loaded."""
+
+__all__ = sorted(_HOME)
+
+
+def __getattr__(name: str):
+    if name in _HOME:
+        return getattr(importlib.import_module(f"bench.claims.{_HOME[name]}"), name)
+    raise AttributeError(f"module 'bench.claims' has no attribute {name!r}")

@@ -10,14 +10,12 @@ import argparse
 import sys
 import time
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-from bench.claims.record import record
-from bench.claims.run import CaseResult, check_file
-from bench.claims.schema import DEFAULT_FILE, ClaimsFileError, load_claims
-from bench.claims.table import verdict_json, verdict_markdown, verdict_table
-from bench.config_check import ConfigError, check_output_folder
-from bench.console import quiet_warnings
-from bench.results import write_text
+from bench.claims.schema import DEFAULT_FILE
+
+if TYPE_CHECKING:
+    from bench.claims.run import CaseResult
 
 PRINTED = ["claim", "plant", "gains", "source says", "N", "effect [interval]", "adjusted p", "verdict",
            "expected"]
@@ -63,6 +61,16 @@ def _shown(path: Path) -> str:
 def main(argv: list[str] | None = None) -> int:
     """Console entry point; returns the exit status."""
     args = _parser().parse_args(argv)
+    # the machinery (the engine, Hydra, pandas) is loaded once the command line parses: --help and
+    # argparse's usage errors answer at once
+    from bench.claims.record import record
+    from bench.claims.run import check_file
+    from bench.claims.schema import ClaimsFileError, load_claims
+    from bench.claims.table import verdict_json, verdict_markdown, verdict_table
+    from bench.config_check import ConfigError, check_output_folder
+    from bench.console import quiet_warnings
+    from bench.results import write_text
+
     quiet_warnings()
     files = args.files or [DEFAULT_FILE]
     try:
