@@ -36,10 +36,10 @@ def same(a, b) -> None:
     ["hydra.run.dir=elsewhere", "seeds=2"],  # a hydra override: composed whole
 ], ids=lambda o: " ".join(o) or "defaults")
 def test_the_kept_composition_with_value_overrides_is_hydras(overrides):
-    fast = compose_config(overrides)
-    same(fast, whole(overrides))
+    fast, full = compose_config(overrides), whole(overrides)
+    same(fast, full)
     fast.seeds = 99  # a copy: the kept composition is untouched
-    same(compose_config(overrides), whole(overrides))
+    same(compose_config(overrides), full)
 
 
 @pytest.mark.parametrize("overrides", [
