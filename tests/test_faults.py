@@ -172,15 +172,20 @@ def test_ctrl_c_prints_one_line_how_to_resume_and_exits_130(tmp_path):
 
 
 def test_ctrl_c_in_a_single_run_leaves_no_run_folder(tmp_path):
-    proc = start(["seeds=400", f"results_dir={tmp_path / 'r'}"], tmp_path)
+    """The run is long (2000 runs of 20 min, nothing logged: 47 s on 2026-12-18) so that a busy machine
+    cannot let it end before the Ctrl-C; it is interrupted as soon as it starts, so the test stays short."""
+    proc = start(["seeds=2000", "log=none", "scenario.duration=1200", f"results_dir={tmp_path / 'r'}"],
+                 tmp_path)
     wait_for(tmp_path / "r" / "runs", proc)
     runs = tmp_path / "r" / "runs"
     end = time.monotonic() + 120
     while not list(runs.glob("*/.staging-*")) and time.monotonic() < end:  # the job is running
+        assert proc.poll() is None, ("the run ended before the Ctrl-C", proc.communicate())
         time.sleep(0.05)
+    assert proc.poll() is None, ("the run ended before the Ctrl-C", proc.communicate())
     proc.send_signal(signal.SIGINT)
-    _, err = proc.communicate(timeout=120)
-    assert proc.returncode == 130
+    out, err = proc.communicate(timeout=120)
+    assert proc.returncode == 130, (out[-2000:], err[-2000:])
     assert error_lines(err) == ["depthbench: interrupted (Ctrl-C): nothing of this run was published (its "
                                 "folder is removed); run the command again to start it over"]
     assert list(runs.iterdir()) == []
