@@ -100,9 +100,20 @@ def sweep_args(folder: Path, seeds: str = "40", guidance: str = "los,alos,ilos,p
 
 
 def start(args: list[str], cwd: Path) -> subprocess.Popen:
+    """``python -m bench *args`` started in the background, with Ctrl-C (SIGINT) as on a terminal.
+
+    A process started with SIGINT ignored (a background job of a non-interactive shell, ``cmd &``)
+    passes the ignoring on to its children, and Python keeps it: the command would never see the
+    test's Ctrl-C.  A handled signal is reset to the default in a new program, so this process
+    handles it while the command starts.
+    """
     env = dict(os.environ, HYDRA_FULL_ERROR="0")
-    return subprocess.Popen([sys.executable, "-m", "bench", *args], cwd=cwd, env=env, text=True,
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    try:
+        return subprocess.Popen([sys.executable, "-m", "bench", *args], cwd=cwd, env=env, text=True,
+                                stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    finally:
+        signal.signal(signal.SIGINT, previous)
 
 
 def wait_for(path: Path, proc: subprocess.Popen, timeout: float = 240) -> None:
@@ -172,10 +183,7 @@ def test_ctrl_c_prints_one_line_how_to_resume_and_exits_130(tmp_path):
 
 
 def test_ctrl_c_in_a_single_run_leaves_no_run_folder(tmp_path):
-    """The run is long (2000 runs of 20 min, nothing logged: 47 s on 2026-12-18) so that a busy machine
-    cannot let it end before the Ctrl-C; it is interrupted as soon as it starts, so the test stays short."""
-    proc = start(["seeds=2000", "log=none", "scenario.duration=1200", f"results_dir={tmp_path / 'r'}"],
-                 tmp_path)
+    proc = start(["seeds=400", f"results_dir={tmp_path / 'r'}"], tmp_path)
     wait_for(tmp_path / "r" / "runs", proc)
     runs = tmp_path / "r" / "runs"
     end = time.monotonic() + 120

@@ -12,7 +12,7 @@ import time
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from bench.claims.schema import DEFAULT_FILE
+from bench.claims.schema import DEFAULT_FILE, ClaimsFileError, load_claims
 
 if TYPE_CHECKING:
     from bench.claims.run import CaseResult
@@ -65,7 +65,6 @@ def main(argv: list[str] | None = None) -> int:
     # argparse's usage errors answer at once
     from bench.claims.record import record
     from bench.claims.run import check_file
-    from bench.claims.schema import ClaimsFileError, load_claims
     from bench.claims.table import verdict_json, verdict_markdown, verdict_table
     from bench.config_check import ConfigError, check_output_folder
     from bench.console import quiet_warnings
