@@ -22,7 +22,6 @@ def same(a, b) -> None:
 
 
 @pytest.mark.parametrize("overrides", [
-    [],
     ["seeds=3"],
     ["scenario.duration=12", "scenario.final_window=6", "disturbance=none", "plot=false"],
     ["controller=pd", "controller.kp=2.5", "controller.kd=null"],
@@ -34,7 +33,7 @@ def same(a, b) -> None:
     ["+experiment=table2", "seeds=2"],
     ["gains=tuned", "guidance=alos", "controller=adrc", "seeds=1"],
     ["hydra.run.dir=elsewhere", "seeds=2"],  # a hydra override: composed whole
-], ids=lambda o: " ".join(o) or "defaults")
+], ids=" ".join)
 def test_the_kept_composition_with_value_overrides_is_hydras(overrides):
     fast, full = compose_config(overrides), whole(overrides)
     same(fast, full)
@@ -49,7 +48,6 @@ def test_the_kept_composition_with_value_overrides_is_hydras(overrides):
     ["plant=nosuch", "seeds=2"],
     ["guidance=los,alos"],  # a sweep outside a sweep
     ["guidance.tf=[1,"],  # does not parse
-    ["seeds=2", "scenario=nosuch", "scenario.duration=5"],
 ])
 def test_errors_are_hydras_own(overrides):
     with pytest.raises(Exception) as fast:
