@@ -177,8 +177,11 @@ def _config_groups(state: tuple) -> frozenset[str]:
 def _with_value_overrides(choices: list[str], values: list, state: tuple) -> DictConfig | None:
     """The composition of ``choices`` (kept) with the parsed ``values`` applied by Hydra's own step.
 
-    ``None`` when either fails: the caller composes the whole list, so that
-    the error a user sees is the one Hydra gives for it.
+    The step is ``ConfigLoaderImpl._apply_overrides_to_config``, a private
+    method of Hydra 1.3 (``pyproject.toml`` keeps hydra-core below 1.4;
+    ``tests/test_compose_cache.py`` shows any difference from the whole
+    composition).  ``None`` when either fails: the caller composes the whole
+    list, so that the error a user sees is the one Hydra gives for it.
     """
     from hydra._internal.config_loader_impl import ConfigLoaderImpl
 
