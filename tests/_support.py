@@ -56,6 +56,18 @@ def depthbench(args: list[str], capsys) -> str:
     return capsys.readouterr().out
 
 
+def depthbench_exit(args: list[str], capsys) -> tuple[int | str | None, str]:
+    """Run the command line in this process where it must exit; its exit code and what it printed on
+    stderr (a broken plug-in's exit carries its one-line message as the code, as ``sys.exit`` does)."""
+    import pytest
+
+    from bench.app import main
+
+    with pytest.raises(SystemExit) as info:
+        main(args)
+    return info.value.code, capsys.readouterr().err
+
+
 def assert_same_run(a, i, b, j):
     """Run ``i`` of trajectory ``a`` is bit-identical to run ``j`` of ``b``."""
     assert a.signals.keys() == b.signals.keys()

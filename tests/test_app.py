@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import pytest
-from _support import SHORT, cli, depthbench
+from _support import SHORT, cli, depthbench, depthbench_exit
 from hydra import compose, initialize_config_module
 from hydra.utils import instantiate
 
@@ -114,12 +114,9 @@ def test_cli_sweep_combined_table_and_failed_job(tmp_path, capsys):
 
 
 def test_cli_unknown_option_lists_valid_ones(tmp_path, capsys):
-    from bench.app import main
-
-    with pytest.raises(SystemExit) as exit_:
-        main(["guidance=nope", f"results_dir={tmp_path}"])
-    assert exit_.value.code == 2
-    assert capsys.readouterr().err.strip() == (
+    code, err = depthbench_exit(["guidance=nope", f"results_dir={tmp_path}"], capsys)
+    assert code == 2
+    assert err.strip() == (
         "depthbench: error: guidance=nope: no such option in config group "
         "'guidance'; valid ones are ['alos', 'ilos', 'los', 'proposed']")
     assert not (tmp_path / "runs").exists()

@@ -16,7 +16,7 @@ import numpy as np
 import pandas as pd
 import pytest
 from _faulty import FaultyPD
-from _support import cli, depthbench
+from _support import cli, depthbench, depthbench_exit
 from hydra.test_utils.test_utils import SweepTaskFunction
 
 import bench
@@ -125,15 +125,6 @@ def wait_for(path: Path, proc: subprocess.Popen, timeout: float = 240) -> None:
         time.sleep(0.1)
 
 
-def refused(args: list[str], capsys) -> tuple[int, str]:
-    """Run the command line in this process; its exit code and what it printed on stderr."""
-    from bench.app import main
-
-    with pytest.raises(SystemExit) as info:
-        main(args)
-    return info.value.code, capsys.readouterr().err
-
-
 def error_lines(stderr: str) -> list[str]:
     return [line for line in stderr.splitlines() if line.startswith("depthbench:")]
 
@@ -199,7 +190,7 @@ def test_ctrl_c_in_a_single_run_leaves_no_run_folder(tmp_path):
     assert list(runs.iterdir()) == []
 
 
-def test_a_second_sweep_into_a_folder_in_use_is_refused(tmp_path, capsys):
+def test_a_second_sweep_into_a_folder_in_use_is_depthbench_exit(tmp_path, capsys):
     """The folder's lock is held (here by this test, as by a running sweep; an flock belongs to its open
     file, so the command in this same process is refused too): refused in one line."""
     from filelock import FileLock
@@ -207,7 +198,7 @@ def test_a_second_sweep_into_a_folder_in_use_is_refused(tmp_path, capsys):
     folder = tmp_path / "sweep"
     folder.mkdir()
     with FileLock(folder / LOCK_FILE, timeout=0):
-        code, err = refused(sweep_args(folder, seeds="2"), capsys)
+        code, err = depthbench_exit(sweep_args(folder, seeds="2"), capsys)
     assert code == 2
     assert error_lines(err) == [
         f"depthbench: error: hydra.sweep.dir={folder}: {folder} is in use by another sweep (it holds "
@@ -216,7 +207,7 @@ def test_a_second_sweep_into_a_folder_in_use_is_refused(tmp_path, capsys):
 
 
 @pytest.mark.slow
-def test_two_sweeps_at_once_one_is_refused(tmp_path):
+def test_two_sweeps_at_once_one_is_depthbench_exit(tmp_path):
     folder = tmp_path / "sweep"
     first = start(sweep_args(folder), tmp_path)
     wait_for(folder / "jobs.json", first)
@@ -328,19 +319,15 @@ def test_a_full_disk_ends_in_one_line_and_leaves_no_half_published_job(tmp_path,
 @pytest.mark.usefixtures("restore_logging")
 def test_a_full_disk_while_recording_a_failure_logs_one_line(tmp_path, monkeypatch, capsys):
     """A write wrapper: every parquet write fails with ENOSPC (the job's, then its failure record's)."""
-    from bench.app import main
-
     def full(*_args, **_kwargs):
         raise OSError(errno.ENOSPC, "No space left on device")
 
     monkeypatch.setattr(pd.DataFrame, "to_parquet", full)
     folder = tmp_path / "sweep"
-    with pytest.raises(SystemExit) as info:
-        main(sweep_args(folder, seeds="2", guidance="los"))
-    assert info.value.code == 2
-    captured = capsys.readouterr()
+    code, err = depthbench_exit(sweep_args(folder, seeds="2", guidance="los"), capsys)
+    assert code == 2
     label = f"disturbance=none,guidance=los,{FAST[0]},{FAST[1]}"
-    assert error_lines(captured.err) == [
+    assert error_lines(err) == [
         f"depthbench: error: job {label}: its failure could not be recorded: No space left on device"]
     log = (folder / "0" / "app.log").read_text()
     assert "its failure could not be recorded: No space left on device; it is rerun next time" in log
@@ -369,7 +356,7 @@ def read_only(tmp_path):
 def test_a_read_only_folder_is_refused_before_anything_runs(read_only, key, capsys):
     args = ([f"results_dir={read_only}", "seeds=1"] if key == "results_dir"
             else sweep_args(read_only / "sweep", seeds="1", guidance="los"))
-    code, err = refused(args, capsys)
+    code, err = depthbench_exit(args, capsys)
     assert code == 2
     target = read_only if key == "results_dir" else read_only / "sweep"
     assert error_lines(err) == [f"depthbench: error: {key}={target}: cannot write in {read_only} "

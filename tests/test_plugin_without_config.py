@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from _support import SHORT
+from _support import SHORT, depthbench, depthbench_exit
 
 import bench
 from bench.api import compose_config
@@ -93,14 +93,9 @@ def test_names_with_a_config_file_get_no_structured_config():
 @pytest.mark.usefixtures("restore_logging", "gentle")
 def test_command_line_runs_it_by_name(tmp_path, capsys):
     """The command line in this process, the plug-in registered in code before it (as a user's script)."""
-    from bench.app import main
-
-    main([f"controller={NAME}", "seeds=1", *SHORT, f"results_dir={tmp_path / 'out'}"])
+    depthbench([f"controller={NAME}", "seeds=1", *SHORT, f"results_dir={tmp_path / 'out'}"], capsys)
     resolved = next((tmp_path / "out").rglob("config_resolved.yaml")).read_text()
     assert f"_target_: {__name__}.Gentle\n  kp: 2.0\n  kd: 1.0\n  bias: trim" in resolved
-    capsys.readouterr()
-    with pytest.raises(SystemExit) as bad:
-        main(["controller=nope", "seeds=1", f"results_dir={tmp_path / 'out'}"])
-    err = capsys.readouterr().err
-    assert bad.value.code == 2
+    code, err = depthbench_exit(["controller=nope", "seeds=1", f"results_dir={tmp_path / 'out'}"], capsys)
+    assert code == 2
     assert err.strip().count("\n") == 0 and f"'{NAME}'" in err and "'pd'" in err
