@@ -9,6 +9,7 @@ import warnings
 from pathlib import Path
 
 import numpy as np
+import pytest
 from omegaconf import OmegaConf
 
 import plants
@@ -19,6 +20,19 @@ SHORT = ["scenario.duration=12", "scenario.final_window=6", "disturbance=none", 
          "report_figures=false"]
 """Overrides of a short, cheap run: 12 s without ballast, no figures (a sweep's report: tables only).
 The figures have their own tests (tests/test_report.py, tests/test_backend_untouched.py)."""
+
+
+NUMPY_TWIN = pytest.param("numpy", marks=pytest.mark.slow, id="numpy")
+"""The numpy plant backend as a parameter of a numerical-property test, in the slow tier.
+
+A property of the integration or of the engine (RK4's order, convergence, the independent solution,
+the saved run, the reference as an oracle) is tested on the compiled backend in the default tier.
+The numpy backend computes the same arithmetic; the default tier holds it to the compiled one with
+``tests/test_plant.py::test_backends_agree`` (the kernel on the ballast doublet, to 1e-12) and
+``tests/test_perf_reference.py::test_engine_backends_agree`` (the noisy closed loop with ballast, to
+1e-10), and runs its own batch invariance, whose bit-for-bit SIMD question is the numpy backend's.
+Its copies of the property tests (about 20 s, 18 times the compiled backend's) run with ``-m slow``.
+"""
 
 
 def trimmed_plant(name: str = "remus100", **overrides) -> plants.VerticalPlane:

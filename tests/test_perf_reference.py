@@ -16,7 +16,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from _support import assert_same_run, trimmed_plant
+from _support import NUMPY_TWIN, assert_same_run, trimmed_plant
 
 import bench.simulate as engine
 import plants
@@ -57,9 +57,9 @@ def assert_close(a, b, keys=None, tol=TOL):
 # --------------------------------------------------------------------------------------
 # the reference as an oracle
 # --------------------------------------------------------------------------------------
-@pytest.mark.parametrize("backend", ["numba", "numpy"])
+@pytest.mark.parametrize("backend", ["numba", NUMPY_TWIN])
 def test_reference_matches_engine_noise_free(backend):
-    """Ideal sensors, ballast, 60 s: every logged signal to 1e-9 (both plant backends)."""
+    """Ideal sensors, ballast, 60 s: every logged signal to 1e-9 (the numpy backend's copy: slow tier)."""
     plant = make_plant(backend)
     scen = Scenario(duration=60.0, final_window=30.0)
     args = (plant, *cascade(), scen, plants.Sensors(ideal=True), plants.Ballast(onset=20.0))
@@ -108,24 +108,8 @@ def test_reference_refuses_other_plugins():
 
 
 # --------------------------------------------------------------------------------------
-# kernels
+# the numpy plant backend against the compiled one (the kernels alone: tests/test_plant.py)
 # --------------------------------------------------------------------------------------
-def test_numba_and_numpy_kernels_agree():
-    """The compiled and the numpy RK4 advance agree to round-off over 400 periods."""
-    numba_plant, numpy_plant = make_plant("numba"), make_plant("numpy")
-    assert numba_plant.kernel() is not numpy_plant.kernel()
-    rng = np.random.default_rng(0)
-    x0 = np.repeat(numba_plant.trim()[0][:, None], 5, axis=1) + rng.normal(0, 0.02, (4, 5))
-    dvec = plants.Ballast(onset=5.0, fill_time=3.0).pack(numba_plant.params)
-    xa, xb = x0.copy(), x0.copy()
-    for k in range(400):
-        delta = np.clip(numba_plant.trim()[1] + 0.1 * np.sin(0.05 * k + np.arange(5)), -0.2, 0.2)
-        numba_plant.kernel()(xa, delta, 0.05 * k, 0.05, 5, numba_plant.p, dvec)
-        numpy_plant.kernel()(xb, delta, 0.05 * k, 0.05, 5, numpy_plant.p, dvec)
-    np.testing.assert_allclose(xa, xb, rtol=1e-12, atol=1e-13)
-    assert np.ptp(xa[3]) > 0.05  # the states moved
-
-
 def test_engine_backends_agree():
     """Whole closed loop, noisy: compiled step helpers against their numpy twins."""
     args = (*cascade(), Scenario(duration=30.0, final_window=10.0), plants.Sensors(), plants.Ballast(onset=5))
@@ -137,7 +121,7 @@ def test_engine_backends_agree():
 # --------------------------------------------------------------------------------------
 # results unchanged by the optimisation
 # --------------------------------------------------------------------------------------
-@pytest.mark.parametrize("backend", ["auto", "numpy"])
+@pytest.mark.parametrize("backend", ["auto", NUMPY_TWIN])
 def test_results_unchanged_against_saved_run(backend):
     """Noisy 120 s run, seeds=3, ballast: z, theta, theta_ref, delta_s as before, to 1e-9."""
     saved = np.load(FIXTURE)

@@ -19,6 +19,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from _support import NUMPY_TWIN
 from omegaconf import OmegaConf
 from scipy.integrate import solve_ivp
 
@@ -197,7 +198,7 @@ def test_independent_model_agrees_with_plant_derivatives(remus):
         np.testing.assert_allclose(theirs, mine, rtol=1e-12, atol=1e-13)
 
 
-@pytest.mark.parametrize("backend", ["numpy", "numba"])
+@pytest.mark.parametrize("backend", [NUMPY_TWIN, "numba"])
 def test_plant_matches_independent_integration(backend, doublet, reference):
     plant = make_plant("remus100", dt=0.01, backend=backend)
     x0, _ = quiet_trim(plant)
@@ -209,16 +210,30 @@ def test_plant_matches_independent_integration(backend, doublet, reference):
     assert np.all(err < 1e-6), f"max state errors {err} ({backend})"
 
 
-def test_backends_agree():
-    numpy_plant = make_plant("remus100", backend="numpy")
-    numba_plant = make_plant("remus100", backend="numba")
+def test_backends_agree(doublet):
+    """The numpy and the compiled kernels agree to round-off, state by state at every instant.
+
+    Lane 0 is the experiment the property tests integrate (the ballast doublet from trim, 30 s);
+    lanes 1-4 start off trim and get their own offsets on the elevator.  This is what lets those
+    tests run on the compiled backend alone in the default tier (``_support.NUMPY_TWIN``).
+    """
+    numpy_plant = make_plant("remus100", dt=0.01, backend="numpy")
+    numba_plant = make_plant("remus100", dt=0.01, backend="numba")
     assert numba_plant.kernel() is not numpy_plant.kernel()
     x0, _ = quiet_trim(numpy_plant)
-    deltas = doublet_sequence(numpy_plant, 400, H)
-    dvec = BALLAST.pack(numpy_plant.params)
-    a = run_kernel(numpy_plant, x0, deltas, H, dvec)
-    b = run_kernel(numba_plant, x0, deltas, H, dvec)
-    np.testing.assert_allclose(a, b, rtol=1e-12, atol=1e-14)
+    x = np.repeat(x0[:, None], 5, axis=1)
+    x[:, 1:] += np.random.default_rng(0).normal(0.0, 0.02, (4, 4))
+    offsets = np.r_[0.0, 0.05 * np.sin(np.arange(1, 5))]
+    dvec, n_sub = BALLAST.pack(numpy_plant.params), numpy_plant.substeps(H)
+    states = np.empty((2, len(doublet) + 1, *x.shape))
+    states[:, 0] = x
+    for k, delta in enumerate(doublet):
+        d = np.clip(delta + offsets, -numpy_plant.delta_max, numpy_plant.delta_max)
+        for i, plant in enumerate((numpy_plant, numba_plant)):
+            states[i, k + 1] = states[i, k]
+            plant.kernel()(states[i, k + 1], d, k * H, H, n_sub, plant.p, dvec)
+    np.testing.assert_allclose(states[0], states[1], rtol=1e-12, atol=1e-13)
+    assert np.ptp(states[0, :, 2, 0]) > 1.0 and np.ptp(states[0, :, 3]) > 0.05  # the states moved
 
 
 def test_simulate_replay_reproduces_independent_integration(doublet, reference):
@@ -273,7 +288,7 @@ def depth_errors(reference, doublet, n_steps, backend):
     return errs, np.log2(errs[:-1] / errs[1:])
 
 
-@pytest.mark.parametrize("backend", ["numpy", "numba"])
+@pytest.mark.parametrize("backend", [NUMPY_TWIN, "numba"])
 def test_rk4_fourth_order_while_the_solution_is_smooth(reference, doublet, backend):
     """Observed order 4 on [0, T] before the first zero crossing of q or w.
 
@@ -295,7 +310,7 @@ def test_rk4_fourth_order_while_the_solution_is_smooth(reference, doublet, backe
     assert np.all((orders > 3.5) & (orders < 4.5)), f"errors {errs}, observed orders {orders}"
 
 
-@pytest.mark.parametrize("backend", ["numpy", "numba"])
+@pytest.mark.parametrize("backend", [NUMPY_TWIN, "numba"])
 def test_rk4_converges_over_the_whole_doublet(reference, doublet, backend):
     """Over the full 30 s (several q, w sign changes) the error still falls at least like dt^2.5."""
     errs, orders = depth_errors(reference, doublet, round(T_END / H), backend)
