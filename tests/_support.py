@@ -73,8 +73,6 @@ def depthbench(args: list[str], capsys) -> str:
 def depthbench_exit(args: list[str], capsys) -> tuple[int | str | None, str]:
     """Run the command line in this process where it must exit; its exit code and what it printed on
     stderr (a broken plug-in's exit carries its one-line message as the code, as ``sys.exit`` does)."""
-    import pytest
-
     from bench.app import main
 
     with pytest.raises(SystemExit) as info:

@@ -190,7 +190,7 @@ def test_ctrl_c_in_a_single_run_leaves_no_run_folder(tmp_path):
     assert list(runs.iterdir()) == []
 
 
-def test_a_second_sweep_into_a_folder_in_use_is_depthbench_exit(tmp_path, capsys):
+def test_a_second_sweep_into_a_folder_in_use_is_refused(tmp_path, capsys):
     """The folder's lock is held (here by this test, as by a running sweep; an flock belongs to its open
     file, so the command in this same process is refused too): refused in one line."""
     from filelock import FileLock
@@ -207,7 +207,7 @@ def test_a_second_sweep_into_a_folder_in_use_is_depthbench_exit(tmp_path, capsys
 
 
 @pytest.mark.slow
-def test_two_sweeps_at_once_one_is_depthbench_exit(tmp_path):
+def test_two_sweeps_at_once_one_is_refused(tmp_path):
     folder = tmp_path / "sweep"
     first = start(sweep_args(folder), tmp_path)
     wait_for(folder / "jobs.json", first)
