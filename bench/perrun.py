@@ -97,6 +97,18 @@ def radians(owner: str, name: str, value: Any, batch: int) -> Value:
     return elementwise(math.radians, deg)
 
 
+def saturate(x: Value, limit: Value) -> Value:
+    """``np.clip(x, -limit, limit)``, bit for bit (NaN kept), at a fraction of its cost per call.
+
+    ``np.clip`` dispatches through several Python layers; on the few-run
+    arrays of a plug-in's ``step`` that costs about three times the two
+    ufuncs it amounts to (``np.minimum(np.maximum(x, -limit), limit)``,
+    numpy's own definition of clip).  ``limit`` is positive (a scalar, ``inf``
+    or one value per run).
+    """
+    return np.minimum(np.maximum(x, -limit), limit)
+
+
 def columns(*values: Value) -> np.ndarray:
     """Coefficients as the rows of one C-contiguous float64 array ``(len(values), W)`` for a compiled step.
 

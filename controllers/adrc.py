@@ -7,7 +7,7 @@ import math
 import numpy as np
 from scipy import linalg
 
-from bench.perrun import per_run
+from bench.perrun import per_run, saturate
 from bench.plugin import Controller, Observation, check_positive, initial_elevator
 from bench.registry import CONTROLLERS
 from controllers.default_gains import rule_frequency
@@ -127,7 +127,7 @@ class ADRC(Controller):
         wc = self.wc_
         raw = (wc * wc * (obs.theta_ref - self.z1_) - 2.0 * wc * self.z2_ - self.z3_) / self.b0_
         self.y_ = y
-        return np.clip(raw, -self.delta_max_, self.delta_max_)
+        return saturate(raw, self.delta_max_)
 
     def applied(self, delta: np.ndarray) -> None:
         """ESO update with this period's measurement and the elevator the loop applied."""

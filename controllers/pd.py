@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from bench.perrun import per_run
+from bench.perrun import per_run, saturate
 from bench.plugin import Controller, Observation, check_positive, initial_elevator
 from bench.registry import CONTROLLERS
 from controllers.default_gains import rule_frequency
@@ -86,7 +86,7 @@ class PD(Controller):
 
     def step(self, t: float, obs: Observation) -> np.ndarray:
         raw = self.bias_ + self.kp_ * obs.theta_e + self.kd_ * obs.theta_e_dot
-        return np.clip(raw, -self.delta_max_, self.delta_max_)
+        return saturate(raw, self.delta_max_)
 
     def linearise(self):
         """The law about its bias, unsaturated (after :meth:`reset`): ``delta = kp theta_e + kd theta_e_dot``.

@@ -6,7 +6,7 @@ import math
 
 import numpy as np
 
-from bench.perrun import elementwise, per_run
+from bench.perrun import elementwise, per_run, saturate
 from bench.plugin import Controller, Observation, check_positive, initial_elevator
 from bench.registry import CONTROLLERS
 from controllers.default_gains import rule_frequency
@@ -106,9 +106,9 @@ class PID(Controller):
     def step(self, t: float, obs: Observation) -> np.ndarray:
         e = obs.theta_e
         raw = self.kp_ * e + self.integral_ + self.kd_ * obs.theta_e_dot
-        cmd = np.clip(raw, -self.delta_max_, self.delta_max_)
+        cmd = saturate(raw, self.delta_max_)
         integral = self.integral_ + self.h_ki_ * e + self.track_ * (cmd - raw)
-        self.integral_ = np.clip(integral, -self.delta_max_, self.delta_max_)
+        self.integral_ = saturate(integral, self.delta_max_)
         return cmd
 
     def internals(self) -> dict[str, np.ndarray]:

@@ -6,7 +6,7 @@ import math
 
 import numpy as np
 
-from bench.perrun import per_run
+from bench.perrun import per_run, saturate
 from bench.plugin import Controller, Observation, check_positive, initial_elevator
 from bench.registry import CONTROLLERS
 from controllers.default_gains import rule_frequency
@@ -130,10 +130,10 @@ class TSMC(Controller):
         sgn = np.sign(ed)
         s = e + mag**r * sgn / self.beta_
         reach = self.reach_gain_ * mag ** (2.0 - r) * sgn
-        switch = self.k_ * np.clip(s / self.phi_, -1.0, 1.0)
+        switch = self.k_ * saturate(s / self.phi_, 1.0)
         raw = self.bias_ - (reach + switch) / self.b_
         self.s_ = s
-        return np.clip(raw, -self.delta_max_, self.delta_max_)
+        return saturate(raw, self.delta_max_)
 
     def internals(self) -> dict[str, np.ndarray]:
         return {"s": self.s_}

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from bench.perrun import per_run, radians
+from bench.perrun import per_run, radians, saturate
 from bench.plugin import Guidance, Observation, check_positive
 from bench.registry import GUIDANCE
 
@@ -93,11 +93,11 @@ class ALOS(Guidance):
     def step(self, t: float, obs: Observation) -> np.ndarray:
         ze, d = obs.z_e, self.lookahead_
         a = self.alpha_hat_
-        theta_g = np.clip(a + np.arctan(ze / d), -self.theta_max_, self.theta_max_)
+        theta_g = saturate(a + np.arctan(ze / d), self.theta_max_)
         tau = self.gamma_d_ * ze / np.sqrt(self.d2_ + ze * ze)
         m = self.alpha_max_
         tau = np.where((np.abs(a) >= m) & (a * tau > 0.0), 0.0, tau)
-        self.alpha_hat_ = np.clip(a + self.h_ * tau, -m, m)
+        self.alpha_hat_ = saturate(a + self.h_ * tau, m)
         return theta_g
 
     def internals(self) -> dict[str, np.ndarray]:

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from bench.perrun import per_run, radians
+from bench.perrun import per_run, radians, saturate
 from bench.plugin import Guidance, Observation, check_positive
 from bench.registry import GUIDANCE
 from guidance.alos import REMUS_EXAMPLE_GAMMA
@@ -81,7 +81,7 @@ class ILOS(Guidance):
     def step(self, t: float, obs: Observation) -> np.ndarray:
         ze, d = obs.z_e, self.lookahead_
         arg = ze + self.kappa_ * self.z_int_
-        theta_g = np.clip(np.arctan(arg / d), -self.theta_max_, self.theta_max_)
+        theta_g = saturate(np.arctan(arg / d), self.theta_max_)
         self.z_int_ = self.z_int_ + self.h_d_ * ze / (self.d2_ + arg * arg)
         return theta_g
 

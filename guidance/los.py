@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from bench.perrun import per_run, radians
+from bench.perrun import per_run, radians, saturate
 from bench.plugin import Guidance, Observation, check_positive
 from bench.registry import GUIDANCE
 
@@ -46,7 +46,7 @@ class LOS(Guidance):
 
     def step(self, t: float, obs: Observation) -> np.ndarray:
         theta_g = np.arctan(obs.z_e / self.lookahead_)
-        return np.clip(theta_g, -self.theta_max_, self.theta_max_)
+        return saturate(theta_g, self.theta_max_)
 
     def linearise(self):
         """The law at ``z_e = 0`` (after :meth:`reset`): the static gain ``theta_G = z_e / Delta``.
