@@ -26,22 +26,19 @@ def options(group: str) -> list[str]:
 
 @pytest.mark.parametrize("group", GROUPS)
 def test_every_config_option_composes_and_instantiates(group):
+    """Every option of every group composes and instantiates.  In a registry's group every built-in has
+    its file in conf/, and every registered name (installed plug-ins too) composes to its own class."""
+    reg = REGISTRIES.get(group)
+    names = set(options(group))
+    if reg is not None:
+        assert {n for n in reg.names() if reg.origin(n).startswith("built-in ")} == names
+        names |= set(reg.names())
     with initialize_config_module(config_module="conf", version_base="1.3"):
-        for option in options(group):
-            cfg = compose(config_name="config", overrides=[f"{group}={option}"])
+        for name in sorted(names):
+            cfg = compose(config_name="config", overrides=[f"{group}={name}"])
             obj = instantiate(cfg[group])
             assert obj is not None
-
-
-@pytest.mark.parametrize("group", sorted(REGISTRIES))
-def test_registries_match_config_files(group):
-    """Every built-in has its file in conf/, and every registered name (installed plug-ins too) composes."""
-    reg = REGISTRIES[group]
-    assert {n for n in reg.names() if reg.origin(n).startswith("built-in ")} == set(options(group))
-    with initialize_config_module(config_module="conf", version_base="1.3"):
-        for name in reg.names():
-            cfg = compose(config_name="config", overrides=[f"{group}={name}"])
-            assert type(instantiate(cfg[group])) is reg.get(name)
+            assert reg is None or type(obj) is reg.get(name), name
 
 
 def test_default_composition_is_the_paper_cascade():
