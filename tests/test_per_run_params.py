@@ -7,7 +7,7 @@ import pytest
 from _support import assert_same_run, trimmed_plant
 
 from bench.checks.per_run import check_per_run_params
-from bench.perrun import per_run
+from bench.perrun import per_run, saturate
 from bench.registry import CONTROLLERS, GUIDANCE
 from bench.scenario import Scenario
 from bench.simulate import simulate
@@ -76,3 +76,16 @@ def test_repeated_seed_indices_give_identical_runs(plant):
     assert_same_run(both, 0, both, 1)
     assert_same_run(both, 0, alone, 0)
     assert not np.array_equal(both["z"][0], both["z"][2])  # another seed, other noise
+
+
+def test_saturate_is_a_symmetric_clip_per_run():
+    """Hand values: a scalar limit, one limit per run, no limit (inf); NaN passes; -0.0 keeps its sign."""
+    x = np.array([-2.0, 0.5, 3.0, np.nan, -0.0])
+    np.testing.assert_array_equal(saturate(x, 1.0), [-1.0, 0.5, 1.0, np.nan, -0.0])
+    np.testing.assert_array_equal(saturate(x, np.array([3.0, 0.25, 2.5, 1.0, 1.0])),
+                                  [-2.0, 0.25, 2.5, np.nan, -0.0])
+    np.testing.assert_array_equal(saturate(x, np.inf), x)
+    assert np.signbit(saturate(x, 1.0)[-1])
+    rng = np.random.default_rng(7)
+    y, limit = rng.normal(0.0, 2.0, 1000), rng.uniform(0.1, 3.0, 1000)
+    assert saturate(y, limit).tobytes() == np.clip(y, -limit, limit).tobytes()
