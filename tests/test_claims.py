@@ -220,9 +220,7 @@ def test_claims_table_for_reports(tmp_path, capsys):
 
 def test_fast_tier_of_qu2025(tmp_path, capsys):
     """The CI tier: one claim of each test kind (Friedman among them), judged as in the full tier."""
-    # One process: the test tier's workers already fill the cores, and worker processes would repeat
-    # the imports (docs/claims.md, "Wall time"); test_worker_processes_give_the_same_verdicts compares them.
-    code, out, err = run_cli(capsys, "--fast", "--jobs", "1", "--out", tmp_path)
+    code, out, err = run_cli(capsys, "--fast", "--out", tmp_path)  # its wall time: docs/claims.md
     assert code == 0, err
     results = json.loads((tmp_path / "claims_fast.json").read_text())
     full = json.loads((QU2025.parents[2] / "results/reference/claims/claims.json").read_text())
