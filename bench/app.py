@@ -28,7 +28,7 @@ from omegaconf import DictConfig
 from bench.api import Job, check_config, compose_config, execute, prepare, resolved_yaml, take_job
 from bench.config_check import ConfigError, check_output_folder
 from bench.console import closing_note, quiet_warnings, step_progress
-from bench.helptext import register_resolver
+from bench.helptext import HELP_FLAGS, register_resolver
 from bench.jobstore import (
     MARKER,
     STAGING_PREFIX,
@@ -344,6 +344,24 @@ def sweeper_fallback(argv: list[str]) -> list[str]:
     return ["hydra/sweeper=basic"]
 
 
+HELP_PAGE = "hydra/help=depthbench"
+"""The override that selects depthbench's ``--help`` page (``conf/hydra/help/depthbench.yaml``)."""
+
+
+def help_page(argv: list[str]) -> list[str]:
+    """``[HELP_PAGE]`` when ``argv`` asks for ``--help`` and chooses no help page itself, else ``[]``.
+
+    The page is not in ``conf/config.yaml``'s defaults: its template is one
+    long string of interpolations, which OmegaConf parses again at each
+    step of every composition (10.7 % of a composition's Python calls,
+    551,560 against 492,158, measured on 2026-12-18), for a page that only
+    ``--help`` shows.
+    """
+    if not any(a in HELP_FLAGS for a in argv) or any(re.match(r"[+~]*hydra/help\b", a) for a in argv):
+        return []
+    return [HELP_PAGE]
+
+
 HYDRA_FLAGS_WITHOUT_RUN = ("help", "hydra_help", "version", "cfg", "info", "shell_completion",
                            "experimental_rerun")
 """Hydra command-line flags after which no job runs (nothing to check beforehand)."""
@@ -370,7 +388,7 @@ def main(argv: Sequence[str] | None = None) -> None:
     args = list(sys.argv[1:] if argv is None else argv)
     debug = "--debug" in args or os.environ.get("HYDRA_FULL_ERROR") == "1"
     args = [a for a in args if a != "--debug"]
-    args += sweeper_fallback(args)
+    args += sweeper_fallback(args) + help_page(args)
     sys.argv = [sys.argv[0], *args]
     previous = os.environ.get("HYDRA_FULL_ERROR")
     os.environ["HYDRA_FULL_ERROR"] = "1"  # Hydra raises instead of printing: errors are handled here

@@ -1,5 +1,7 @@
 # depthbench: the default job runs the paper's cascade (Qu et al. 2025) on the published
 # REMUS 100 model, 2 m depth step with ballast-water disturbance and sensor noise, 10 seeds.
+# depthbench --help shows conf/hydra/help/depthbench.yaml: bench.app.main selects it (hydra/help=depthbench)
+# only for the help, since composing its template costs about a tenth of every composition.
 defaults:
   - plant: remus100
   - guidance: proposed
@@ -11,7 +13,6 @@ defaults:
   - gains: paper        # gain set: paper (documented defaults) | tuned (conf/gains/tuned/, docs/tuning.md)
   - population: none    # members (vehicle x scenario) to run: none = the configured one (docs/populations.md)
   - override hydra/sweeper: depthbench  # the basic sweeper, composing each job once
-  - override hydra/help: depthbench     # depthbench --help (conf/hydra/help/depthbench.yaml)
   - _self_
 
 seeds: 10               # number of seed indices 0..seeds-1 (common random numbers)

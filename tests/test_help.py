@@ -62,6 +62,17 @@ def test_fast_page_is_the_page_hydra_renders(args, tmp_path, monkeypatch, capsys
     assert fast == _hydra_page(args, capsys)
 
 
+@pytest.mark.parametrize("argv, added", [
+    (["--help"], ["hydra/help=depthbench"]), (["-m", "seeds=3", "-h"], ["hydra/help=depthbench"]),
+    (["--help", "hydra/help=default"], []),  # a page the user chose
+    (["seeds=3"], []), (["--hydra-help"], []),  # no --help: the page is not composed
+])
+def test_the_help_page_is_selected_only_for_the_help(argv, added):
+    from bench.app import help_page
+
+    assert help_page(argv) == added
+
+
 @pytest.mark.parametrize("args", [["--hydra-help"], ["+experiment=table2", "--help"],
                                   ["guidance.tf=6", "--help"], ["plant=nosuch", "--help"], ["seeds=3"]])
 def test_fast_page_leaves_other_command_lines_to_hydra(args):
