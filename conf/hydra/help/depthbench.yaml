@@ -1,6 +1,6 @@
 # depthbench's --help page (Hydra's help template; bench.app.main selects it when --help is asked).
 # ${depthbench.options:<group>} lists a group's options (depthbench's conf/ and installed plug-ins'),
-# registered by bench.help; the defaults shown (${seeds}, ...) are read from the composed config.
+# registered by bench.helptext; the defaults shown (${seeds}, ...) are read from the composed config.
 # tests/test_help.py checks that every user-facing group and top-level key has its line here.
 app_name: depthbench
 header: ""
