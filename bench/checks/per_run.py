@@ -93,6 +93,15 @@ def check_per_run_params(cls: type, plant=None) -> list[str]:
     kind = partners.pop("kind")
     checked = []
     examples = {k: float(v) for k, v in cls.tunable.items()}
+    runs: dict[tuple, Trajectory] = {}
+
+    def run_alone(params: dict[str, float], seed: int) -> Trajectory:
+        """The run alone with scalar ``params``, simulated once (factor 1 is the same for every name)."""
+        key = (*sorted(params.items()), seed)
+        if key not in runs:
+            runs[key] = _simulate(plant, partners | {kind: cls(**params)}, [seed])
+        return runs[key]
+
     for name, example in examples.items():
         values = np.array(FACTORS) * example
 
@@ -100,8 +109,7 @@ def check_per_run_params(cls: type, plant=None) -> list[str]:
             return cls(**(examples | {name: value}))
 
         batch = _simulate(plant, partners | {kind: make(values)}, CHECK_SEEDS)
-        alone = [_simulate(plant, partners | {kind: make(float(v))}, [s])
-                 for v, s in zip(values, CHECK_SEEDS, strict=True)]
+        alone = [run_alone(examples | {name: float(v)}, s) for v, s in zip(values, CHECK_SEEDS, strict=True)]
         for i, single in enumerate(alone):
             diff = _same_run(batch, i, single, 0)
             assert not diff, (f"{cls.__name__}: run {i} of a batch with {name}={values.tolist()} differs "
