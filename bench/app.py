@@ -319,6 +319,11 @@ app = hydra.main(version_base="1.3", config_path="pkg://conf", config_name="conf
 """The Hydra application (see ``conf/config.yaml``)."""
 
 
+def chooses(argv: Sequence[str], group: str) -> bool:
+    """Whether a command-line override of ``argv`` chooses (or adds, deletes) config group ``group``."""
+    return any(re.match(rf"[+~]*{re.escape(group)}\b", a) for a in argv)
+
+
 SWEEPER_PLUGIN = "hydra_plugins.depthbench_sweeper"
 """depthbench's Hydra sweeper (``conf/hydra/sweeper/depthbench.yaml``): composes each job once."""
 
@@ -330,7 +335,7 @@ def sweeper_fallback(argv: list[str]) -> list[str]:
     basic sweeper gives the same results, only composing each job's configuration
     twice.  Nothing is added when the plug-in is there or ``argv`` chooses a sweeper.
     """
-    if any(re.match(r"[+~]*hydra/sweeper\b", a) for a in argv):
+    if chooses(argv, "hydra/sweeper"):
         return []
     try:
         if importlib.util.find_spec(SWEEPER_PLUGIN) is not None:
@@ -357,7 +362,7 @@ def help_page(argv: list[str]) -> list[str]:
     551,560 against 492,158, measured on 2026-12-18), for a page that only
     ``--help`` shows.
     """
-    if not any(a in HELP_FLAGS for a in argv) or any(re.match(r"[+~]*hydra/help\b", a) for a in argv):
+    if not any(a in HELP_FLAGS for a in argv) or chooses(argv, "hydra/help"):
         return []
     return [HELP_PAGE]
 
