@@ -24,6 +24,8 @@ from bench.tune.space import boxes_for
 def test_nondominated_keeps_the_front_once_and_drops_nan_rows():
     p = np.array([[1, 5], [5, 1], [3, 3], [4, 4], [1, 5], [np.nan, 0], [0.5, 9]])
     assert nondominated(p).tolist() == [True, True, True, False, False, False, True]
+    # dominated with a tie in one objective: (1, 6) by (1, 5), (7, 2) by (5, 2)
+    assert nondominated(np.array([[1, 6], [1, 5], [5, 2], [7, 2]])).tolist() == [False, True, True, False]
 
 
 def test_hypervolume_of_a_hand_computed_staircase():
@@ -31,6 +33,8 @@ def test_hypervolume_of_a_hand_computed_staircase():
     assert hypervolume([[1, 5], [5, 1]]) == 65.0
     assert hypervolume([[1, 5], [5, 1], [6, 6], [20, 0.1]]) == 65.0  # dominated and outside points: nothing
     assert hypervolume(np.empty((0, 2))) == 0.0
+    # another reference: (10 - 1) x (20 - 5) = 135 and (10 - 5) x (5 - 1) = 20
+    assert hypervolume([[1, 5], [5, 1]], reference=(10.0, 20.0)) == 155.0
 
 
 def test_dominance_and_coverage():
@@ -85,14 +89,14 @@ POINTS = [(10.0, 0.5), (5.0, 2.0), (2.0, 8.0), (1.0, 30.0)]
                          [(3, 1, True), (1, 0, True), (0.1, 0, False), (100, 3, True), (8.0, 2, True)])
 def test_select_least_tracking_error_at_or_below_the_effort_level(level, index, met):
     chosen = select(_front(POINTS), level)
-    assert (chosen["index"], chosen["level_met"]) == (index, met)
+    assert (chosen["index"], chosen["level_met"], chosen["effort_level"]) == (index, met, level)
     assert chosen["controller"]["wc"] == _front(POINTS)["points"][index]["controller"]["wc"]
 
 
 def test_select_refuses_a_bad_level_and_an_empty_front():
     with pytest.raises(ValueError, match="positive number"):
         select(_front(POINTS), 0)
-    with pytest.raises(ValueError, match="no feasible point"):
+    with pytest.raises(ValueError, match="front of remus100 alos-adrc has no feasible point"):
         select(_front([]), 3)
 
 
@@ -103,6 +107,8 @@ def test_a_front_is_data_and_is_checked(tmp_path):
         load_front(path)
     with pytest.raises(FileNotFoundError, match="depthbench-tune --fronts"):
         load_front(tmp_path / "missing.yaml")
+    path.write_text("points: []\npaper: {}\nprovenance: {}\n")  # exactly the three keys: a front
+    assert load_front(path) == {"points": [], "paper": {}, "provenance": {}}
 
 
 # -- box edges ---------------------------------------------------------------------------------------

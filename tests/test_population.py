@@ -137,6 +137,23 @@ def test_member_means_aggregates_seeds_within_a_member():
     assert out["seeds"].tolist() == [2, 2] and out["seeds_ok"].tolist() == [2, 1]
 
 
+def test_member_means_keep_methods_apart_in_the_order_they_come():
+    # one method per row pair, each differing from the first in one column (the last has no estimator);
+    # member 1 comes before member 0; each pair's seeds are 2k and 2k + 2, so the mean is 2k + 1
+    methods = [("p", "g", "c", "e"), ("p2", "g", "c", "e"), ("p", "g2", "c", "e"), ("p", "g", "c2", "e"),
+               ("p", "g", "c", "e2"), ("p", "g", "c", None)]
+    rows = [(*m, member, 2.0 * k + seed) for k, m in enumerate(methods)
+            for member in (1, 0) for seed in (0.0, 2.0)]
+    table = pd.DataFrame(rows, columns=["plant", "guidance", "controller", "estimator", "member", "value"])
+    table = table.assign(signal="depth", metric="AAE", unit="cm", status="ok")
+    out = member_means(table)
+    assert out["value"].tolist() == [1.0, 1.0, 3.0, 3.0, 5.0, 5.0, 7.0, 7.0, 9.0, 9.0, 11.0, 11.0]
+    assert out["member"].tolist() == [1, 0] * 6 and out["seeds"].tolist() == [2] * 12
+    # a column named in `by` but absent from the table is not a grouping: e, e2 and None pool
+    pooled = member_means(table.drop(columns="estimator"))
+    assert pooled["value"].tolist() == [7.0, 7.0, 3.0, 3.0, 5.0, 5.0, 7.0, 7.0]
+
+
 def test_chunks_together_equal_the_whole(parts):
     """A population split into jobs (chunks) gives the same rows as one job."""
     whole = run_population(parts, load_population("uniform20", size=5), log="metrics")[1]

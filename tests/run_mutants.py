@@ -1,0 +1,55 @@
+"""Run every mutmut 2.5.1 mutant of one module against a pytest command, one fresh process each.
+
+mutmut's own loop stops on some modules (``ValueError: Attribute Mutant.line is required``, at
+mutant 104 of ``bench/claims/stats.py``); this driver uses mutmut's mutation generator only, so the
+mutants are numbered as mutmut numbers them (``mutmut show N``).  The module is restored afterwards,
+also when the run is interrupted.  Not part of CI (``docs/claims.md``, "Mutation testing")::
+
+    pip install -e ".[mutation]"
+    python tests/run_mutants.py bench/claims/stats.py tests/test_claims_stats.py
+    python tests/run_mutants.py bench/tune/pareto.py tests/test_fronts.py -k "hypervolume or dominance"
+
+Each line printed is ``number line status source``; the last line counts the survivors.
+"""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+from mutmut import Context, list_mutations, mutate
+
+TIMEOUT_S = 120.0
+"""A mutant whose tests take longer than this (an endless loop) counts as killed."""
+
+
+def run(module: str, pytest_args: list[str]) -> list[int]:
+    """Run every mutant of ``module``; return the numbers of the survivors."""
+    path = Path(module)
+    source = path.read_text(encoding="utf-8")
+    ids = list_mutations(Context(source=source, filename=module))
+    survivors = []
+    try:
+        for number, mutation_id in enumerate(ids, 1):
+            mutated, _ = mutate(Context(source=source, mutation_id=mutation_id, filename=module))
+            path.write_text(mutated, encoding="utf-8")
+            command = [sys.executable, "-m", "pytest", "-x", "-q", "-p", "no:cacheprovider", *pytest_args]
+            try:
+                failed = subprocess.run(command, capture_output=True, timeout=TIMEOUT_S).returncode != 0
+            except subprocess.TimeoutExpired:
+                failed = True
+            if not failed:
+                survivors.append(number)
+            status = "killed" if failed else "SURVIVED"
+            print(number, mutation_id.line_number + 1, status, mutation_id.line.strip()[:90], flush=True)
+    finally:
+        path.write_text(source, encoding="utf-8")
+    print(f"{len(ids)} mutants, {len(survivors)} survived: {survivors}")
+    return survivors
+
+
+if __name__ == "__main__":
+    if len(sys.argv) < 3:
+        sys.exit(__doc__)
+    run(sys.argv[1], sys.argv[2:])
