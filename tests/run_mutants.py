@@ -3,7 +3,10 @@
 mutmut's own loop stops on some modules (``ValueError: Attribute Mutant.line is required``, at
 mutant 104 of ``bench/claims/stats.py``); this driver uses mutmut's mutation generator only, so the
 mutants are numbered as mutmut numbers them (``mutmut show N``).  The module is restored afterwards,
-also when the run is interrupted.  Not part of CI (``docs/claims.md``, "Mutation testing")::
+also when the run is interrupted or terminated (SIGINT, SIGTERM; not SIGKILL), and a module that
+differs from git's copy is refused, so that a mutant left behind by a killed run is never taken for
+the original.  Run it in a copy of the checkout.  Not part of CI (``docs/claims.md``, "Mutation
+testing")::
 
     pip install -e ".[mutation]"
     python tests/run_mutants.py bench/claims/stats.py tests/test_claims_stats.py
@@ -14,6 +17,7 @@ Each line printed is ``number line status source``; the last line counts the sur
 
 from __future__ import annotations
 
+import signal
 import subprocess
 import sys
 from pathlib import Path
@@ -27,7 +31,12 @@ TIMEOUT_S = 120.0
 def run(module: str, pytest_args: list[str]) -> list[int]:
     """Run every mutant of ``module``; return the numbers of the survivors."""
     path = Path(module)
+    if subprocess.run(["git", "diff", "--quiet", "HEAD", "--", module]).returncode == 1:
+        sys.exit(f"{module} differs from git's HEAD (a mutant left by a killed run?): "
+                 f"restore it (git checkout -- {module}) or commit it first")
     source = path.read_text(encoding="utf-8")
+    for sig in (signal.SIGINT, signal.SIGTERM):  # background jobs ignore SIGINT unless it is set here
+        signal.signal(sig, lambda number, frame: sys.exit(128 + number))
     ids = list_mutations(Context(source=source, filename=module))
     survivors = []
     try:

@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import dataclasses
+import math
+import re
 import warnings
 from pathlib import Path
 
@@ -12,11 +15,11 @@ import yaml
 from bench.api import compose_config
 from bench.config_check import ConfigError
 from bench.gains import SINGLE_COST_DIR, load_tuned, tuned_path
-from bench.tune.edges import box_of, decide, edge_rows, edge_side, widened_boxes
+from bench.tune.edges import PHYSICAL_BOUNDS, box_of, decide, edge_rows, edge_side, widened_boxes
 from bench.tune.objectives import slew_rate
 from bench.tune.pareto import coverage, dominated_by_front, dominates, hypervolume, nondominated
 from bench.tune.selection import FRONTS_DIR, front_path, load_front, select
-from bench.tune.space import boxes_for
+from bench.tune.space import Box, boxes_for
 
 # -- Pareto tools ----------------------------------------------------------------------------------
 
@@ -141,6 +144,84 @@ def test_widening_follows_the_selected_sets_and_happens_once():
     row = next(r for r in edge_rows(front, "alos", "adrc") if r["parameter"] == "controller.wo_ratio")
     assert (row["edge"], row["box_edge"], row["decision"]) == ("low", 1.0, "widened once")
 
+
+
+def test_edge_rule_by_hand_on_constructed_boxes():
+    linear = Box("controller", "kp", 50.0, 150.0, False, "rad/rad", "a constructed linear box")
+    # 2 % of the range from either edge, exactly, is at that edge
+    sides = [edge_side(linear, v) for v in (52.0, 148.0, 100.0)]
+    assert sides == ["low", "high", None]
+    # a linear box widens by a fifth of its range: 50 - 20 and 150 + 20 (PD's kp is bounded by 0 and inf)
+    assert decide("pd", linear, "low")["new_edge"] == 30.0
+    assert decide("pd", linear, "high")["new_edge"] == 170.0
+    # a log box by a decade, up or down, up to the physical bound; an edge at the bound is physical
+    ratio = box_of("controller", "adrc", "wo_ratio")  # 2 - 20, bound (1, inf)
+    reason = PHYSICAL_BOUNDS[("adrc", "wo_ratio")][2]
+    assert decide("adrc", ratio, "high") == {"decision": "widen", "new_edge": 200.0, "reason": reason}
+    at_bound = dataclasses.replace(ratio, low=1.0)
+    assert decide("adrc", at_bound, "low") == {"decision": "physical", "new_edge": 1.0, "reason": reason}
+    wc = box_of("controller", "adrc", "wc")  # 0.1 - 10, bound (0, 10)
+    assert decide("adrc", wc, "high") == {"decision": "physical", "new_edge": 10.0,
+                                          "reason": PHYSICAL_BOUNDS[("adrc", "wc")][2]}
+
+
+def test_edge_rows_by_hand():
+    front = _front(POINTS)  # alos-adrc; the levels 1, 3 and 10 deg/s select points 0, 1 and 2
+    front["points"][1]["controller"]["wo_ratio"] = 20.0  # high edge, selected at 3 deg/s
+    front["points"][1]["guidance"]["gamma"] = 1.0  # high edge of the guidance's gamma ...
+    front["points"][2]["guidance"]["gamma"] = 1.0  # ... also selected at 10 deg/s
+    front["points"][3]["controller"]["wc"] = 0.1  # low edge, on a point no level selects
+    rows = {(r["parameter"], r["edge"]): r for r in edge_rows(front, "alos", "adrc")}
+    assert set(rows) == {("controller.wo_ratio", "high"), ("guidance.gamma", "high"),
+                         ("controller.wc", "low")}
+    assert rows[("controller.wo_ratio", "high")] == {
+        "parameter": "controller.wo_ratio", "edge": "high", "box_edge": 20.0, "points_at_edge": 1,
+        "points": 4, "selected_at_levels": "3", "decision": "widen", "new_edge": 200.0,
+        "reason": PHYSICAL_BOUNDS[("adrc", "wo_ratio")][2]}
+    gamma = rows[("guidance.gamma", "high")]
+    assert (gamma["selected_at_levels"], gamma["points_at_edge"], gamma["new_edge"]) == ("3 10", 2, 10.0)
+    unselected = rows[("controller.wc", "low")]
+    assert {k: unselected[k] for k in ("selected_at_levels", "decision", "new_edge", "reason")} == {
+        "selected_at_levels": "", "decision": "", "new_edge": None, "reason": "no selected set at this edge"}
+    assert widened_boxes(front, "alos", "adrc") == {"controller.wo_ratio": (2.0, 200.0),
+                                                    "guidance.gamma": (1e-4, 10.0)}
+    front["provenance"]["widened"] = {"controller.wo_ratio": {"from": [2.0, 20.0], "to": [2.0, 200.0]}}
+    once = next(r for r in edge_rows(front, "alos", "adrc") if r["parameter"] == "controller.wo_ratio")
+    assert {k: once[k] for k in ("decision", "new_edge", "reason")} == {
+        "decision": "widened once", "new_edge": None,
+        "reason": "the rule widens once; this front was searched in widened boxes"}
+
+
+# the rows of docs/tuning.md's "Physical bounds of the edge rule" (fixed before any front was seen)
+DOCUMENTED_BOUNDS = [
+    [("proposed", "tf")],
+    [(law, "lookahead") for law in ("proposed", "los", "ilos", "alos")],
+    [("ilos", "kappa"), ("alos", "gamma"), ("proposed", "sigma"), ("pd", "kp"), ("pd", "kd"), ("pid", "kp"),
+     ("pid", "ki"), ("pid", "kd"), ("tsmc", "beta"), ("tsmc", "k"), ("tsmc", "phi")],
+    [("proposed", "tc")],
+    [("adrc", "wc")],
+    [("adrc", "wo_ratio")],
+]
+
+
+def _bounds(text: str) -> tuple[float, float]:
+    """``"0.5 - 120 s"``, ``"> 0"``, ``"<= 10 rad/s"``, ``">= 1"`` as (low, high)."""
+    number = r"([0-9.]+)"
+    if m := re.fullmatch(rf"{number} - {number}.*", text):
+        return float(m[1]), float(m[2])
+    if m := re.fullmatch(rf"<= {number}.*", text):
+        return 0.0, float(m[1])
+    m = re.fullmatch(rf">=? {number}.*", text)
+    return float(m[1]), math.inf
+
+
+def test_physical_bounds_are_the_documented_ones():
+    docs = (Path(__file__).resolve().parents[1] / "docs" / "tuning.md").read_text()
+    table = docs.split("### Physical bounds of the edge rule")[1].split("###")[0]
+    cells = [line.split("|")[2].strip() for line in table.splitlines() if line.startswith("| ")][1:]
+    assert len(cells) == len(DOCUMENTED_BOUNDS)
+    documented = {key: _bounds(cell) for cell, keys in zip(cells, DOCUMENTED_BOUNDS) for key in keys}
+    assert {key: bound[:2] for key, bound in PHYSICAL_BOUNDS.items()} == documented
 
 # -- restarts ----------------------------------------------------------------------------------------
 
