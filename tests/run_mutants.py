@@ -11,6 +11,9 @@ testing")::
     pip install -e ".[mutation]"
     python tests/run_mutants.py bench/claims/stats.py tests/test_claims_stats.py
     python tests/run_mutants.py bench/tune/pareto.py tests/test_fronts.py -k "hypervolume or dominance"
+    python tests/run_mutants.py bench/claims/run.py:116-331 tests/test_claims.py -k "holm or member"
+
+``MODULE:FIRST-LAST`` runs only the mutants on those lines (the others are not counted).
 
 Each line printed is ``number line status source``; the last line counts the survivors.
 """
@@ -28,8 +31,8 @@ TIMEOUT_S = 120.0
 """A mutant whose tests take longer than this (an endless loop) counts as killed."""
 
 
-def run(module: str, pytest_args: list[str]) -> list[int]:
-    """Run every mutant of ``module``; return the numbers of the survivors."""
+def run(module: str, pytest_args: list[str], lines: tuple[int, int] | None = None) -> list[int]:
+    """Run the mutants of ``module`` (those on ``lines``, first to last, if given); return the survivors."""
     path = Path(module)
     if subprocess.run(["git", "diff", "--quiet", "HEAD", "--", module]).returncode == 1:
         sys.exit(f"{module} differs from git's HEAD (a mutant left by a killed run?): "
@@ -38,9 +41,12 @@ def run(module: str, pytest_args: list[str]) -> list[int]:
     for sig in (signal.SIGINT, signal.SIGTERM):  # background jobs ignore SIGINT unless it is set here
         signal.signal(sig, lambda number, frame: sys.exit(128 + number))
     ids = list_mutations(Context(source=source, filename=module))
-    survivors = []
+    survivors, ran = [], 0
     try:
         for number, mutation_id in enumerate(ids, 1):
+            if lines and not lines[0] <= mutation_id.line_number + 1 <= lines[1]:
+                continue
+            ran += 1
             mutated, _ = mutate(Context(source=source, mutation_id=mutation_id, filename=module))
             path.write_text(mutated, encoding="utf-8")
             command = [sys.executable, "-m", "pytest", "-x", "-q", "-p", "no:cacheprovider", *pytest_args]
@@ -54,11 +60,13 @@ def run(module: str, pytest_args: list[str]) -> list[int]:
             print(number, mutation_id.line_number + 1, status, mutation_id.line.strip()[:90], flush=True)
     finally:
         path.write_text(source, encoding="utf-8")
-    print(f"{len(ids)} mutants, {len(survivors)} survived: {survivors}")
+    print(f"{ran} mutants, {len(survivors)} survived: {survivors}")
     return survivors
 
 
 if __name__ == "__main__":
     if len(sys.argv) < 3:
         sys.exit(__doc__)
-    run(sys.argv[1], sys.argv[2:])
+    name, _, span = sys.argv[1].partition(":")
+    first, _, last = span.partition("-")
+    run(name, sys.argv[2:], (int(first), int(last)) if span else None)

@@ -338,3 +338,83 @@ def test_worker_processes_give_the_same_verdicts(tmp_path, capsys):
     serial, parallel = (json.loads(verdict_json(check_file(path, jobs=n))) for n in (1, 2))
     assert serial == parallel and len(serial) == 2
     assert [r["claim"] for r in serial] == ["cheap", "noisy"]
+
+
+def test_per_run_values_of_each_kind_by_hand(tmp_path):
+    """Each kind of metric per run, from a tidy table with other signals and metrics in it, runs reversed."""
+    from bench.claims.run import member_values, per_run
+
+    metrics = {("depth", "AAE"): [1.0, 2.0, 3.0, 4.0, 5.0, 6.0],
+               ("pitch", "AAE"): [10.0, 20.0, 30.0, 40.0, 50.0, 60.0],
+               ("convergence", "controller"): [5.0, np.nan, np.nan, np.nan, 7.0, 9.0],
+               ("convergence", "ordered"): [1.0, 0.0, np.nan, 1.0, 1.0, 1.0]}
+    verdicts = ["converges", "oscillates", "converges", "converges", "offset", "diverged"]
+    rows = [{"run": r, "seed": 10 + r, "member": r // 2, "status": "diverged" if r == 5 else "ok",
+             "signal": signal, "metric": metric, "value": values[r], "verdict": verdicts[r], "horizon": 70.0}
+            for (signal, metric), values in metrics.items() for r in range(6)]
+    table = pd.DataFrame(rows[::-1])
+
+    def claim(signal, index, direction="lower"):
+        spec = dict(BASE, metric={"signal": signal, "index": index}, direction=direction)
+        if (signal, index) in (("convergence", "ordered"), ("verdict", "converges")):  # per-run flags
+            spec.update(test="share", threshold=0.5, sensors="noisy", methods=spec["methods"][:1])
+        return load_claims(write(tmp_path, [spec])).claims[0]
+
+    inf = np.inf
+    depth = per_run(table, claim("depth", "AAE"))
+    assert depth["value"].tolist() == [1.0, 2.0, 3.0, 4.0, 5.0, inf]  # a diverged run is the worst
+    assert depth["member"].tolist() == ["0", "0", "1", "1", "2", "2"]
+    assert depth["seed"].tolist() == [10, 11, 12, 13, 14, 15] and depth["censored"].tolist() == [False] * 6
+    assert per_run(table, claim("depth", "AAE", "higher"))["value"].iloc[5] == -inf
+    assert per_run(table.drop(columns="member"), claim("depth", "AAE"))["member"].tolist() == [""] * 6
+    # a time never reached is censored at the horizon; a diverged run is not censored, it is the worst
+    time = per_run(table, claim("convergence", "controller"))
+    assert time["value"].tolist() == [5.0, 70.0, 70.0, 70.0, 7.0, inf]
+    assert time["censored"].tolist() == [False, True, True, True, False, False]
+    means = member_values(time, "e")
+    assert means["value"].tolist() == [37.5, 70.0, inf] and means["never"].tolist() == [False, True, False]
+    # a flag: undefined (NaN) is left out of the member's mean; a diverged run does not have it
+    flag = per_run(table, claim("convergence", "ordered"))
+    np.testing.assert_array_equal(flag["value"], [1.0, 0.0, np.nan, 1.0, 1.0, 0.0])
+    means = member_values(flag, "e")
+    assert means["value"].tolist() == [0.5, 1.0, 0.5] and means["seeds"].tolist() == [2, 1, 2]
+    # a verdict: 1 where the run's verdict is the claimed one
+    assert per_run(table, claim("verdict", "converges"))["value"].tolist() == [1.0, 0.0, 1.0, 1.0, 0.0, 0.0]
+
+
+def test_the_reason_says_why_by_hand(tmp_path):
+    """Each branch of a case's reason, on hand-made cells judged alone (Holm over the claim's cases)."""
+    from bench.claims.run import CaseResult, judge
+    from bench.claims.stats import Cell
+
+    two_plants = {"plants": ["remus100", "qu_prototype"]}
+    noisy = dict(BASE, id="noisy", sensors="noisy", test="wilcoxon", **two_plants)
+    loose = dict(noisy, id="loose", alpha=0.125)
+    exact = dict(BASE, id="exact", **two_plants)
+    noisy, loose, exact = load_claims(write(tmp_path, [noisy, loose, exact])).claims
+
+    def reason(claim, n, p, note=""):
+        cell = Cell("a > b", 2.5, 1.25, 3.75, n, dict(p), note)
+        r = CaseResult(claim, "remus100", "paper", "pass", cells=[cell], p=dict(p))
+        judge([r])  # the other plant's case counts as p = 1
+        return r.verdict, r.reason
+
+    none = {"pass": 1.0, "refuted": 1.0, "negligible": 1.0}
+    what = "a > b: 2.5 [1.25, 3.75], N = {} members"
+    assert reason(noisy, 8, {**none, "pass": 0.004}, "2 never converge") == (
+        "pass", f"pass by {what.format(8)}; 2 never converge (adjusted p = 0.008)")
+    assert reason(exact, 8, {**none, "refuted": 0.0}) == ("refuted", f"refuted by {what.format(8)}")
+    assert reason(noisy, 0, none) == ("inconclusive",
+                                      f"no member left to compare in any cell ({what.format(0)})")
+    empty = CaseResult(noisy, "remus100", "paper", "pass", cells=[], p=dict(none))
+    judge([empty])
+    assert empty.reason == "no member left to compare in any cell ()"
+    # 0.5**5 x 2 cases = 0.0625 >= 0.05; 0.5**4 x 2 = 0.125 >= 0.125 (exactly alpha: still out of reach)
+    assert reason(noisy, 5, none)[1] == (
+        f"5 member(s) cannot reach alpha = 0.05 after Holm over the claim's 2 case(s) ({what.format(5)})")
+    assert reason(loose, 4, none)[1].startswith("4 member(s) cannot reach alpha = 0.125 after Holm")
+    # enough members, or a deterministic claim (no p-value floor): the smallest adjusted p is given
+    assert reason(noisy, 8, {**none, "pass": 0.3})[1] == (
+        f"no verdict reaches alpha = 0.05 (smallest adjusted p = 0.6; {what.format(8)})")
+    assert reason(exact, 4, none)[1] == (
+        f"no verdict reaches alpha = 0.05 (smallest adjusted p = 1; {what.format(4)})")
