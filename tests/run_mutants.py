@@ -57,7 +57,8 @@ def run(module: str, pytest_args: list[str], lines: tuple[int, int] | None = Non
             if not failed:
                 survivors.append(number)
             status = "killed" if failed else "SURVIVED"
-            print(number, mutation_id.line_number + 1, status, mutation_id.line.strip()[:90], flush=True)
+            line = (mutation_id.line or "").strip()[:90]
+            print(number, mutation_id.line_number + 1, status, line, flush=True)
     finally:
         path.write_text(source, encoding="utf-8")
     print(f"{ran} mutants, {len(survivors)} survived: {survivors}")
