@@ -418,3 +418,44 @@ def test_the_reason_says_why_by_hand(tmp_path):
         f"no verdict reaches alpha = 0.05 (smallest adjusted p = 0.6; {what.format(8)})")
     assert reason(exact, 4, none)[1] == (
         f"no verdict reaches alpha = 0.05 (smallest adjusted p = 1; {what.format(4)})")
+
+
+def test_paired_cells_leave_out_members_both_arms_never_reach_and_show_the_deciding_cell(tmp_path):
+    """Members where both arms never converge (or a value is undefined) are left out, with a note."""
+    from bench.claims.run import CaseResult, _paired
+    from bench.claims.stats import Cell
+
+    (claim,) = load_claims(write(tmp_path, [dict(BASE, sensors="noisy", test="sign", min_effect=0.0)])).claims
+    (better, worse) = (arm.label for arm in claim.arms)
+    index = [f"e#{m}" for m in range(5)]
+    # member 0: better by 2; 1: both never (left out); 2: only the worse arm never (kept: 70 against 10);
+    # 3: undefined in the better arm (left out); 4: better by 1
+    values = {better: pd.DataFrame({"value": [1.0, 70.0, 10.0, np.nan, 3.0],
+                                    "never": [False, True, False, False, False]}, index=index),
+              worse: pd.DataFrame({"value": [3.0, 70.0, 70.0, 5.0, 4.0],
+                                   "never": [False, True, True, False, False]}, index=index)}
+    (cell,) = _paired(claim, values)
+    assert (cell.label, cell.n, cell.effect) == (f"{better} > {worse}", 3, 2.0)  # median of 2, 60, 1
+    assert cell.note == "1 member(s) left out: both arms never reach it"
+    assert cell.p["pass"] == pytest.approx(0.125)  # three of three improve: 0.5**3
+    values[worse].loc["e#1", "never"] = False  # now only the better arm never reaches it: kept, no note
+    (cell,) = _paired(claim, values)
+    assert (cell.n, cell.note) == (4, "")
+
+    def case(verdict, *cells):
+        return CaseResult(claim, "remus100", "paper", "pass", cells=list(cells), verdict=verdict)
+
+    def made(label, n, **p):
+        return Cell(label, 0.0, 0.0, 0.0, n, {"pass": 1.0, "refuted": 1.0, "negligible": 1.0, **p})
+
+    strong, weak, empty = made("strong", 8, refuted=0.3), made("weak", 8, refuted=0.01), made("empty", 0)
+    strong.p["pass"], weak.p["pass"] = 0.001, 0.2
+    assert case("refuted", strong, weak, empty).shown is weak  # the cell that refutes most strongly
+    assert case("pass", strong, weak, empty).shown is weak  # the weakest pass: the one that limits it
+    assert case("inconclusive", empty).shown is empty and case("inconclusive").shown is None
+    assert case("negligible", made("a", 8, negligible=0.3), made("b", 8, negligible=0.02)).shown.label == "b"
+    doubtful = Cell("doubtful", 0.0, 0.0, 0.0, 8, {"pass": 0.9, "refuted": 0.2, "negligible": 1.0})
+    assert case("refuted", doubtful, weak).shown is weak  # not the weakest pass (doubtful)
+    assert case("pass").matches and not case("refuted").matches
+    skipped = CaseResult(claim, "remus100", "paper", "pending")
+    assert skipped.verdict == "skipped" and skipped.matches and not case("skipped").matches
