@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import dataclasses
 import os
+import re
 from collections.abc import Mapping, Sequence
 from typing import Any
 
@@ -120,6 +121,11 @@ def compose_config(overrides: Sequence[str] = ()) -> DictConfig:
     return apply_gain_set(cfg, overrides)
 
 
+def chooses(overrides: Sequence[str], group: str) -> bool:
+    """Whether an override of ``overrides`` sets (or adds, deletes) ``group`` or a key below it."""
+    return any(re.match(rf"[+~]*{re.escape(group)}\b", o) for o in overrides)
+
+
 LIGHT_HYDRA_NODE = ("hydra/job_logging=none", "hydra/hydra_logging=none")
 """Overrides of Hydra's own groups for a composition outside a Hydra app.  ``compose()`` drops
 the ``hydra`` node, so composing it without its logging configurations gives the same config
@@ -133,10 +139,9 @@ def _composed_copy(overrides: list[str], state: tuple) -> DictConfig:
     """
     key = (tuple(overrides), state)
     if key not in _composed:
-        own = any(o.lstrip("+~").startswith("hydra") for o in overrides)
+        light = () if chooses(overrides, "hydra") else LIGHT_HYDRA_NODE
         with initialize_config_module(config_module="conf", version_base="1.3"):
-            _composed[key] = compose(config_name="config",
-                                     overrides=[*overrides, *(() if own else LIGHT_HYDRA_NODE)])
+            _composed[key] = compose(config_name="config", overrides=[*overrides, *light])
     return _composed[key].copy()
 
 

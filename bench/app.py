@@ -25,7 +25,7 @@ from hydra.core.hydra_config import HydraConfig
 from hydra.types import RunMode
 from omegaconf import DictConfig
 
-from bench.api import Job, check_config, compose_config, execute, prepare, resolved_yaml, take_job
+from bench.api import Job, check_config, chooses, compose_config, execute, prepare, resolved_yaml, take_job
 from bench.config_check import ConfigError, check_output_folder
 from bench.console import closing_note, quiet_warnings, step_progress
 from bench.helptext import HELP_FLAGS, register_resolver
@@ -317,11 +317,6 @@ def discard_run_dir(out: Path, staging_too: bool = False) -> None:
 
 app = hydra.main(version_base="1.3", config_path="pkg://conf", config_name="config")(task)
 """The Hydra application (see ``conf/config.yaml``)."""
-
-
-def chooses(argv: Sequence[str], group: str) -> bool:
-    """Whether a command-line override of ``argv`` chooses (or adds, deletes) config group ``group``."""
-    return any(re.match(rf"[+~]*{re.escape(group)}\b", a) for a in argv)
 
 
 SWEEPER_PLUGIN = "hydra_plugins.depthbench_sweeper"
